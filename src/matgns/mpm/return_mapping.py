@@ -1,0 +1,326 @@
+"""Mohr-Coulomb + Rankine tension-cutoff return mapping in principal stress space (Warp functions).
+
+Sign convention: tension positive. The trial principal stresses are sorted s1 >= s2 >= s3 and the elastic
+domain is bounded by six planes, each written n_a . s <= k_a:
+
+* 0: main Mohr-Coulomb plane     (s1 - s3) + (s1 + s3) sin(phi) <= 2 c cos(phi)
+* 1: right edge (s2 = s3 side)   (s1 - s2) + (s1 + s2) sin(phi) <= 2 c cos(phi)
+* 2: left edge  (s1 = s2 side)   (s2 - s3) + (s2 + s3) sin(phi) <= 2 c cos(phi)
+* 3, 4, 5: tension cutoff        s1, s2, s3 <= t
+
+All planes are linear and isotropic elasticity is diagonal in principal space, so for any active set A the
+return s = s_trial - sum_b dl_b D g_b (g: plastic-potential gradient, dilatancy psi for the shear planes,
+associated for tension) with f_a(s) = 0 for a in A is a <= 3x3 linear solve. We try active sets in order of
+size (the multi-surface method) and accept the first whose multipliers are >= 0 and whose stress satisfies the
+true yield function (re-sorted, so a return that leaves the sextant is caught). This covers the main plane,
+both edges, the apex and every corner with the cutoff, for phi = 0 (Tresca) up to any friction angle.
+
+Everything is scaled by 2G so the solve is O(1)-conditioned in float32.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import warp as wp
+
+from matgns.mpm.warp_setup import init_warp
+
+# Relative tolerances (times the stress scale max(|s|, c, t, 1 Pa)).
+YIELD_TOL = 1.0e-5
+MULTIPLIER_TOL = 1.0e-6
+# Status codes returned in ReturnResult.active (a bitmask of the active planes otherwise).
+ELASTIC = 0
+FALLBACK = -1
+
+
+@wp.struct
+class ReturnResult:
+    stress: wp.vec3  # returned principal stresses, same order as the (sorted) trial
+    dlam: wp.vec3  # plastic multipliers (scaled by 2G: stress units), per active plane in set order
+    active: int  # bitmask of active planes; 0 elastic; -1 fallback (no active set satisfied the conditions)
+
+
+@wp.func
+def plane_normal(i: int, s: float) -> wp.vec3:
+    """Gradient of plane i; s is sin(phi) for the yield function or sin(psi) for the plastic potential."""
+    if i == 0:
+        return wp.vec3(1.0 + s, 0.0, -(1.0 - s))
+    if i == 1:
+        return wp.vec3(1.0 + s, -(1.0 - s), 0.0)
+    if i == 2:
+        return wp.vec3(0.0, 1.0 + s, -(1.0 - s))
+    if i == 3:
+        return wp.vec3(1.0, 0.0, 0.0)
+    if i == 4:
+        return wp.vec3(0.0, 1.0, 0.0)
+    return wp.vec3(0.0, 0.0, 1.0)
+
+
+@wp.func
+def plane_limit(i: int, k_mc: float, t: float) -> float:
+    if i < 3:
+        return k_mc
+    return t
+
+
+@wp.func
+def elastic_direction(g: wp.vec3, lam_over_2g: float) -> wp.vec3:
+    """D g / (2G) for isotropic elasticity in principal space."""
+    tr = g[0] + g[1] + g[2]
+    return g + wp.vec3(lam_over_2g * tr, lam_over_2g * tr, lam_over_2g * tr)
+
+
+@wp.func
+def sort_desc(s: wp.vec3) -> wp.vec3:
+    a = s[0]
+    b = s[1]
+    c = s[2]
+    if a < b:
+        tmp = a
+        a = b
+        b = tmp
+    if b < c:
+        tmp = b
+        b = c
+        c = tmp
+    if a < b:
+        tmp = a
+        a = b
+        b = tmp
+    return wp.vec3(a, b, c)
+
+
+@wp.func
+def yield_value(s: wp.vec3, sin_phi: float, k_mc: float, t: float) -> float:
+    """The true yield function max(F_mc, F_t) of an unsorted principal stress triple."""
+    q = sort_desc(s)
+    f_mc = (q[0] - q[2]) + (q[0] + q[2]) * sin_phi - k_mc
+    f_t = q[0] - t
+    return wp.max(f_mc, f_t)
+
+
+@wp.func
+def pick(j: int, a: int, b: int, c: int) -> int:
+    if j == 0:
+        return a
+    if j == 1:
+        return b
+    return c
+
+
+@wp.func
+def try_active_set(
+    s_tr: wp.vec3,
+    a: int,
+    b: int,
+    c: int,
+    k: int,
+    sin_phi: float,
+    sin_psi: float,
+    k_mc: float,
+    t: float,
+    lam_over_2g: float,
+    scale: float,
+) -> ReturnResult:
+    """Solve the return for active planes (a, b, c)[:k]; result.active < 0 when the set is not admissible."""
+    res = ReturnResult()
+    res.stress = s_tr
+    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.active = FALLBACK
+    m = wp.identity(n=3, dtype=float)
+    r = wp.vec3(0.0, 0.0, 0.0)
+    for row in range(k):
+        ia = pick(row, a, b, c)
+        n_a = plane_normal(ia, sin_phi)
+        r[row] = (wp.dot(n_a, s_tr) - plane_limit(ia, k_mc, t)) / scale
+        for col in range(k):
+            # Tension normals do not depend on the angle, so one call serves both kinds of plane.
+            g_b = plane_normal(pick(col, a, b, c), sin_psi)
+            m[row, col] = wp.dot(n_a, elastic_direction(g_b, lam_over_2g))
+    det = wp.determinant(m)
+    if wp.abs(det) < 1.0e-7:
+        return res
+    dl = wp.inverse(m) * r
+    s_new = s_tr
+    for col in range(k):
+        if dl[col] < -MULTIPLIER_TOL:
+            return res
+        g_b = plane_normal(pick(col, a, b, c), sin_psi)
+        s_new = s_new - (dl[col] * scale) * elastic_direction(g_b, lam_over_2g)
+    if yield_value(s_new, sin_phi, k_mc, t) > YIELD_TOL * scale:
+        return res
+    mask = int(0)
+    for col in range(k):
+        mask = mask | (1 << pick(col, a, b, c))
+    res.stress = s_new
+    res.dlam = dl * scale
+    res.active = mask
+    return res
+
+
+@wp.func
+def mohr_coulomb_return(
+    s_tr: wp.vec3, sin_phi: float, sin_psi: float, k_mc: float, t: float, lam_over_2g: float
+) -> ReturnResult:
+    """Return a sorted (s1 >= s2 >= s3) trial principal stress onto the Mohr-Coulomb + tension-cutoff domain.
+
+    k_mc = 2 c cos(phi); t is the effective tension cutoff (<= the apex c cot(phi)).
+    """
+    scale = wp.max(wp.max(wp.abs(s_tr[0]), wp.abs(s_tr[2])), wp.max(wp.max(k_mc, t), 1.0))
+    res = ReturnResult()
+    res.stress = s_tr
+    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.active = ELASTIC
+    if yield_value(s_tr, sin_phi, k_mc, t) <= YIELD_TOL * scale:
+        return res
+    for a in range(6):
+        res = try_active_set(s_tr, a, 0, 0, 1, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+        if res.active > 0:
+            return res
+    for a in range(6):
+        for b in range(a + 1, 6):
+            res = try_active_set(s_tr, a, b, 0, 2, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+            if res.active > 0:
+                return res
+    for a in range(6):
+        for b in range(a + 1, 6):
+            for c in range(b + 1, 6):
+                res = try_active_set(s_tr, a, b, c, 3, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+                if res.active > 0:
+                    return res
+    # No admissible active set (should not happen; counted by the tests): fall back to the hydrostatic state
+    # at the tip of the elastic domain, which is always admissible.
+    res.stress = wp.vec3(t, t, t)
+    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.active = FALLBACK
+    return res
+
+
+@wp.func
+def plane_strain_return(
+    sig: wp.vec4, sin_phi: float, sin_psi: float, k_mc: float, t: float, lam_over_2g: float
+) -> wp.vec4:
+    """Return (sxx, syy, sxy, szz) keeping the principal directions (closed-form 2x2 eigen-decomposition)."""
+    mean = 0.5 * (sig[0] + sig[1])
+    half = 0.5 * (sig[0] - sig[1])
+    radius = wp.sqrt(half * half + sig[2] * sig[2])
+    c2 = 1.0
+    s2 = 0.0
+    if radius > 0.0:
+        c2 = half / radius
+        s2 = sig[2] / radius
+    s_a = mean + radius
+    s_b = mean - radius
+    s_z = sig[3]
+    # Sort (s_a >= s_b always) and remember where the out-of-plane stress went.
+    trial = wp.vec3(s_a, s_b, s_z)
+    zpos = 2
+    if s_z >= s_a:
+        trial = wp.vec3(s_z, s_a, s_b)
+        zpos = 0
+    elif s_z >= s_b:
+        trial = wp.vec3(s_a, s_z, s_b)
+        zpos = 1
+    res = mohr_coulomb_return(trial, sin_phi, sin_psi, k_mc, t, lam_over_2g)
+    if res.active == ELASTIC:
+        return sig
+    out = res.stress
+    new_a = out[0]
+    new_b = out[1]
+    new_z = out[2]
+    if zpos == 0:
+        new_z = out[0]
+        new_a = out[1]
+        new_b = out[2]
+    elif zpos == 1:
+        new_a = out[0]
+        new_z = out[1]
+        new_b = out[2]
+    new_mean = 0.5 * (new_a + new_b)
+    new_half = 0.5 * (new_a - new_b)
+    return wp.vec4(new_mean + new_half * c2, new_mean - new_half * c2, new_half * s2, new_z)
+
+
+@wp.kernel
+def principal_return_kernel(
+    trial: wp.array(dtype=wp.vec3),
+    sin_phi: float,
+    sin_psi: float,
+    k_mc: float,
+    t: float,
+    lam_over_2g: float,
+    out_stress: wp.array(dtype=wp.vec3),
+    out_dlam: wp.array(dtype=wp.vec3),
+    out_active: wp.array(dtype=int),
+):
+    i = wp.tid()
+    res = mohr_coulomb_return(sort_desc(trial[i]), sin_phi, sin_psi, k_mc, t, lam_over_2g)
+    out_stress[i] = res.stress
+    out_dlam[i] = res.dlam
+    out_active[i] = res.active
+
+
+@wp.kernel
+def plane_strain_return_kernel(
+    trial: wp.array(dtype=wp.vec4),
+    sin_phi: float,
+    sin_psi: float,
+    k_mc: float,
+    t: float,
+    lam_over_2g: float,
+    out: wp.array(dtype=wp.vec4),
+):
+    i = wp.tid()
+    out[i] = plane_strain_return(trial[i], sin_phi, sin_psi, k_mc, t, lam_over_2g)
+
+
+def _material_scalars(material) -> tuple[float, float, float, float, float]:
+    """(sin phi, sin psi, 2 c cos phi, effective tension cutoff, lambda / 2G) of a MohrCoulomb material."""
+    phi = math.radians(material.friction_angle)
+    psi = math.radians(material.dilatancy_angle)
+    return (
+        math.sin(phi),
+        math.sin(psi),
+        2.0 * material.cohesion * math.cos(phi),
+        material.effective_tension_cutoff,
+        material.lame_lambda / (2.0 * material.shear_modulus),
+    )
+
+
+def return_principal(trial: np.ndarray, material) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return principal trial stresses [N, 3] (any order; sorted inside) on the CPU.
+
+    Gives (returned sorted stresses [N, 3], plastic multipliers [N, 3], active-plane bitmask [N]). Used by the
+    tests and by anyone who wants to inspect the constitutive update on its own.
+    """
+    init_warp()
+    trial = np.ascontiguousarray(trial, dtype=np.float32).reshape(-1, 3)
+    n = trial.shape[0]
+    out_s = wp.zeros(n, dtype=wp.vec3, device="cpu")
+    out_l = wp.zeros(n, dtype=wp.vec3, device="cpu")
+    out_a = wp.zeros(n, dtype=int, device="cpu")
+    wp.launch(
+        principal_return_kernel,
+        dim=n,
+        inputs=[wp.array(trial, dtype=wp.vec3, device="cpu"), *_material_scalars(material)],
+        outputs=[out_s, out_l, out_a],
+        device="cpu",
+    )
+    return out_s.numpy(), out_l.numpy(), out_a.numpy()
+
+
+def return_plane_strain(trial: np.ndarray, material) -> np.ndarray:
+    """Return plane-strain trial stresses [N, 4] = (sxx, syy, sxy, szz) on the CPU."""
+    init_warp()
+    trial = np.ascontiguousarray(trial, dtype=np.float32).reshape(-1, 4)
+    out = wp.zeros(trial.shape[0], dtype=wp.vec4, device="cpu")
+    wp.launch(
+        plane_strain_return_kernel,
+        dim=trial.shape[0],
+        inputs=[wp.array(trial, dtype=wp.vec4, device="cpu"), *_material_scalars(material)],
+        outputs=[out],
+        device="cpu",
+    )
+    return out.numpy()
