@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE, Trajectory
-from matgns.viz import animate, material_label, nearest_frames, particle_speeds, snapshot_grid
+from matgns.viz import animate, default_times, material_label, nearest_frames, particle_speeds, snapshot_grid
 
 G = 9.81
 
@@ -69,6 +69,13 @@ def test_nearest_frames_normalised_and_physical():
     assert nearest_frames(traj, [0.0, 0.104, 0.106, 10.0], normalised_time=False) == [0, 10, 11, 49]
 
 
+def test_default_times_clip_to_shortest():
+    long, short = free_fall(frames=80), free_fall(frames=40)  # 0.79 s ~ 4.5 tau_c and 0.39 s ~ 2.2 tau_c
+    assert default_times([long]) == [0.0, 0.5, 1.0, 2.0, 4.0]
+    assert default_times([long, short]) == [0.0, 0.5, 1.0, 2.0]
+    np.testing.assert_allclose(default_times([short], normalised_time=False), np.linspace(0, 0.39, 5))
+
+
 def test_material_label():
     assert material_label(free_fall(frames=1)) == "φ=30°, c=0.1 kPa"
     traj = free_fall(frames=1)
@@ -95,8 +102,9 @@ def test_snapshot_grid_png_size(tmp_path: Path):
 
 def test_snapshot_grid_default_times_single(tmp_path: Path):
     traj = free_fall(frames=40)  # 0.39 s ~ 2.2 tau_c: default times 0, 0.5, 1, 2 remain
-    out = snapshot_grid(traj, tmp_path / "sub" / "one.png", dpi=50)
-    assert iio3.imread(out).shape[:2] == (round((2.6 * 4 + 1.1) * 50), round((2.6 + 0.5) * 50))[::-1]
+    out = snapshot_grid(traj, tmp_path / "sub" / "one.png", dpi=50, panel_size=2.0)
+    h, w = iio3.imread(out).shape[:2]
+    assert abs(w - (2.0 * 4 + 1.1) * 50) <= 1 and abs(h - (2.0 + 0.45 + 0.1) * 50) <= 1
 
 
 def test_animate_gif_frames_and_size(tmp_path: Path):
@@ -138,9 +146,20 @@ def test_mp4_without_ffmpeg_is_clear(tmp_path: Path, monkeypatch: pytest.MonkeyP
         animate(free_fall(frames=3), tmp_path / "x.mp4")
 
 
-def test_failed_render_leaves_nothing(tmp_path: Path):
-    bad = free_fall(frames=3)
-    bad.scene.pop("g")  # tau_c cannot be computed mid-render
-    with pytest.raises(KeyError):
-        animate(bad, tmp_path / "c.gif")
-    assert not list(tmp_path.iterdir())
+def test_failed_render_leaves_nothing(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    import matgns.viz.render as render
+
+    real, calls = render._canvas_rgb, []
+
+    def flaky(fig):
+        calls.append(1)
+        if len(calls) > 2:
+            raise KeyboardInterrupt  # an interrupted render, after some frames were written
+        return real(fig)
+
+    (tmp_path / "c.gif").write_bytes(b"old")
+    monkeypatch.setattr(render, "_canvas_rgb", flaky)
+    with pytest.raises(KeyboardInterrupt):
+        animate(free_fall(frames=5), tmp_path / "c.gif")
+    assert [p.name for p in tmp_path.iterdir()] == ["c.gif"]
+    assert (tmp_path / "c.gif").read_bytes() == b"old"  # the previous file is untouched

@@ -27,6 +27,8 @@ import warp as wp
 
 from matgns.mpm.warp_setup import init_warp
 
+wp.set_module_options({"enable_backward": False})
+
 # Relative tolerances (times the stress scale max(|s|, c, t, 1 Pa)).
 YIELD_TOL = 1.0e-5
 MULTIPLIER_TOL = 1.0e-6
@@ -102,15 +104,6 @@ def yield_value(s: wp.vec3, sin_phi: float, k_mc: float, t: float) -> float:
 
 
 @wp.func
-def pick(j: int, a: int, b: int, c: int) -> int:
-    if j == 0:
-        return a
-    if j == 1:
-        return b
-    return c
-
-
-@wp.func
 def try_active_set(
     s_tr: wp.vec3,
     a: int,
@@ -129,35 +122,64 @@ def try_active_set(
     res.stress = s_tr
     res.dlam = wp.vec3(0.0, 0.0, 0.0)
     res.active = FALLBACK
-    m = wp.identity(n=3, dtype=float)
-    r = wp.vec3(0.0, 0.0, 0.0)
-    for row in range(k):
-        ia = pick(row, a, b, c)
-        n_a = plane_normal(ia, sin_phi)
-        r[row] = (wp.dot(n_a, s_tr) - plane_limit(ia, k_mc, t)) / scale
-        for col in range(k):
-            # Tension normals do not depend on the angle, so one call serves both kinds of plane.
-            g_b = plane_normal(pick(col, a, b, c), sin_psi)
-            m[row, col] = wp.dot(n_a, elastic_direction(g_b, lam_over_2g))
-    det = wp.determinant(m)
-    if wp.abs(det) < 1.0e-7:
-        return res
-    dl = wp.inverse(m) * r
-    s_new = s_tr
-    for col in range(k):
-        if dl[col] < -MULTIPLIER_TOL:
+    n_a = plane_normal(a, sin_phi)
+    n_b = plane_normal(b, sin_phi)
+    n_c = plane_normal(c, sin_phi)
+    # Tension normals do not depend on the angle, so one call serves both kinds of plane.
+    e_a = elastic_direction(plane_normal(a, sin_psi), lam_over_2g)
+    e_b = elastic_direction(plane_normal(b, sin_psi), lam_over_2g)
+    e_c = elastic_direction(plane_normal(c, sin_psi), lam_over_2g)
+    r_a = (wp.dot(n_a, s_tr) - plane_limit(a, k_mc, t)) / scale
+    r_b = (wp.dot(n_b, s_tr) - plane_limit(b, k_mc, t)) / scale
+    r_c = (wp.dot(n_c, s_tr) - plane_limit(c, k_mc, t)) / scale
+    dl = wp.vec3(0.0, 0.0, 0.0)
+    if k == 1:
+        m11 = wp.dot(n_a, e_a)
+        if m11 < 1.0e-7:
             return res
-        g_b = plane_normal(pick(col, a, b, c), sin_psi)
-        s_new = s_new - (dl[col] * scale) * elastic_direction(g_b, lam_over_2g)
+        dl = wp.vec3(r_a / m11, 0.0, 0.0)
+    elif k == 2:
+        m11 = wp.dot(n_a, e_a)
+        m12 = wp.dot(n_a, e_b)
+        m21 = wp.dot(n_b, e_a)
+        m22 = wp.dot(n_b, e_b)
+        det2 = m11 * m22 - m12 * m21
+        if wp.abs(det2) < 1.0e-7:
+            return res
+        dl = wp.vec3((m22 * r_a - m12 * r_b) / det2, (m11 * r_b - m21 * r_a) / det2, 0.0)
+    else:
+        m = wp.mat33(
+            wp.dot(n_a, e_a), wp.dot(n_a, e_b), wp.dot(n_a, e_c),
+            wp.dot(n_b, e_a), wp.dot(n_b, e_b), wp.dot(n_b, e_c),
+            wp.dot(n_c, e_a), wp.dot(n_c, e_b), wp.dot(n_c, e_c),
+        )  # fmt: skip
+        if wp.abs(wp.determinant(m)) < 1.0e-7:
+            return res
+        dl = wp.inverse(m) * wp.vec3(r_a, r_b, r_c)
+    if dl[0] < -MULTIPLIER_TOL or dl[1] < -MULTIPLIER_TOL or dl[2] < -MULTIPLIER_TOL:
+        return res
+    s_new = s_tr - scale * (dl[0] * e_a + dl[1] * e_b + dl[2] * e_c)
     if yield_value(s_new, sin_phi, k_mc, t) > YIELD_TOL * scale:
         return res
-    mask = int(0)
-    for col in range(k):
-        mask = mask | (1 << pick(col, a, b, c))
+    mask = 1 << a
+    if k > 1:
+        mask = mask | (1 << b)
+    if k > 2:
+        mask = mask | (1 << c)
     res.stress = s_new
     res.dlam = dl * scale
     res.active = mask
     return res
+
+
+@wp.func
+def violated_planes(s: wp.vec3, sin_phi: float, k_mc: float, t: float, tol: float) -> int:
+    """Bitmask of the planes the trial stress violates: every admissible active set contains one of them."""
+    mask = 0
+    for i in range(6):
+        if wp.dot(plane_normal(i, sin_phi), s) - plane_limit(i, k_mc, t) > tol:
+            mask = mask | (1 << i)
+    return mask
 
 
 @wp.func
@@ -166,7 +188,9 @@ def mohr_coulomb_return(
 ) -> ReturnResult:
     """Return a sorted (s1 >= s2 >= s3) trial principal stress onto the Mohr-Coulomb + tension-cutoff domain.
 
-    k_mc = 2 c cos(phi); t is the effective tension cutoff (<= the apex c cot(phi)).
+    k_mc = 2 c cos(phi); t is the effective tension cutoff (<= the apex c cot(phi)). Active sets are tried
+    by size; a set is skipped unless the trial violates at least one of its planes (with non-negative
+    multipliers and a positive-definite elastic coupling, a set of satisfied planes cannot be active).
     """
     scale = wp.max(wp.max(wp.abs(s_tr[0]), wp.abs(s_tr[2])), wp.max(wp.max(k_mc, t), 1.0))
     res = ReturnResult()
@@ -175,21 +199,25 @@ def mohr_coulomb_return(
     res.active = ELASTIC
     if yield_value(s_tr, sin_phi, k_mc, t) <= YIELD_TOL * scale:
         return res
+    violated = violated_planes(s_tr, sin_phi, k_mc, t, 0.0)
     for a in range(6):
-        res = try_active_set(s_tr, a, 0, 0, 1, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
-        if res.active > 0:
-            return res
-    for a in range(6):
-        for b in range(a + 1, 6):
-            res = try_active_set(s_tr, a, b, 0, 2, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+        if (violated >> a) & 1 == 1:
+            res = try_active_set(s_tr, a, a, a, 1, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
             if res.active > 0:
                 return res
     for a in range(6):
         for b in range(a + 1, 6):
-            for c in range(b + 1, 6):
-                res = try_active_set(s_tr, a, b, c, 3, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+            if (violated & ((1 << a) | (1 << b))) != 0:
+                res = try_active_set(s_tr, a, b, b, 2, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
                 if res.active > 0:
                     return res
+    for a in range(6):
+        for b in range(a + 1, 6):
+            for c in range(b + 1, 6):
+                if (violated & ((1 << a) | (1 << b) | (1 << c))) != 0:
+                    res = try_active_set(s_tr, a, b, c, 3, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
+                    if res.active > 0:
+                        return res
     # No admissible active set (should not happen; counted by the tests): fall back to the hydrostatic state
     # at the tip of the elastic domain, which is always admissible.
     res.stress = wp.vec3(t, t, t)

@@ -62,6 +62,16 @@ def nearest_frames(traj: Trajectory, times: Sequence[float], *, normalised_time:
     return [int(i) for i in np.clip(idx, 0, traj.num_frames - 1)]
 
 
+def default_times(trajs: Sequence[Trajectory], *, normalised_time: bool = True) -> list[float]:
+    """Snapshot times every trajectory reaches: ``DEFAULT_TIMES`` (t/tau_c) or five evenly spaced seconds."""
+    scale = [t.tau_c if normalised_time else 1.0 for t in trajs]
+    end = min((t.num_frames - 1) * float(t.scene["frame_dt"]) / k for t, k in zip(trajs, scale, strict=True))
+    if not normalised_time:
+        return [float(x) for x in np.linspace(0.0, end, 5)]
+    half_frame = min(0.5 * float(t.scene["frame_dt"]) / k for t, k in zip(trajs, scale, strict=True))
+    return [x for x in DEFAULT_TIMES if x <= end + half_frame]
+
+
 def material_label(traj: Trajectory) -> str:
     """Short row label such as ``phi=30°, c=0.1 kPa``; falls back to the trajectory name."""
     m = traj.material
@@ -118,6 +128,11 @@ def _labels(trajs: Sequence[Trajectory], labels: Sequence[str] | None) -> list[s
     return list(labels)
 
 
+def _aspect(bounds: Bounds) -> float:
+    (x0, x1), (y0, y1) = bounds
+    return (y1 - y0) / (x1 - x0)
+
+
 def _setup_axes(ax: Axes, bounds: Bounds) -> None:
     """Equal-aspect domain view with the two side walls and the floor drawn, no ticks."""
     (x0, x1), (y0, y1) = bounds
@@ -144,14 +159,14 @@ def _scatter(ax: Axes, traj: Trajectory, frame: int, speed: np.ndarray, cmap: st
 
 
 def _fit_marker_sizes(fig: Figure, panels: Sequence[tuple[Axes, Trajectory, list]], bounds: Bounds) -> None:
-    """Size dots so neighbouring particles just touch at the panel's final on-screen scale."""
+    """Size dots so neighbouring particles touch at the panel's final on-screen scale."""
     fig.canvas.draw()  # resolve the layout so the axes' real extents are known
     (x0, x1), (y0, y1) = bounds
     for ax, traj, artists in panels:
         box = ax.get_window_extent()
         pts_per_px = 72.0 / fig.dpi
         pts_per_m = min(box.width / (x1 - x0), box.height / (y1 - y0)) * pts_per_px
-        diameter = max(0.9 * _particle_spacing(traj) * pts_per_m, 0.6)
+        diameter = max(1.15 * _particle_spacing(traj) * pts_per_m, 0.6)  # slight overlap: no grid gaps
         for art in artists:
             if art is not None:
                 art.set_sizes([diameter**2])
@@ -159,6 +174,8 @@ def _fit_marker_sizes(fig: Figure, panels: Sequence[tuple[Axes, Trajectory, list
 
 def _time_title(traj: Trajectory, frame: int) -> str:
     t = frame * float(traj.scene["frame_dt"])
+    if "H0" not in traj.scene or "g" not in traj.scene:
+        return f"t = {t:.3f} s"
     return f"t/τc = {t / traj.tau_c:.2f}   (t = {t:.3f} s)"
 
 
@@ -278,18 +295,7 @@ def snapshot_grid(
     trajs = _as_list(trajectories)
     row_labels = _labels(trajs, labels)
     path = Path(path)
-    if times is None:
-        durations = [
-            (t.num_frames - 1) * float(t.scene["frame_dt"]) / (t.tau_c if normalised_time else 1.0)
-            for t in trajs
-        ]
-        end = min(durations)
-        if normalised_time:
-            half_frame = min(0.5 * float(t.scene["frame_dt"]) / t.tau_c for t in trajs)
-            times = [x for x in DEFAULT_TIMES if x <= end + half_frame]
-        else:
-            times = list(np.linspace(0.0, end, 5))
-    times = list(times)
+    times = list(default_times(trajs, normalised_time=normalised_time) if times is None else times)
     if not times:
         raise ValueError("need at least one time")
 
@@ -297,9 +303,9 @@ def snapshot_grid(
     norm = Normalize(0.0, vmax if vmax is not None else _shared_vmax(trajs, speeds))
     nrows, ncols = len(trajs), len(times)
     if figsize is None:
-        figsize = (panel_size * ncols + 1.1, panel_size * nrows + 0.5)
+        figsize = (panel_size * ncols + 1.1, (panel_size * _aspect(bounds) + 0.45) * nrows + 0.1)
 
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+    fig = Figure(figsize=figsize, dpi=dpi, layout="compressed")
     FigureCanvasAgg(fig)
     axes = fig.subplots(nrows, ncols, squeeze=False)
     panels = []
@@ -351,9 +357,9 @@ def animate(
     speeds = [particle_speeds(t) for t in trajs]
     norm = Normalize(0.0, vmax if vmax is not None else _shared_vmax(trajs, speeds))
     if figsize is None:
-        figsize = (panel_size * len(trajs) + 1.0, panel_size + 0.4)
+        figsize = (panel_size * len(trajs) + 1.0, panel_size * _aspect(bounds) + 0.5)
 
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+    fig = Figure(figsize=figsize, dpi=dpi, layout="compressed")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, len(trajs), squeeze=False)[0]
     panels, titles = [], []

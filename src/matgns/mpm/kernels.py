@@ -1,0 +1,344 @@
+"""Warp kernels of one explicit MPM step: P2G, grid update with walls, G2P, and the stress update.
+
+Two orderings are built from them: update-stress-last (USL: stress from the updated nodal velocities, inside
+G2P) and update-stress-first (USF, the CB-Geo reference: stress from the momentum-based nodal velocity before
+the internal forces are formed), which stays stable with linear shape functions where USL does not.
+
+Several scenes share one launch: scene s owns nodes [s * nodes_per_scene, (s + 1) * nodes_per_scene) and
+its particles carry s in ``scene_of``. Grid node (i, j) of a scene sits at ((i - pad) dx, (j - pad) dx), so
+the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers carry the B-spline support.
+"""
+
+from __future__ import annotations
+
+import warp as wp
+
+from matgns.mpm.return_mapping import plane_strain_return
+
+wp.set_module_options({"enable_backward": False})
+
+LINEAR = 0
+QUADRATIC = 1
+
+
+@wp.struct
+class GridSpec:
+    dx: float
+    inv_dx: float
+    nx: int  # nodes along x per scene (including ghost layers)
+    ny: int
+    pad: int
+    length_x: float  # wall positions: 0 and length_x
+    length_y: float
+    shape: int  # LINEAR or QUADRATIC
+    mass_threshold: float  # nodes lighter than this are treated as empty
+
+
+@wp.struct
+class SceneParams:
+    """Per-scene material and loading constants, precomputed on the host."""
+
+    sin_phi: float
+    sin_psi: float
+    k_mc: float  # 2 c cos(phi)
+    tension: float  # effective tension cutoff
+    lam: float  # Lame lambda
+    shear: float  # G
+    gravity: wp.vec2
+
+
+@wp.func
+def shape_weights(fx: float, shape: int) -> wp.vec4:
+    """(base node offset, w0, w1, w2) for grid coordinate fx; linear uses w0, w1 only."""
+    if shape == LINEAR:
+        base = wp.floor(fx)
+        fr = fx - base
+        return wp.vec4(base, 1.0 - fr, fr, 0.0)
+    base = wp.floor(fx - 0.5)
+    fr = fx - base
+    return wp.vec4(base, 0.5 * (1.5 - fr) * (1.5 - fr), 0.75 - (fr - 1.0) * (fr - 1.0), 0.5 * (fr - 0.5) * (fr - 0.5))
+
+
+@wp.func
+def shape_grads(fx: float, shape: int) -> wp.vec3:
+    """dw/d(grid coordinate) for the same nodes as shape_weights; multiply by inv_dx for physical units."""
+    if shape == LINEAR:
+        return wp.vec3(-1.0, 1.0, 0.0)
+    base = wp.floor(fx - 0.5)
+    fr = fx - base
+    return wp.vec3(fr - 1.5, -2.0 * (fr - 1.0), fr - 0.5)
+
+
+@wp.func
+def support(shape: int) -> int:
+    if shape == LINEAR:
+        return 2
+    return 3
+
+
+@wp.func
+def node_index(scene: int, i: int, j: int, grid: GridSpec) -> int:
+    return (scene * grid.nx + i) * grid.ny + j
+
+
+@wp.func
+def grid_coord(x: wp.vec2, grid: GridSpec) -> wp.vec2:
+    return wp.vec2(x[0] * grid.inv_dx + float(grid.pad), x[1] * grid.inv_dx + float(grid.pad))
+
+
+@wp.kernel
+def p2g(
+    grid: GridSpec,
+    scenes: wp.array(dtype=SceneParams),
+    scene_of: wp.array(dtype=int),
+    x: wp.array(dtype=wp.vec2),
+    v: wp.array(dtype=wp.vec2),
+    affine: wp.array(dtype=wp.mat22),
+    stress: wp.array(dtype=wp.vec4),
+    volume: wp.array(dtype=float),
+    mass: wp.array(dtype=float),
+    gravity_scale: float,
+    with_force: int,
+    grid_m: wp.array(dtype=float),
+    grid_mv: wp.array(dtype=wp.vec2),
+    grid_f: wp.array(dtype=wp.vec2),
+):
+    """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
+    p = wp.tid()
+    s = scene_of[p]
+    g = scenes[s].gravity * gravity_scale
+    fx = grid_coord(x[p], grid)
+    wx = shape_weights(fx[0], grid.shape)
+    wy = shape_weights(fx[1], grid.shape)
+    gx = shape_grads(fx[0], grid.shape)
+    gy = shape_grads(fx[1], grid.shape)
+    bx = int(wx[0])
+    by = int(wy[0])
+    sig = wp.mat22(stress[p][0], stress[p][2], stress[p][2], stress[p][1])
+    mp = mass[p]
+    vol = volume[p]
+    n = support(grid.shape)
+    for a in range(n):
+        for b in range(n):
+            w = wx[a + 1] * wy[b + 1]
+            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+            xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
+            idx = node_index(s, bx + a, by + b, grid)
+            wp.atomic_add(grid_m, idx, w * mp)
+            wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (xi - x[p])))
+            if with_force == 1:
+                wp.atomic_add(grid_f, idx, -vol * (sig * grad) + w * mp * g)
+
+
+@wp.kernel
+def grid_update(
+    grid: GridSpec,
+    dt: float,
+    damping: float,
+    wall_friction: float,
+    grid_m: wp.array(dtype=float),
+    grid_mv: wp.array(dtype=wp.vec2),
+    grid_f: wp.array(dtype=wp.vec2),
+    grid_v_old: wp.array(dtype=wp.vec2),
+    grid_v: wp.array(dtype=wp.vec2),
+):
+    """Velocities from momenta, Cundall local damping, then walls: zero normal velocity, Coulomb friction.
+
+    Friction acts on the tangential velocity only while the node presses into the wall, with the normal
+    reaction taken from the nodal acceleration (the CB-Geo convention), and never reverses the motion.
+    """
+    idx = wp.tid()
+    m = grid_m[idx]
+    if m <= grid.mass_threshold:
+        grid_v_old[idx] = wp.vec2(0.0, 0.0)
+        grid_v[idx] = wp.vec2(0.0, 0.0)
+        return
+    v_old = grid_mv[idx] / m
+    f = grid_f[idx]
+    # Cundall local damping: a force opposing the velocity, proportional to the unbalanced force.
+    f_damped = wp.vec2(
+        f[0] - damping * wp.abs(f[0]) * wp.sign(v_old[0]),
+        f[1] - damping * wp.abs(f[1]) * wp.sign(v_old[1]),
+    )
+    acc = f_damped / m
+    v_new = v_old + acc * dt
+    j = idx % grid.ny
+    i = (idx / grid.ny) % grid.nx
+    xi = float(i - grid.pad) * grid.dx
+    yj = float(j - grid.pad) * grid.dx
+    eps = 1.0e-6 * grid.dx
+    # Walls normal to x (left at 0, right at length_x): normal component 0, friction on y.
+    if xi <= eps or xi >= grid.length_x - eps:
+        a_n = acc[0]
+        if xi >= grid.length_x - eps:
+            a_n = -acc[0]
+        v_old = wp.vec2(0.0, v_old[1])
+        v_t = v_new[1]
+        if a_n < 0.0:
+            dv = wall_friction * (-a_n) * dt
+            v_t = wp.sign(v_t) * wp.max(wp.abs(v_t) - dv, 0.0)
+        v_new = wp.vec2(0.0, v_t)
+    # Walls normal to y (floor at 0, lid at length_y): normal component 0, friction on x.
+    if yj <= eps or yj >= grid.length_y - eps:
+        a_n = acc[1]
+        if yj >= grid.length_y - eps:
+            a_n = -acc[1]
+        v_old = wp.vec2(v_old[0], 0.0)
+        v_t = v_new[0]
+        if a_n < 0.0:
+            dv = wall_friction * (-a_n) * dt
+            v_t = wp.sign(v_t) * wp.max(wp.abs(v_t) - dv, 0.0)
+        v_new = wp.vec2(v_t, 0.0)
+    grid_v_old[idx] = v_old
+    grid_v[idx] = v_new
+
+
+@wp.func
+def velocity_gradient(p: int, s: int, x: wp.vec2, grid: GridSpec, grid_v: wp.array(dtype=wp.vec2)) -> wp.mat22:
+    fx = grid_coord(x, grid)
+    wx = shape_weights(fx[0], grid.shape)
+    wy = shape_weights(fx[1], grid.shape)
+    gx = shape_grads(fx[0], grid.shape)
+    gy = shape_grads(fx[1], grid.shape)
+    bx = int(wx[0])
+    by = int(wy[0])
+    vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
+    n = support(grid.shape)
+    for a in range(n):
+        for b in range(n):
+            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+            vel_grad = vel_grad + wp.outer(grid_v[node_index(s, bx + a, by + b, grid)], grad)
+    return vel_grad
+
+
+@wp.func
+def constitutive_update(
+    p: int,
+    vel_grad: wp.mat22,
+    dt: float,
+    sp: SceneParams,
+    stress: wp.array(dtype=wp.vec4),
+    volume: wp.array(dtype=float),
+) -> wp.vec4:
+    """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
+    de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
+    spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
+    sig = stress[p]
+    sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
+    sig2 = sig2 + spin * sig2 - sig2 * spin
+    tr = de[0, 0] + de[1, 1]
+    sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
+    trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
+    new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
+    stress[p] = new_sig
+    volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
+    return new_sig
+
+
+@wp.kernel
+def stress_and_force(
+    grid: GridSpec,
+    scenes: wp.array(dtype=SceneParams),
+    scene_of: wp.array(dtype=int),
+    dt: float,
+    gravity_scale: float,
+    grid_v: wp.array(dtype=wp.vec2),
+    x: wp.array(dtype=wp.vec2),
+    stress: wp.array(dtype=wp.vec4),
+    volume: wp.array(dtype=float),
+    mass: wp.array(dtype=float),
+    grid_f: wp.array(dtype=wp.vec2),
+):
+    """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes.
+
+    Scatters the internal (-V sigma grad w) and gravity forces of the updated stress in the same pass.
+    """
+    p = wp.tid()
+    s = scene_of[p]
+    xp = x[p]
+    sp = scenes[s]
+    new_sig = constitutive_update(p, velocity_gradient(p, s, xp, grid, grid_v), dt, sp, stress, volume)
+    g = sp.gravity * gravity_scale
+    fx = grid_coord(xp, grid)
+    wx = shape_weights(fx[0], grid.shape)
+    wy = shape_weights(fx[1], grid.shape)
+    gx = shape_grads(fx[0], grid.shape)
+    gy = shape_grads(fx[1], grid.shape)
+    bx = int(wx[0])
+    by = int(wy[0])
+    sig = wp.mat22(new_sig[0], new_sig[2], new_sig[2], new_sig[1])
+    mp = mass[p]
+    vol = volume[p]
+    n = support(grid.shape)
+    for a in range(n):
+        for b in range(n):
+            w = wx[a + 1] * wy[b + 1]
+            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+            wp.atomic_add(grid_f, node_index(s, bx + a, by + b, grid), -vol * (sig * grad) + w * mp * g)
+
+
+@wp.kernel
+def g2p(
+    grid: GridSpec,
+    scenes: wp.array(dtype=SceneParams),
+    scene_of: wp.array(dtype=int),
+    dt: float,
+    flip_ratio: float,
+    apic: int,
+    with_stress: int,
+    grid_v_old: wp.array(dtype=wp.vec2),
+    grid_v: wp.array(dtype=wp.vec2),
+    x: wp.array(dtype=wp.vec2),
+    v: wp.array(dtype=wp.vec2),
+    affine: wp.array(dtype=wp.mat22),
+    stress: wp.array(dtype=wp.vec4),
+    volume: wp.array(dtype=float),
+    bad_particle: wp.array(dtype=int),
+):
+    """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (update stress last)."""
+    p = wp.tid()
+    s = scene_of[p]
+    xp = x[p]
+    fx = grid_coord(xp, grid)
+    wx = shape_weights(fx[0], grid.shape)
+    wy = shape_weights(fx[1], grid.shape)
+    gx = shape_grads(fx[0], grid.shape)
+    gy = shape_grads(fx[1], grid.shape)
+    bx = int(wx[0])
+    by = int(wy[0])
+    v_pic = wp.vec2(0.0, 0.0)
+    dv = wp.vec2(0.0, 0.0)
+    vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
+    b_mat = wp.mat22(0.0, 0.0, 0.0, 0.0)
+    n = support(grid.shape)
+    for a in range(n):
+        for b in range(n):
+            w = wx[a + 1] * wy[b + 1]
+            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+            idx = node_index(s, bx + a, by + b, grid)
+            vi = grid_v[idx]
+            xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
+            v_pic = v_pic + w * vi
+            dv = dv + w * (vi - grid_v_old[idx])
+            vel_grad = vel_grad + wp.outer(vi, grad)
+            b_mat = b_mat + w * wp.outer(vi, xi - xp)
+    if apic == 1:
+        # B D^-1 with D = dx^2/4 (quadratic B-spline) or dx^2/3 (linear, the usual approximation).
+        d_inv = 4.0 * grid.inv_dx * grid.inv_dx
+        if grid.shape == LINEAR:
+            d_inv = 3.0 * grid.inv_dx * grid.inv_dx
+        affine[p] = b_mat * d_inv
+        v[p] = v_pic
+    else:
+        v[p] = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
+    x_new = xp + dt * v_pic
+    x[p] = x_new
+    new_sig = stress[p]
+    if with_stress == 1:
+        new_sig = constitutive_update(p, vel_grad, dt, scenes[s], stress, volume)
+
+    finite = wp.isfinite(x_new[0]) and wp.isfinite(x_new[1]) and wp.isfinite(new_sig[0]) and wp.isfinite(new_sig[1])
+    inside = x_new[0] >= 0.0 and x_new[0] <= grid.length_x and x_new[1] >= 0.0 and x_new[1] <= grid.length_y
+    if not (finite and inside):
+        wp.atomic_min(bad_particle, 0, p)
+

@@ -1,0 +1,317 @@
+"""The MPM driver: builds the Warp state for a batch of scenes, steps it and records frames."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import warp as wp
+from tqdm.auto import tqdm
+
+from matgns.data.trajectory import SAND_TYPE, Trajectory
+from matgns.mpm import kernels as K
+from matgns.mpm.material import MohrCoulomb, cfl_time_step
+from matgns.mpm.scene import ColumnScene
+from matgns.mpm.warp_setup import init_warp, resolve_device
+
+SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
+TRANSFERS = ("flip", "apic")
+SCHEMES = ("usf", "usl")
+GHOST_LAYERS = 2
+
+
+class SimulationError(RuntimeError):
+    """A run that cannot go on (NaN, a point outside the box, a CFL breach); keeps the frames made so far."""
+
+    def __init__(self, message: str, frames: list[np.ndarray] | None = None):
+        super().__init__(message)
+        self.frames = frames or []
+
+
+@dataclass(frozen=True)
+class SolverConfig:
+    """Numerical settings shared by every scene of a run (SI units).
+
+    Defaults follow the reference CB-Geo set-up (cell 0.025 m, Cundall damping 0.05, wall friction 0.4,
+    frames every 0.0025 s, 400 frames); ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given.
+    """
+
+    cell_size: float = 0.025
+    domain: tuple[float, float] = (1.0, 1.0)
+    shape: str = "linear"
+    transfer: str = "flip"
+    scheme: str = "usf"
+    flip_ratio: float = 0.99
+    damping: float = 0.05
+    wall_friction: float = 0.4
+    courant: float = 0.5
+    dt: float | None = None
+    gravity: float = 9.81
+    gravity_ramp: float = 0.0
+    frame_dt: float = 0.0025
+    num_frames: int = 400
+    empty_node_mass_fraction: float = 1.0e-6
+    max_cfl_velocity: float = 0.5
+    device: str = "auto"
+
+    def __post_init__(self) -> None:
+        checks = (
+            ("shape", self.shape in SHAPES, f"one of {sorted(SHAPES)}"),
+            ("transfer", self.transfer in TRANSFERS, f"one of {list(TRANSFERS)}"),
+            ("scheme", self.scheme in SCHEMES, f"one of {list(SCHEMES)}"),
+            ("cell_size", self.cell_size > 0.0, "> 0 m"),
+            ("flip_ratio", 0.0 <= self.flip_ratio <= 1.0, "[0, 1]"),
+            ("damping", 0.0 <= self.damping < 1.0, "[0, 1)"),
+            ("wall_friction", self.wall_friction >= 0.0, ">= 0"),
+            ("courant", 0.0 < self.courant <= 1.0, "(0, 1]"),
+            ("dt", self.dt is None or self.dt > 0.0, "> 0 s or null (from courant)"),
+            ("gravity", self.gravity >= 0.0, ">= 0 m/s^2"),
+            ("gravity_ramp", self.gravity_ramp >= 0.0, ">= 0 s"),
+            ("frame_dt", self.frame_dt > 0.0, "> 0 s"),
+            ("num_frames", int(self.num_frames) >= 1, ">= 1"),
+            ("empty_node_mass_fraction", 0.0 <= self.empty_node_mass_fraction < 1.0, "[0, 1)"),
+            ("max_cfl_velocity", 0.0 < self.max_cfl_velocity <= 1.0, "(0, 1] cells per step"),
+        )
+        for key, ok, allowed in checks:
+            if not ok:
+                raise ValueError(f"mpm.{key}={getattr(self, key)!r} is outside the allowed range {allowed}")
+        lx, ly = self.domain
+        for name, length in (("domain[0]", lx), ("domain[1]", ly)):
+            cells = length / self.cell_size
+            if length <= 0 or abs(cells - round(cells)) > 1e-6:
+                raise ValueError(f"mpm.{name}={length!r} must be a positive multiple of cell_size={self.cell_size}")
+
+    def time_step(self, materials: Sequence[MohrCoulomb]) -> tuple[float, int]:
+        """(dt, steps per frame): dt divides frame_dt exactly and stays under the CFL limit of every material."""
+        limit = min(cfl_time_step(self.cell_size, m) for m in materials)
+        if self.dt is not None:
+            if self.dt > limit:
+                raise ValueError(
+                    f"mpm.dt={self.dt:.4g} s is above the CFL limit dx/c_p = {limit:.4g} s "
+                    f"(cell {self.cell_size} m, fastest material c_p = {self.cell_size / limit:.4g} m/s)"
+                )
+            target = self.dt
+        else:
+            target = self.courant * limit
+        steps = max(1, math.ceil(self.frame_dt / target - 1e-9))
+        return self.frame_dt / steps, steps
+
+    def as_dict(self) -> dict:
+        record = asdict(self)
+        record["domain"] = list(self.domain)
+        return record
+
+
+class MPMSolver:
+    """Explicit MPM for one or several column scenes stepped together (one kernel launch covers all)."""
+
+    def __init__(
+        self,
+        scenes: Sequence[ColumnScene],
+        materials: Sequence[MohrCoulomb],
+        config: SolverConfig | None = None,
+    ):
+        if len(scenes) == 0 or len(scenes) != len(materials):
+            raise ValueError(f"need one material per scene; got {len(scenes)} scenes, {len(materials)} materials")
+        self.config = config = config or SolverConfig()
+        for scene in scenes:
+            if abs(scene.cell_size - config.cell_size) > 1e-12 or tuple(scene.domain) != tuple(config.domain):
+                raise ValueError(
+                    f"scene cell_size/domain ({scene.cell_size}, {scene.domain}) differ from the solver's "
+                    f"({config.cell_size}, {config.domain})"
+                )
+        init_warp()
+        self.device = resolve_device(config.device)
+        self.scenes = list(scenes)
+        self.materials = list(materials)
+        self.dt, self.steps_per_frame = config.time_step(self.materials)
+
+        positions = [s.positions() for s in self.scenes]
+        self.counts = [len(p) for p in positions]
+        self.offsets = np.concatenate([[0], np.cumsum(self.counts)])
+        x = np.concatenate(positions).astype(np.float32)
+        scene_of = np.repeat(np.arange(len(self.scenes)), self.counts).astype(np.int32)
+        vol = np.concatenate([np.full(n, s.particle_volume) for s, n in zip(self.scenes, self.counts)])
+        rho = np.concatenate([np.full(n, m.density) for m, n in zip(self.materials, self.counts)])
+        self.num_particles = len(x)
+        self.particle_mass = (vol * rho).astype(np.float32)
+
+        lx, ly = config.domain
+        self.grid = K.GridSpec()
+        self.grid.dx = config.cell_size
+        self.grid.inv_dx = 1.0 / config.cell_size
+        self.grid.pad = GHOST_LAYERS
+        self.grid.nx = int(round(lx / config.cell_size)) + 1 + 2 * GHOST_LAYERS
+        self.grid.ny = int(round(ly / config.cell_size)) + 1 + 2 * GHOST_LAYERS
+        self.grid.length_x = lx
+        self.grid.length_y = ly
+        self.grid.shape = SHAPES[config.shape]
+        self.grid.mass_threshold = float(config.empty_node_mass_fraction * self.particle_mass.min())
+        num_nodes = self.grid.nx * self.grid.ny * len(self.scenes)
+
+        d = self.device
+        self.x = wp.array(x, dtype=wp.vec2, device=d)
+        self.v = wp.zeros(self.num_particles, dtype=wp.vec2, device=d)
+        self.affine = wp.zeros(self.num_particles, dtype=wp.mat22, device=d)
+        self.stress = wp.zeros(self.num_particles, dtype=wp.vec4, device=d)
+        self.volume = wp.array(vol.astype(np.float32), dtype=float, device=d)
+        self.mass = wp.array(self.particle_mass, dtype=float, device=d)
+        self.scene_of = wp.array(scene_of, dtype=int, device=d)
+        self.params = wp.array([self._scene_params(m) for m in self.materials], dtype=K.SceneParams, device=d)
+        self.grid_m = wp.zeros(num_nodes, dtype=float, device=d)
+        self.grid_mv = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
+        self.grid_f = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
+        self.grid_v_old = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
+        self.grid_v = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
+        self.bad = wp.array([self.num_particles], dtype=int, device=d)
+        self.step_count = 0
+        self._record_launches(num_nodes)
+
+    def _scene_params(self, m: MohrCoulomb) -> K.SceneParams:
+        p = K.SceneParams()
+        phi = math.radians(m.friction_angle)
+        p.sin_phi = math.sin(phi)
+        p.sin_psi = math.sin(math.radians(m.dilatancy_angle))
+        p.k_mc = 2.0 * m.cohesion * math.cos(phi)
+        p.tension = m.effective_tension_cutoff
+        p.lam = m.lame_lambda
+        p.shear = m.shear_modulus
+        p.gravity = wp.vec2(0.0, -self.config.gravity)
+        return p
+
+    def _record_launches(self, num_nodes: int) -> None:
+        """Pack kernel arguments once; each step then only replays the launches (Python cost per step ~us)."""
+        c, d, n = self.config, self.device, self.num_particles
+        usf = int(c.scheme == "usf")
+        particles = [self.grid, self.params, self.scene_of]
+        grid = [self.grid_m, self.grid_mv, self.grid_f, self.grid_v_old, self.grid_v]
+        self._p2g = wp.launch(
+            K.p2g, dim=n, device=d, record_cmd=True,
+            inputs=[*particles, self.x, self.v, self.affine, self.stress, self.volume, self.mass, 1.0, 1 - usf,
+                    self.grid_m, self.grid_mv, self.grid_f],
+        )  # fmt: skip
+        self._grid = wp.launch(
+            K.grid_update, dim=num_nodes, device=d, record_cmd=True,
+            inputs=[self.grid, self.dt, c.damping, c.wall_friction, *grid],
+        )  # fmt: skip
+        self._g2p = wp.launch(
+            K.g2p, dim=n, device=d, record_cmd=True,
+            inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), 1 - usf, self.grid_v_old,
+                    self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad],
+        )  # fmt: skip
+        self._usf = []
+        if usf:
+            # Nodal velocity from momentum with the wall constraints (a grid update with dt = 0), then the
+            # stress update and the internal + gravity forces it makes.
+            self._usf = [
+                wp.launch(
+                    K.grid_update, dim=num_nodes, device=d, record_cmd=True,
+                    inputs=[self.grid, 0.0, 0.0, 0.0, *grid],
+                ),
+                wp.launch(
+                    K.stress_and_force, dim=n, device=d, record_cmd=True,
+                    inputs=[*particles, self.dt, 1.0, self.grid_v, self.x, self.stress, self.volume, self.mass,
+                            self.grid_f],
+                ),
+            ]  # fmt: skip
+
+    # ------------------------------------------------------------------ stepping
+    def step(self) -> None:
+        """Advance every scene by one time step dt."""
+        ramp = self.config.gravity_ramp
+        if ramp > 0.0:
+            scale = min(1.0, (self.step_count + 1) * self.dt / ramp)
+            self._p2g.set_param_by_name("gravity_scale", scale)
+            if self._usf:
+                self._usf[1].set_param_by_name("gravity_scale", scale)
+        self.grid_m.zero_()
+        self.grid_mv.zero_()
+        self.grid_f.zero_()
+        self._p2g.launch()
+        for launch in self._usf:
+            launch.launch()
+        self._grid.launch()
+        self._g2p.launch()
+        self.step_count += 1
+
+    def positions(self) -> np.ndarray:
+        return self.x.numpy().copy()
+
+    def velocities(self) -> np.ndarray:
+        return self.v.numpy().copy()
+
+    def stresses(self) -> np.ndarray:
+        """Particle stresses [N, 4] = (sxx, syy, sxy, szz), tension positive."""
+        return self.stress.numpy().copy()
+
+    def _check(self, frame: int, frames: list[np.ndarray]) -> None:
+        bad = int(self.bad.numpy()[0])
+        if bad < self.num_particles:
+            scene = int(np.searchsorted(self.offsets, bad, side="right") - 1)
+            first = self.step_count - self.steps_per_frame + 1
+            raise SimulationError(
+                f"particle {bad} (scene {scene}) became NaN or left the box [0, {self.config.domain[0]}] x "
+                f"[0, {self.config.domain[1]}] during steps {first}..{self.step_count} (frame {frame}); "
+                f"position {self.x.numpy()[bad].tolist()}",
+                frames,
+            )
+        vmax = float(np.sqrt((self.v.numpy() ** 2).sum(axis=1).max()))
+        if vmax * self.dt > self.config.max_cfl_velocity * self.config.cell_size:
+            raise SimulationError(
+                f"particle speed {vmax:.3g} m/s moves more than {self.config.max_cfl_velocity} cells per step "
+                f"(dt={self.dt:.3g} s) at step {self.step_count} (frame {frame}); lower mpm.courant",
+                frames,
+            )
+
+    def run(self, num_frames: int | None = None, progress: bool = False, desc: str = "mpm") -> np.ndarray:
+        """Step until ``num_frames`` frames after the initial one; returns positions [T + 1, N_total, 2]."""
+        num_frames = int(self.config.num_frames if num_frames is None else num_frames)
+        frames = [self.positions()]
+        for frame in tqdm(range(1, num_frames + 1), desc=desc, disable=not progress, unit="frame"):
+            for _ in range(self.steps_per_frame):
+                self.step()
+            self._check(frame, frames)
+            frames.append(self.positions())
+        return np.stack(frames)
+
+    def trajectories(self, frames: np.ndarray, names: Sequence[str]) -> list[Trajectory]:
+        """Split the batched frames into one Trajectory per scene."""
+        out = []
+        for k, (scene, material, name) in enumerate(zip(self.scenes, self.materials, names)):
+            sl = slice(self.offsets[k], self.offsets[k + 1])
+            attrs = scene.attributes() | {
+                "g": self.config.gravity,
+                "frame_dt": self.config.frame_dt,
+                "dt": self.dt,
+                "steps_per_frame": self.steps_per_frame,
+                "shape": self.config.shape,
+                "transfer": self.config.transfer,
+                "damping": self.config.damping,
+                "wall_friction": self.config.wall_friction,
+            }
+            out.append(
+                Trajectory(
+                    name=name,
+                    positions=frames[:, sl],
+                    particle_type=np.full(self.counts[k], SAND_TYPE),
+                    material=material.as_dict(),
+                    scene=attrs,
+                )
+            )
+        return out
+
+
+def simulate(
+    scenes: Sequence[ColumnScene],
+    materials: Sequence[MohrCoulomb],
+    config: SolverConfig | None = None,
+    names: Sequence[str] | None = None,
+    progress: bool = False,
+) -> list[Trajectory]:
+    """Run a batch of scenes for ``config.num_frames`` frames and return one Trajectory per scene."""
+    solver = MPMSolver(scenes, materials, config)
+    frames = solver.run(progress=progress)
+    names = names or [f"traj_{k:05d}" for k in range(len(scenes))]
+    return solver.trajectories(frames, names)
