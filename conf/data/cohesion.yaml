@@ -1,0 +1,20 @@
+# Cohesion study (phi = 0): source c 0.5, 0.75, 1.0, 1.25 kPa; interpolated 0.625, 1.125; extrapolated
+# 0.375, 1.375 kPa. Aspect-ratio-1 columns (0.3 x 0.3 m). Values in Pa.
+name: cohesion
+vary: cohesion
+seed: 2
+connectivity_radius: ${scale.connectivity_radius}
+source: [500.0, 750.0, 1000.0, 1250.0]
+interpolated: [625.0, 1125.0]
+extrapolated: [375.0, 1375.0]
+material:
+  friction_angle: 0.0
+geometry:
+  width: 0.3
+  height: 0.3
+  x0: [0.0, 0.3]
+  jitter: 0.0
+splits:
+  train: {values: ${data.source}, per_value: 12}
+  valid: {values: ${data.source}, per_value: 2}
+  test: {values: [375.0, 500.0, 625.0, 750.0, 1000.0, 1125.0, 1250.0, 1375.0], per_value: 15}

@@ -1,0 +1,20 @@
+# Friction study (c = 0.1 kPa): source angles 20, 25, 35, 40 deg; test adds interpolated 22.5, 37.5 and
+# extrapolated 17.5, 42.5 (and the pretraining angle 30). Aspect-ratio-1 columns (0.3 x 0.3 m).
+name: friction
+vary: friction_angle
+seed: 1
+connectivity_radius: ${scale.connectivity_radius}
+source: [20.0, 25.0, 35.0, 40.0]
+interpolated: [22.5, 37.5]
+extrapolated: [17.5, 42.5]
+material:
+  cohesion: 100.0
+geometry:
+  width: 0.3
+  height: 0.3
+  x0: [0.0, 0.3]
+  jitter: 0.0
+splits:
+  train: {values: ${data.source}, per_value: 12}
+  valid: {values: ${data.source}, per_value: 2}
+  test: {values: [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5], per_value: 15}

@@ -1,0 +1,17 @@
+# Pretraining set: one material (phi = 30 deg, c = 0.1 kPa), varied column sizes and positions.
+name: pretrain
+vary: null
+seed: 0
+connectivity_radius: ${scale.connectivity_radius}
+material:
+  friction_angle: 30.0
+  cohesion: 100.0
+geometry:            # uniform ranges [low, high] in m (a single number fixes the value)
+  width: [0.15, 0.35]
+  height: [0.15, 0.35]
+  x0: [0.0, 0.3]
+  jitter: 0.0
+splits:
+  train: {values: null, per_value: 26}
+  valid: {values: null, per_value: 2}
+  test: {values: null, per_value: 2}

@@ -1,0 +1,29 @@
+# The MPM solver (matgns.mpm.SolverConfig) and the base material (matgns.mpm.MohrCoulomb); SI units.
+# Reference CB-Geo set-up: 1 x 1 m box, cell 0.025 m, Cundall damping 0.05, wall friction 0.4,
+# frames every 0.0025 s, 400 frames. Particles per cell come from the `scale` group.
+cell_size: 0.025
+domain: [1.0, 1.0]
+particles_per_cell: ${scale.particles_per_cell}
+shape: linear          # linear | quadratic (B-spline)
+transfer: flip         # flip (FLIP/PIC blend) | apic
+scheme: usf            # usf (update stress first, as CB-Geo) | usl
+flip_ratio: 0.99
+damping: 0.05
+wall_friction: 0.4
+courant: 0.5           # dt = courant * dx / c_p, unless dt is set
+dt: null
+gravity: 9.81
+gravity_ramp: 0.0
+frame_dt: 0.0025
+num_frames: 400
+empty_node_mass_fraction: 1.0e-6
+max_cfl_velocity: 0.5
+device: auto           # auto (CUDA if present) | cpu | cuda:N
+material:
+  friction_angle: 30.0
+  cohesion: 100.0
+  density: 1800.0
+  youngs_modulus: 2.0e6  # the paper's table says 2 GPa; the group's CB-Geo inputs use 2e6 Pa
+  poisson_ratio: 0.3
+  tension_cutoff: 50.0
+  dilatancy_angle: 0.0
