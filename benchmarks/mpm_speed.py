@@ -90,15 +90,11 @@ def time_steps(solver: MPMSolver, steps: int, repeats: int) -> list[float]:
 
 
 def time_trajectory(ppc: int, scenes: int, config: SolverConfig, frames: int, repeats: int) -> dict:
-    """Seconds per full trajectory (fresh solver each repeat; construction timed apart from stepping)."""
+    """Seconds per full trajectory from rest (fresh solver each repeat; construction timed apart, not included)."""
     runs, setups, error = [], [], None
     for _ in range(repeats):
         t0 = time.perf_counter()
-        solver = make_solver(ppc, scenes, config)
-        for _ in range(WARMUP_STEPS):  # builds/loads the module on first use; a no-op cost afterwards
-            solver.step()
-        sync(solver)
-        solver = make_solver(ppc, scenes, config)  # start the timed run from rest
+        solver = make_solver(ppc, scenes, config)  # kernels are already loaded by the warm-up in main()
         sync(solver)
         t1 = time.perf_counter()
         try:
@@ -115,6 +111,7 @@ def time_trajectory(ppc: int, scenes: int, config: SolverConfig, frames: int, re
         "traj_s_median": statistics.median(runs) if runs else None,
         "traj_s_min": min(runs) if runs else None,
         "traj_ms_per_step": statistics.median(runs) / steps * 1e3 if runs else None,
+        "setup_s_median": statistics.median(setups) if setups else None,
         "steps_per_traj": steps,
         "error": error,
     }
@@ -150,7 +147,7 @@ def main(argv: list[str] | None = None) -> int:
 
     base = SolverConfig(device=args.device, num_frames=args.frames)
     probe = make_solver(2, 1, base)  # initialises Warp, compiles / loads the kernels
-    for _ in range(WARMUP_STEPS):
+    for _ in range(100):  # compile / load, then let the CPU settle before the first timed case
         probe.step()
     sync(probe)
     info = device_info(probe.device)
@@ -231,7 +228,8 @@ def main(argv: list[str] | None = None) -> int:
             row += (f" {fmt(r['traj_ms_per_step'])} | {fmt(r['traj_s_median'], '.2f')} "
                     f"({fmt(r['traj_s_min'], '.2f')}){err} |")  # fmt: skip
         lines.append(row)
-    lines += ["", "Bold shape = the default config (linear / usf / flip).", "", "## Batched scenes (default config)", ""]
+    lines += ["", "Bold shape = the default config (linear / usf / flip).", ""]
+    lines += ["## Batched scenes (default config)", ""]
     head = "| resolution | scenes | points | ms/step | ms/step per scene |"
     rule = "|---|---:|---:|---:|---:|"
     if traj:
@@ -262,6 +260,10 @@ def main(argv: list[str] | None = None) -> int:
             checks.append(("1 s trajectory, default config, paper resolution: "
                            f"{fmt(ref['traj_s_median'], '.2f')} s <= {TRAJ_TARGET_S} s",
                            verdict(ref["traj_s_median"], TRAJ_TARGET_S)))  # fmt: skip
+        if traj and ref.get("traj_ms_per_step") is not None:
+            checks.append(("step time averaged over the whole trajectory (incl. frame read-back), default config, "
+                           f"paper resolution: {ref['traj_ms_per_step']:.3f} ms <= {STEP_TARGET_MS} ms",
+                           verdict(ref["traj_ms_per_step"], STEP_TARGET_MS)))  # fmt: skip
         paper = [r for r in variants if r["resolution"] == "paper"]
         ok = [r for r in paper if r["step_ms_median"] <= STEP_TARGET_MS]
         checks.append((f"variants at paper resolution within the step target: {len(ok)} / {len(paper)}",

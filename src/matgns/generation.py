@@ -22,7 +22,14 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from matgns.data.stats import build_metadata, compute_stats
-from matgns.data.store import DatasetError, TrajectoryStore, assemble_split, part_exists, write_metadata_json, write_part
+from matgns.data.store import (
+    DatasetError,
+    TrajectoryStore,
+    assemble_split,
+    part_exists,
+    write_metadata_json,
+    write_part,
+)
 from matgns.data.trajectory import MATERIAL_KEYS
 from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.scene import ColumnScene

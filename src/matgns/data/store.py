@@ -18,14 +18,14 @@ import hashlib
 import json
 import os
 import re
-import tempfile
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
 import h5py
 import numpy as np
 
+from matgns.atomic import TMP_SUFFIX, atomic_write
 from matgns.data.trajectory import Trajectory
 
 __all__ = [
@@ -43,7 +43,6 @@ __all__ = [
 
 FORMAT = "matgns-trajectories"
 FORMAT_VERSION = 1
-_TMP_SUFFIX = ".tmp"
 _NAME_RE = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")
 _HASH_BLOCK_BYTES = 16 * 2**20
 
@@ -53,43 +52,6 @@ class DatasetError(ValueError):
 
 
 # --------------------------------------------------------------------------------------------- atomic I/O
-
-
-def atomic_write(path: str | os.PathLike[str], writer: Callable[[Path], None]) -> Path:
-    """Create ``path`` via ``writer(tmp_path)`` so that ``path`` is either absent/old or complete.
-
-    The temporary file lives in the same folder (a rename across file systems is not atomic), is fsynced
-    before the rename and removed if ``writer`` raises. A killed process leaves only a ``.<name>.*.tmp``.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=_TMP_SUFFIX, dir=path.parent)
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        writer(tmp)
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    _fsync_dir(path.parent)
-    return path
-
-
-def _fsync_dir(folder: Path) -> None:
-    """Persist the rename itself (POSIX only; directories cannot be opened on Windows)."""
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
 
 
 def _json_default(obj: Any) -> Any:
@@ -118,7 +80,7 @@ def clean_temp_files(folder: str | os.PathLike[str]) -> int:
     if not folder.is_dir():
         return 0
     removed = 0
-    for p in folder.glob(f".*{_TMP_SUFFIX}"):
+    for p in folder.glob(f".*{TMP_SUFFIX}"):
         p.unlink(missing_ok=True)
         removed += 1
     return removed

@@ -8,9 +8,7 @@ into place with ``os.replace``, so an interrupted render never leaves a broken f
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +18,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
+from matgns.atomic import atomic_path
 from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
 
 Bounds = tuple[tuple[float, float], tuple[float, float]]
@@ -187,23 +186,6 @@ def _colorbar(fig: Figure, axes, cmap: str, norm: Normalize) -> None:
 # --------------------------------------------------------------------------------------------- files
 
 
-@contextmanager
-def _atomic_path(path: Path) -> Iterator[Path]:
-    """Yield a temp path next to ``path`` (same suffix); move it over ``path`` only if the block succeeds."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        yield tmp
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600 files; give the result ordinary permissions
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
 def _check_suffix(path: Path) -> str:
     suffix = path.suffix.lower()
     if suffix not in ANIMATION_SUFFIXES:
@@ -318,7 +300,7 @@ def snapshot_grid(
         axes[r, 0].set_ylabel(label, fontsize=9)
     _colorbar(fig, axes, cmap, norm)
     _fit_marker_sizes(fig, panels, bounds)
-    with _atomic_path(path) as tmp:
+    with atomic_path(path, keep_suffix=True) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi)
     return path
 
@@ -389,6 +371,6 @@ def animate(
             if progress is not None:
                 progress(i + 1, len(steps))
 
-    with _atomic_path(path) as tmp:
+    with atomic_path(path, keep_suffix=True) as tmp:
         _write_frames(tmp, suffix, frames(), fps)
     return path
