@@ -15,6 +15,10 @@ geometry:
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:
-  train: {values: ${data.source}, per_value: 12}
-  valid: {values: ${data.source}, per_value: 2}
+  train:
+    values: ${data.source}
+    per_value: 12
+  valid:
+    values: ${data.source}
+    per_value: 2
   test: {values: [375.0, 500.0, 625.0, 750.0, 1000.0, 1125.0, 1250.0, 1375.0], per_value: 15}

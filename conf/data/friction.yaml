@@ -15,6 +15,10 @@ geometry:
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:
-  train: {values: ${data.source}, per_value: 12}
-  valid: {values: ${data.source}, per_value: 2}
+  train:
+    values: ${data.source}
+    per_value: 12
+  valid:
+    values: ${data.source}
+    per_value: 2
   test: {values: [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5], per_value: 15}
