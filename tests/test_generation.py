@@ -146,8 +146,10 @@ def test_generate_script_writes_hdf5_exports_reference_npz_and_skips_a_complete_
 
 
 def test_generation_killed_midway_resumes_without_redoing_finished_trajectories(tmp_path, monkeypatch):
-    overrides = ["data=pretrain", "data.name=resume", "mpm.num_frames=120", "workers=1", "batch_size=1",
-                 "data.splits.train.per_value=6", "data.splits.valid.per_value=0", "data.splits.test.per_value=0"]  # fmt: skip
+    overrides = [
+        "data=pretrain", "data.name=resume", "mpm.num_frames=120", "workers=1", "batch_size=1",
+        "data.splits.train.per_value=6", "data.splits.valid.per_value=0", "data.splits.test.per_value=0",
+    ]  # fmt: skip
     proc = run_generate_script(tmp_path, *overrides, background=True)
     parts = tmp_path / "resume_cpu" / "parts" / "train"
     deadline = time.time() + 240
