@@ -24,6 +24,9 @@ import hashlib
 import json
 import math
 import os
+import re
+import signal
+import subprocess
 import sys
 import tempfile
 import time
@@ -85,18 +88,30 @@ def warm_up(device: str) -> None:
         _warmed = True
 
 
-def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, src: str, fresh: bool) -> dict:
-    key = f"C{courant:g}_ppc{ppc}_F{frames}"
+def run_key(courant: float, ppc: int, frames: int) -> str:
+    return f"C{courant:g}_ppc{ppc}_F{frames}"
+
+
+def run_cached(runs_dir: Path, settings: dict) -> dict | None:
+    key = run_key(settings["courant"], settings["ppc"], settings["frames"])
     jpath, npath = runs_dir / f"{key}.json", runs_dir / f"{key}.npz"
+    if not jpath.exists():
+        return None
+    try:
+        rec = json.loads(jpath.read_text())
+    except (OSError, ValueError):
+        return None
+    if any(rec.get(k) != v for k, v in settings.items()):
+        return None
+    if rec["status"] != "crashed" and not npath.exists():
+        return None
+    return rec
+
+
+def run_worker(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, src: str) -> None:
+    """Child process: one trajectory, saved as <key>.json + <key>.npz (progress bar on stderr)."""
+    key = run_key(courant, ppc, frames)
     settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src}
-    if not fresh and jpath.exists() and npath.exists():
-        try:
-            rec = json.loads(jpath.read_text())
-            if all(rec.get(k) == v for k, v in settings.items()):
-                rec["cached"] = True
-                return rec
-        except (OSError, ValueError):
-            pass
     warm_up(device)
     scene = ColumnScene(width=WIDTH, height=HEIGHT, x0=X0, particles_per_cell=ppc)
     config = SolverConfig(courant=courant, num_frames=frames, device=device)
@@ -105,21 +120,15 @@ def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, 
     t1 = time.perf_counter()
     status, error = "ok", None
     try:
-        traj = solver.run(frames)
+        traj = solver.run(frames, progress=True, desc=key)
     except SimulationError as err:
         status, error = "unstable", str(err)
         traj = np.stack(err.frames) if err.frames else solver.positions()[None]
     wall = time.perf_counter() - t1
     length, height = series(traj)
-    limit = cfl_time_step(config.cell_size, MATERIAL)
-    rec = settings | {
-        "key": key,
+    rec = settings | describe(courant, ppc, config) | {
         "status": status,
         "error": error,
-        "particles": solver.num_particles,
-        "dt_s": solver.dt,
-        "steps_per_frame": solver.steps_per_frame,
-        "effective_courant": solver.dt / limit,
         "setup_s": t1 - t0,
         "wall_s": wall,
         "frames_done": len(traj) - 1,
@@ -127,10 +136,63 @@ def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, 
         "H": height.tolist(),
         "device": str(solver.device),
     }
-    atomic_write(npath, lambda p: np.savez_compressed(open(p, "wb"), positions=traj.astype(np.float32)))
+    npath, jpath = runs_dir / f"{key}.npz", runs_dir / f"{key}.json"
+
+    def save_npz(p: Path) -> None:
+        with open(p, "wb") as fh:
+            np.savez_compressed(fh, positions=traj.astype(np.float32))
+
+    atomic_write(npath, save_npz)
     atomic_write(jpath, lambda p: p.write_text(json.dumps(rec)))
-    rec["cached"] = False
-    return rec
+
+
+def describe(courant: float, ppc: int, config: SolverConfig) -> dict:
+    """What a run is, without running it (so a crashed run still has a row)."""
+    dt, spf = config.time_step([MATERIAL])
+    scene = ColumnScene(width=WIDTH, height=HEIGHT, x0=X0, particles_per_cell=ppc)
+    return {
+        "key": run_key(courant, ppc, config.num_frames),
+        "particles": len(scene.positions()),
+        "dt_s": dt,
+        "steps_per_frame": spf,
+        "effective_courant": dt / cfl_time_step(config.cell_size, MATERIAL),
+    }
+
+
+def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, src: str, fresh: bool) -> dict:
+    """Cached result, or one child process per run: a solver crash (segfault) then costs that run only."""
+    settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src}
+    if not fresh:
+        rec = run_cached(runs_dir, settings)
+        if rec is not None:
+            return rec | {"cached": True}
+    job = json.dumps(settings | {"device": device, "runs_dir": str(runs_dir)})
+    cmd = [sys.executable, "-X", "faulthandler", os.path.abspath(__file__), "--worker", job]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    rec = run_cached(runs_dir, settings)
+    if proc.returncode == 0 and rec is not None and rec.get("wall_s") is not None:
+        return rec | {"cached": False}
+    # The child died without writing its result: record the crash (cached too: it is deterministic).
+    rc = proc.returncode
+    sig = f" ({signal.Signals(-rc).name})" if rc < 0 else ""
+    done = [int(m) for m in re.findall(r"(\d+)/\d+ \[", proc.stderr)]
+    lines = [ln.strip() for ln in proc.stderr.replace("\r", "\n").splitlines() if ln.strip()]
+    lines = [ln for ln in lines if not re.search(r"\d+/\d+ \[", ln)]
+    tail = next((ln for ln in lines if "error" in ln.lower()), lines[-1] if lines else "")
+    config = SolverConfig(courant=courant, num_frames=frames, device=device)
+    rec = settings | describe(courant, ppc, config) | {
+        "status": "crashed",
+        "error": f"solver process exited with {rc}{sig} after frame >= {max(done, default=0)} of {frames}"
+        + (f"; stderr: {tail}" if tail else ""),
+        "setup_s": None,
+        "wall_s": None,
+        "frames_done": max(done, default=0),
+        "L": [],
+        "H": [],
+        "device": device,
+    }
+    atomic_write(runs_dir / f"{rec['key']}.json", lambda p: p.write_text(json.dumps(rec)))
+    return rec | {"cached": False}
 
 
 def load_positions(runs_dir: Path, rec: dict) -> np.ndarray:
@@ -213,11 +275,16 @@ def table(runs: list[dict], ref: dict) -> str:
     lines = [head, "|" + "---:|" * 15 + "---|"]
     for r in sorted(runs, key=lambda r: (r["ppc"], r["courant"])):
         tag = " (ref)" if r["key"] == ref["key"] else ""
-        status = r["status"] if r["status"] == "ok" else f"**{r['status']}** at frame {r['frames_done'] + 1}"
+        status = r["status"]
+        if r["status"] == "unstable":
+            status = f"**unstable** at frame {r['frames_done'] + 1}"
+        elif r["status"] == "crashed":
+            status = f"**crashed** after frame >= {r['frames_done']}"
         lines.append(
             f"| {r['courant']:g}{tag} | {r['effective_courant']:.3f} | {r['ppc']}x{r['ppc']} | {r['particles']} | "
-            f"{r['dt_s'] * 1e6:.1f} | {r['steps_per_frame']} | {r['wall_s']:.2f} | {fmt(r.get('runout_norm'))} | "
-            f"{fmt(r.get('height_norm'))} | {fmt(r.get('runout_rms'), '.4f')} | {fmt(r.get('height_rms'), '.4f')} | "
+            f"{r['dt_s'] * 1e6:.1f} | {r['steps_per_frame']} | {fmt(r['wall_s'], '.2f')} | "
+            f"{fmt(r.get('runout_norm'))} | {fmt(r.get('height_norm'))} | "
+            f"{fmt(r.get('runout_rms'), '.4f')} | {fmt(r.get('height_rms'), '.4f')} | "
             f"{fmt(r.get('occupancy_l1'), '.4f')} | {fmt(r.get('chamfer_final_mm'), '.2f')} | "
             f"{fmt(r.get('particle_err_ref_mm'), '.2f')} | {fmt(r.get('particle_err_same_ppc_mm'), '.2f')} | "
             f"{status} |"
@@ -269,7 +336,7 @@ def plot(runs: list[dict], ref: dict, path: Path, frame_dt: float) -> None:
         (axes[1, 0], "L", WIDTH, WIDTH, "normalised runout (L(t) - L0) / L0"),
         (axes[1, 1], "H", HEIGHT, 0.0, "normalised height H(t) / H0"),
     ):
-        for r in sorted(runs, key=lambda r: (r["ppc"], r["courant"])):
+        for r in sorted((r for r in runs if r[key]), key=lambda r: (r["ppc"], r["courant"])):
             vals = (np.asarray(r[key]) - offset) / norm
             t = np.arange(len(vals)) * frame_dt
             is_ref = r["key"] == ref["key"]
@@ -298,7 +365,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--device", default="auto")
     ap.add_argument("--out", default="outputs/benchmarks")
     ap.add_argument("--fresh", action="store_true", help="ignore cached runs")
+    ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.worker:
+        job = json.loads(args.worker)
+        run_worker(job["courant"], job["ppc"], job["frames"], job["device"], Path(job["runs_dir"]),
+                   job["source_hash"])  # fmt: skip
+        return 0
 
     frames = args.frames or (80 if args.quick else 400)
     courants = list(QUICK_COURANTS if args.quick else FULL_COURANTS)
@@ -317,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
         for c in sorted(courants):
             rec = run_one(c, ppc, frames, args.device, runs_dir, src, args.fresh)
             runs.append(rec)
-            note = "cached" if rec["cached"] else f"{rec['wall_s']:.1f} s"
+            note = "cached" if rec["cached"] else f"{fmt(rec['wall_s'], '.1f')} s"
             extra = "" if rec["status"] == "ok" else f"  UNSTABLE: {rec['error']}"
             print(f"  C={c:<5g} ppc={ppc}: {rec['steps_per_frame']} steps/frame, {note}{extra}", flush=True)
     ref = compare(runs, runs_dir, config.cell_size)

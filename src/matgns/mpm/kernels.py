@@ -11,6 +11,9 @@ the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers car
 
 from __future__ import annotations
 
+import functools
+from types import SimpleNamespace
+
 import warp as wp
 
 from matgns.mpm.return_mapping import plane_strain_return
@@ -30,7 +33,6 @@ class GridSpec:
     pad: int
     length_x: float  # wall positions: 0 and length_x
     length_y: float
-    shape: int  # LINEAR or QUADRATIC
     mass_threshold: float  # nodes lighter than this are treated as empty
 
 
@@ -70,13 +72,6 @@ def shape_grads(fx: float, shape: int) -> wp.vec3:
 
 
 @wp.func
-def support(shape: int) -> int:
-    if shape == LINEAR:
-        return 2
-    return 3
-
-
-@wp.func
 def node_index(scene: int, i: int, j: int, grid: GridSpec) -> int:
     return (scene * grid.nx + i) * grid.ny + j
 
@@ -84,50 +79,6 @@ def node_index(scene: int, i: int, j: int, grid: GridSpec) -> int:
 @wp.func
 def grid_coord(x: wp.vec2, grid: GridSpec) -> wp.vec2:
     return wp.vec2(x[0] * grid.inv_dx + float(grid.pad), x[1] * grid.inv_dx + float(grid.pad))
-
-
-@wp.kernel
-def p2g(
-    grid: GridSpec,
-    scenes: wp.array(dtype=SceneParams),
-    scene_of: wp.array(dtype=int),
-    x: wp.array(dtype=wp.vec2),
-    v: wp.array(dtype=wp.vec2),
-    affine: wp.array(dtype=wp.mat22),
-    stress: wp.array(dtype=wp.vec4),
-    volume: wp.array(dtype=float),
-    mass: wp.array(dtype=float),
-    gravity_scale: float,
-    with_force: int,
-    grid_m: wp.array(dtype=float),
-    grid_mv: wp.array(dtype=wp.vec2),
-    grid_f: wp.array(dtype=wp.vec2),
-):
-    """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
-    p = wp.tid()
-    s = scene_of[p]
-    g = scenes[s].gravity * gravity_scale
-    fx = grid_coord(x[p], grid)
-    wx = shape_weights(fx[0], grid.shape)
-    wy = shape_weights(fx[1], grid.shape)
-    gx = shape_grads(fx[0], grid.shape)
-    gy = shape_grads(fx[1], grid.shape)
-    bx = int(wx[0])
-    by = int(wy[0])
-    sig = wp.mat22(stress[p][0], stress[p][2], stress[p][2], stress[p][1])
-    mp = mass[p]
-    vol = volume[p]
-    n = support(grid.shape)
-    for a in range(n):
-        for b in range(n):
-            w = wx[a + 1] * wy[b + 1]
-            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-            xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
-            idx = node_index(s, bx + a, by + b, grid)
-            wp.atomic_add(grid_m, idx, w * mp)
-            wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (xi - x[p])))
-            if with_force == 1:
-                wp.atomic_add(grid_f, idx, -vol * (sig * grad) + w * mp * g)
 
 
 @wp.kernel
@@ -193,152 +144,206 @@ def grid_update(
     grid_v[idx] = v_new
 
 
-@wp.func
-def velocity_gradient(p: int, s: int, x: wp.vec2, grid: GridSpec, grid_v: wp.array(dtype=wp.vec2)) -> wp.mat22:
-    fx = grid_coord(x, grid)
-    wx = shape_weights(fx[0], grid.shape)
-    wy = shape_weights(fx[1], grid.shape)
-    gx = shape_grads(fx[0], grid.shape)
-    gy = shape_grads(fx[1], grid.shape)
-    bx = int(wx[0])
-    by = int(wy[0])
-    vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
-    n = support(grid.shape)
-    for a in range(n):
-        for b in range(n):
-            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-            vel_grad = vel_grad + wp.outer(grid_v[node_index(s, bx + a, by + b, grid)], grad)
-    return vel_grad
 
+@functools.cache
+def particle_kernels(shape: int) -> SimpleNamespace:
+    """The particle kernels for one shape function, with the support size a compile-time constant.
 
-@wp.func
-def constitutive_update(
-    p: int,
-    vel_grad: wp.mat22,
-    dt: float,
-    sp: SceneParams,
-    stress: wp.array(dtype=wp.vec4),
-    volume: wp.array(dtype=float),
-) -> wp.vec4:
-    """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
-    de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
-    spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
-    sig = stress[p]
-    sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
-    sig2 = sig2 + spin * sig2 - sig2 * spin
-    tr = de[0, 0] + de[1, 1]
-    sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
-    trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
-    new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
-    stress[p] = new_sig
-    volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
-    return new_sig
-
-
-@wp.kernel
-def stress_and_force(
-    grid: GridSpec,
-    scenes: wp.array(dtype=SceneParams),
-    scene_of: wp.array(dtype=int),
-    dt: float,
-    gravity_scale: float,
-    grid_v: wp.array(dtype=wp.vec2),
-    x: wp.array(dtype=wp.vec2),
-    stress: wp.array(dtype=wp.vec4),
-    volume: wp.array(dtype=float),
-    mass: wp.array(dtype=float),
-    grid_f: wp.array(dtype=wp.vec2),
-):
-    """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes.
-
-    Scatters the internal (-V sigma grad w) and gravity forces of the updated stress in the same pass.
+    Unrolled 2x2 (linear) or 3x3 (quadratic) node loops run ~20% faster on the CPU than a runtime-sized loop.
     """
-    p = wp.tid()
-    s = scene_of[p]
-    xp = x[p]
-    sp = scenes[s]
-    new_sig = constitutive_update(p, velocity_gradient(p, s, xp, grid, grid_v), dt, sp, stress, volume)
-    g = sp.gravity * gravity_scale
-    fx = grid_coord(xp, grid)
-    wx = shape_weights(fx[0], grid.shape)
-    wy = shape_weights(fx[1], grid.shape)
-    gx = shape_grads(fx[0], grid.shape)
-    gy = shape_grads(fx[1], grid.shape)
-    bx = int(wx[0])
-    by = int(wy[0])
-    sig = wp.mat22(new_sig[0], new_sig[2], new_sig[2], new_sig[1])
-    mp = mass[p]
-    vol = volume[p]
-    n = support(grid.shape)
-    for a in range(n):
-        for b in range(n):
-            w = wx[a + 1] * wy[b + 1]
-            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-            wp.atomic_add(grid_f, node_index(s, bx + a, by + b, grid), -vol * (sig * grad) + w * mp * g)
+    if shape not in (LINEAR, QUADRATIC):
+        raise ValueError(f"shape={shape!r}; allowed: {LINEAR} (linear) or {QUADRATIC} (quadratic)")
+    SHAPE = shape  # noqa: N806 (captured by the kernels as compile-time constants)
+    SUPPORT = 2 if shape == LINEAR else 3  # noqa: N806
+    module = f"matgns_mpm_particles_{'linear' if shape == LINEAR else 'quadratic'}"
+
+    @wp.kernel(module=module)
+    def p2g(
+        grid: GridSpec,
+        scenes: wp.array(dtype=SceneParams),
+        scene_of: wp.array(dtype=int),
+        x: wp.array(dtype=wp.vec2),
+        v: wp.array(dtype=wp.vec2),
+        affine: wp.array(dtype=wp.mat22),
+        stress: wp.array(dtype=wp.vec4),
+        volume: wp.array(dtype=float),
+        mass: wp.array(dtype=float),
+        gravity_scale: float,
+        with_force: int,
+        grid_m: wp.array(dtype=float),
+        grid_mv: wp.array(dtype=wp.vec2),
+        grid_f: wp.array(dtype=wp.vec2),
+    ):
+        """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
+        p = wp.tid()
+        s = scene_of[p]
+        g = scenes[s].gravity * gravity_scale
+        fx = grid_coord(x[p], grid)
+        wx = shape_weights(fx[0], SHAPE)
+        wy = shape_weights(fx[1], SHAPE)
+        gx = shape_grads(fx[0], SHAPE)
+        gy = shape_grads(fx[1], SHAPE)
+        bx = int(wx[0])
+        by = int(wy[0])
+        sig = wp.mat22(stress[p][0], stress[p][2], stress[p][2], stress[p][1])
+        mp = mass[p]
+        vol = volume[p]
+        for a in range(SUPPORT):
+            for b in range(SUPPORT):
+                w = wx[a + 1] * wy[b + 1]
+                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+                xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
+                idx = node_index(s, bx + a, by + b, grid)
+                wp.atomic_add(grid_m, idx, w * mp)
+                wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (xi - x[p])))
+                if with_force == 1:
+                    wp.atomic_add(grid_f, idx, -vol * (sig * grad) + w * mp * g)
 
 
-@wp.kernel
-def g2p(
-    grid: GridSpec,
-    scenes: wp.array(dtype=SceneParams),
-    scene_of: wp.array(dtype=int),
-    dt: float,
-    flip_ratio: float,
-    apic: int,
-    with_stress: int,
-    grid_v_old: wp.array(dtype=wp.vec2),
-    grid_v: wp.array(dtype=wp.vec2),
-    x: wp.array(dtype=wp.vec2),
-    v: wp.array(dtype=wp.vec2),
-    affine: wp.array(dtype=wp.mat22),
-    stress: wp.array(dtype=wp.vec4),
-    volume: wp.array(dtype=float),
-    bad_particle: wp.array(dtype=int),
-):
-    """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (update stress last)."""
-    p = wp.tid()
-    s = scene_of[p]
-    xp = x[p]
-    fx = grid_coord(xp, grid)
-    wx = shape_weights(fx[0], grid.shape)
-    wy = shape_weights(fx[1], grid.shape)
-    gx = shape_grads(fx[0], grid.shape)
-    gy = shape_grads(fx[1], grid.shape)
-    bx = int(wx[0])
-    by = int(wy[0])
-    v_pic = wp.vec2(0.0, 0.0)
-    dv = wp.vec2(0.0, 0.0)
-    vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
-    b_mat = wp.mat22(0.0, 0.0, 0.0, 0.0)
-    n = support(grid.shape)
-    for a in range(n):
-        for b in range(n):
-            w = wx[a + 1] * wy[b + 1]
-            grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-            idx = node_index(s, bx + a, by + b, grid)
-            vi = grid_v[idx]
-            xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
-            v_pic = v_pic + w * vi
-            dv = dv + w * (vi - grid_v_old[idx])
-            vel_grad = vel_grad + wp.outer(vi, grad)
-            b_mat = b_mat + w * wp.outer(vi, xi - xp)
-    if apic == 1:
-        # B D^-1 with D = dx^2/4 (quadratic B-spline) or dx^2/3 (linear, the usual approximation).
-        d_inv = 4.0 * grid.inv_dx * grid.inv_dx
-        if grid.shape == LINEAR:
-            d_inv = 3.0 * grid.inv_dx * grid.inv_dx
-        affine[p] = b_mat * d_inv
-        v[p] = v_pic
-    else:
-        v[p] = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
-    x_new = xp + dt * v_pic
-    x[p] = x_new
-    new_sig = stress[p]
-    if with_stress == 1:
-        new_sig = constitutive_update(p, vel_grad, dt, scenes[s], stress, volume)
+    @wp.func
+    def velocity_gradient(p: int, s: int, x: wp.vec2, grid: GridSpec, grid_v: wp.array(dtype=wp.vec2)) -> wp.mat22:
+        fx = grid_coord(x, grid)
+        wx = shape_weights(fx[0], SHAPE)
+        wy = shape_weights(fx[1], SHAPE)
+        gx = shape_grads(fx[0], SHAPE)
+        gy = shape_grads(fx[1], SHAPE)
+        bx = int(wx[0])
+        by = int(wy[0])
+        vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
+        for a in range(SUPPORT):
+            for b in range(SUPPORT):
+                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+                vel_grad = vel_grad + wp.outer(grid_v[node_index(s, bx + a, by + b, grid)], grad)
+        return vel_grad
 
-    finite = wp.isfinite(x_new[0]) and wp.isfinite(x_new[1]) and wp.isfinite(new_sig[0]) and wp.isfinite(new_sig[1])
-    inside = x_new[0] >= 0.0 and x_new[0] <= grid.length_x and x_new[1] >= 0.0 and x_new[1] <= grid.length_y
-    if not (finite and inside):
-        wp.atomic_min(bad_particle, 0, p)
 
+    @wp.func
+    def constitutive_update(
+        p: int,
+        vel_grad: wp.mat22,
+        dt: float,
+        sp: SceneParams,
+        stress: wp.array(dtype=wp.vec4),
+        volume: wp.array(dtype=float),
+    ) -> wp.vec4:
+        """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
+        de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
+        spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
+        sig = stress[p]
+        sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
+        sig2 = sig2 + spin * sig2 - sig2 * spin
+        tr = de[0, 0] + de[1, 1]
+        sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
+        trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
+        new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
+        stress[p] = new_sig
+        volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
+        return new_sig
+
+
+    @wp.kernel(module=module)
+    def stress_and_force(
+        grid: GridSpec,
+        scenes: wp.array(dtype=SceneParams),
+        scene_of: wp.array(dtype=int),
+        dt: float,
+        gravity_scale: float,
+        grid_v: wp.array(dtype=wp.vec2),
+        x: wp.array(dtype=wp.vec2),
+        stress: wp.array(dtype=wp.vec4),
+        volume: wp.array(dtype=float),
+        mass: wp.array(dtype=float),
+        grid_f: wp.array(dtype=wp.vec2),
+    ):
+        """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes.
+
+        Scatters the internal (-V sigma grad w) and gravity forces of the updated stress in the same pass.
+        """
+        p = wp.tid()
+        s = scene_of[p]
+        xp = x[p]
+        sp = scenes[s]
+        new_sig = constitutive_update(p, velocity_gradient(p, s, xp, grid, grid_v), dt, sp, stress, volume)
+        g = sp.gravity * gravity_scale
+        fx = grid_coord(xp, grid)
+        wx = shape_weights(fx[0], SHAPE)
+        wy = shape_weights(fx[1], SHAPE)
+        gx = shape_grads(fx[0], SHAPE)
+        gy = shape_grads(fx[1], SHAPE)
+        bx = int(wx[0])
+        by = int(wy[0])
+        sig = wp.mat22(new_sig[0], new_sig[2], new_sig[2], new_sig[1])
+        mp = mass[p]
+        vol = volume[p]
+        for a in range(SUPPORT):
+            for b in range(SUPPORT):
+                w = wx[a + 1] * wy[b + 1]
+                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+                wp.atomic_add(grid_f, node_index(s, bx + a, by + b, grid), -vol * (sig * grad) + w * mp * g)
+
+
+    @wp.kernel(module=module)
+    def g2p(
+        grid: GridSpec,
+        scenes: wp.array(dtype=SceneParams),
+        scene_of: wp.array(dtype=int),
+        dt: float,
+        flip_ratio: float,
+        apic: int,
+        with_stress: int,
+        grid_v_old: wp.array(dtype=wp.vec2),
+        grid_v: wp.array(dtype=wp.vec2),
+        x: wp.array(dtype=wp.vec2),
+        v: wp.array(dtype=wp.vec2),
+        affine: wp.array(dtype=wp.mat22),
+        stress: wp.array(dtype=wp.vec4),
+        volume: wp.array(dtype=float),
+        bad_particle: wp.array(dtype=int),
+    ):
+        """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (update stress last)."""
+        p = wp.tid()
+        s = scene_of[p]
+        xp = x[p]
+        fx = grid_coord(xp, grid)
+        wx = shape_weights(fx[0], SHAPE)
+        wy = shape_weights(fx[1], SHAPE)
+        gx = shape_grads(fx[0], SHAPE)
+        gy = shape_grads(fx[1], SHAPE)
+        bx = int(wx[0])
+        by = int(wy[0])
+        v_pic = wp.vec2(0.0, 0.0)
+        dv = wp.vec2(0.0, 0.0)
+        vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
+        b_mat = wp.mat22(0.0, 0.0, 0.0, 0.0)
+        for a in range(SUPPORT):
+            for b in range(SUPPORT):
+                w = wx[a + 1] * wy[b + 1]
+                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
+                idx = node_index(s, bx + a, by + b, grid)
+                vi = grid_v[idx]
+                xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
+                v_pic = v_pic + w * vi
+                dv = dv + w * (vi - grid_v_old[idx])
+                vel_grad = vel_grad + wp.outer(vi, grad)
+                b_mat = b_mat + w * wp.outer(vi, xi - xp)
+        if apic == 1:
+            # B D^-1 with D = dx^2/4 (quadratic B-spline) or dx^2/3 (linear, the usual approximation).
+            d_inv = 4.0 * grid.inv_dx * grid.inv_dx
+            if SHAPE == LINEAR:
+                d_inv = 3.0 * grid.inv_dx * grid.inv_dx
+            affine[p] = b_mat * d_inv
+            v[p] = v_pic
+        else:
+            v[p] = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
+        x_new = xp + dt * v_pic
+        x[p] = x_new
+        new_sig = stress[p]
+        if with_stress == 1:
+            new_sig = constitutive_update(p, vel_grad, dt, scenes[s], stress, volume)
+
+        finite = wp.isfinite(x_new[0]) and wp.isfinite(x_new[1]) and wp.isfinite(new_sig[0]) and wp.isfinite(new_sig[1])
+        inside = x_new[0] >= 0.0 and x_new[0] <= grid.length_x and x_new[1] >= 0.0 and x_new[1] <= grid.length_y
+        if not (finite and inside):
+            wp.atomic_min(bad_particle, 0, p)
+
+    return SimpleNamespace(p2g=p2g, stress_and_force=stress_and_force, g2p=g2p)

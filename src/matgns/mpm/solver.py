@@ -147,7 +147,6 @@ class MPMSolver:
         self.grid.ny = int(round(ly / config.cell_size)) + 1 + 2 * GHOST_LAYERS
         self.grid.length_x = lx
         self.grid.length_y = ly
-        self.grid.shape = SHAPES[config.shape]
         self.grid.mass_threshold = float(config.empty_node_mass_fraction * self.particle_mass.min())
         num_nodes = self.grid.nx * self.grid.ny * len(self.scenes)
 
@@ -185,10 +184,11 @@ class MPMSolver:
         """Pack kernel arguments once; each step then only replays the launches (Python cost per step ~us)."""
         c, d, n = self.config, self.device, self.num_particles
         usf = int(c.scheme == "usf")
+        PK = K.particle_kernels(SHAPES[c.shape])  # noqa: N806
         particles = [self.grid, self.params, self.scene_of]
         grid = [self.grid_m, self.grid_mv, self.grid_f, self.grid_v_old, self.grid_v]
         self._p2g = wp.launch(
-            K.p2g, dim=n, device=d, record_cmd=True,
+            PK.p2g, dim=n, device=d, record_cmd=True,
             inputs=[*particles, self.x, self.v, self.affine, self.stress, self.volume, self.mass, 1.0, 1 - usf,
                     self.grid_m, self.grid_mv, self.grid_f],
         )  # fmt: skip
@@ -197,7 +197,7 @@ class MPMSolver:
             inputs=[self.grid, self.dt, c.damping, c.wall_friction, *grid],
         )  # fmt: skip
         self._g2p = wp.launch(
-            K.g2p, dim=n, device=d, record_cmd=True,
+            PK.g2p, dim=n, device=d, record_cmd=True,
             inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), 1 - usf, self.grid_v_old,
                     self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad],
         )  # fmt: skip
@@ -211,7 +211,7 @@ class MPMSolver:
                     inputs=[self.grid, 0.0, 0.0, 0.0, *grid],
                 ),
                 wp.launch(
-                    K.stress_and_force, dim=n, device=d, record_cmd=True,
+                    PK.stress_and_force, dim=n, device=d, record_cmd=True,
                     inputs=[*particles, self.dt, 1.0, self.grid_v, self.x, self.stress, self.volume, self.mass,
                             self.grid_f],
                 ),

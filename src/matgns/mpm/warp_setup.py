@@ -29,7 +29,11 @@ def init_warp(cache_dir: str | Path | None = None, quiet: bool = True) -> Path:
             warnings.warn(f"Warp is already initialised with kernel cache {_cache_dir}; keeping it", stacklevel=2)
         return _cache_dir
     path.mkdir(parents=True, exist_ok=True)
-    wp.config.quiet = quiet
+    if quiet:  # Warp >= 1.10 logs through log_level; older releases use config.quiet
+        if hasattr(wp, "LOG_WARNING"):
+            wp.config.log_level = wp.LOG_WARNING
+        else:
+            wp.config.quiet = True
     wp.config.kernel_cache_dir = str(path)
     wp.init()
     _cache_dir = path

@@ -1,0 +1,310 @@
+"""Mohr-Coulomb + tension-cutoff return mapping: admissibility, consistency and an independent oracle.
+
+Every check runs on thousands of seeded random trial stresses whose scales span ~1 Pa to ~1e6 Pa (generic
+states, near-hydrostatic tension beyond the apex, huge compression, triaxial states on the edges, raw random
+components) for phi in {0, 17.5, 30, 42.5, 60} deg, c in {0, 100, 1000, 10000} Pa, psi in {0, phi} and two
+tension cutoffs. Tolerances are relative to the stress scale S = max(max |s_trial|, c, t_eff, 1 Pa): the
+kernel works in float32 (unit round-off 6e-8) and accepts a return when its yield value is below 1e-5 S, so
+1e-4 S leaves a 10x margin over what the kernel promises while still catching any real error (a wrong
+return is off by O(S)).
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+import zlib
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+from matgns.mpm.material import MohrCoulomb
+from matgns.mpm.return_mapping import FALLBACK, return_plane_strain, return_principal
+
+PHIS = (0.0, 17.5, 30.0, 42.5, 60.0)
+COHESIONS = (0.0, 100.0, 1000.0, 10000.0)
+N_TRIAL = 4000
+REL_TOL = 1.0e-4  # float32 kernel accepts at 1e-5 S; 10x margin, still far below any O(S) mistake
+
+
+def tension_cutoffs(c: float) -> tuple[float, float]:
+    """A cutoff well inside the apex and one above it (capped to the apex for phi > 0; large for phi = 0)."""
+    return (0.3 * c + 5.0, 10.0 * c + 5.0)
+
+
+def make_material(phi: float, c: float, psi_kind: str, t: float) -> MohrCoulomb:
+    psi = 0.0 if psi_kind == "psi0" else phi
+    return MohrCoulomb(friction_angle=phi, cohesion=c, tension_cutoff=t, dilatancy_angle=psi)
+
+
+MATERIAL_CASES = [
+    pytest.param(phi, c, psi, k, id=f"phi{phi:g}-c{c:g}-{psi}-t{k}")
+    for phi, c, psi, k in itertools.product(PHIS, COHESIONS, ("psi0", "psiphi"), (0, 1))
+    if not (psi == "psiphi" and phi == 0.0)  # psi = phi = 0 is the psi0 case again
+]
+
+
+def random_trials(seed: int, n: int, material: MohrCoulomb) -> np.ndarray:
+    """Principal trial stresses [n, 3] (unsorted) mixing the families that exercise every return region."""
+    rng = np.random.default_rng(seed)
+    apex = material.effective_tension_cutoff
+    per = n // 5
+    out = []
+    # 1. Generic: mean and deviator of independent log-uniform size (1 Pa .. 1e5 Pa), random signs/directions.
+    p = rng.choice([-1.0, 1.0], per) * 10.0 ** rng.uniform(0, 5, per)
+    q = 10.0 ** rng.uniform(0, 5, per)
+    dev = rng.normal(size=(per, 3))
+    dev -= dev.mean(axis=1, keepdims=True)
+    dev /= np.linalg.norm(dev, axis=1, keepdims=True)
+    out.append(p[:, None] + q[:, None] * dev)
+    # 2. Near-hydrostatic tension beyond the apex / cutoff, with a small deviator.
+    base = np.maximum(apex, 1.0) * (1.0 + 10.0 ** rng.uniform(-3, 1.5, per))
+    dev = rng.normal(size=(per, 3)) * base[:, None] * 10.0 ** rng.uniform(-5, -1, (per, 1))
+    out.append(base[:, None] + dev)
+    # 3. Huge compression (1e5 .. 1e6 Pa) with deviators from tiny to comparable.
+    p = -(10.0 ** rng.uniform(5, 6, per))
+    dev = rng.normal(size=(per, 3)) * (-p)[:, None] * 10.0 ** rng.uniform(-4, -0.3, (per, 1))
+    out.append(p[:, None] + dev)
+    # 4. Triaxial states (two equal principal values): trials that return to the edges of the pyramid.
+    a = rng.choice([-1.0, 1.0], per) * 10.0 ** rng.uniform(0, 5, per)
+    b = a - rng.choice([-1.0, 1.0], per) * 10.0 ** rng.uniform(0, 5, per)
+    twin = rng.random(per) < 0.5
+    out.append(np.where(twin[:, None], np.stack([a, a, b], 1), np.stack([a, b, b], 1)))
+    # 5. Raw uniform components at a log-uniform scale.
+    m = n - 4 * per
+    out.append(rng.uniform(-1, 1, (m, 3)) * 10.0 ** rng.uniform(0, 5, (m, 1)))
+    return np.concatenate(out).astype(np.float32)
+
+
+# ------------------------------------------------------------------ numpy reference pieces (float64)
+def plane_normals(sin_a: float) -> np.ndarray:
+    """The six plane gradients of the return_mapping docstring, for sin(phi) (yield) or sin(psi) (potential)."""
+    s = sin_a
+    return np.array(
+        [
+            [1 + s, 0.0, -(1 - s)],
+            [1 + s, -(1 - s), 0.0],
+            [0.0, 1 + s, -(1 - s)],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ]
+    )
+
+
+def elastic_dir(g: np.ndarray, material: MohrCoulomb) -> np.ndarray:
+    """D g / (2G) for isotropic elasticity in principal space (the kernel's multipliers carry the 2G)."""
+    r = material.lame_lambda / (2.0 * material.shear_modulus)
+    return g + r * g.sum(axis=-1, keepdims=True)
+
+
+def mc_value(s_sorted: np.ndarray, material: MohrCoulomb) -> np.ndarray:
+    phi = math.radians(material.friction_angle)
+    s1, s3 = s_sorted[:, 0], s_sorted[:, 2]
+    return (s1 - s3) + (s1 + s3) * math.sin(phi) - 2.0 * material.cohesion * math.cos(phi)
+
+
+def stress_scale(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray:
+    return np.maximum.reduce(
+        [np.abs(trial).max(axis=1), np.full(len(trial), material.cohesion),
+         np.full(len(trial), material.effective_tension_cutoff), np.ones(len(trial))]
+    )  # fmt: skip
+
+
+@functools.lru_cache(maxsize=None)
+def returned(phi: float, c: float, psi_kind: str, k: int):
+    material = make_material(phi, c, psi_kind, tension_cutoffs(c)[k])
+    seed = zlib.crc32(repr((phi, c, psi_kind, k)).encode())  # deterministic across processes
+    trial = random_trials(seed, N_TRIAL, material)
+    stress, dlam, active = return_principal(trial, material)
+    trial_sorted = -np.sort(-trial.astype(np.float64), axis=1)
+    return material, trial_sorted, stress.astype(np.float64), dlam.astype(np.float64), active
+
+
+# ------------------------------------------------------------------ tests
+@pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
+def test_no_fallback_and_admissible(phi, c, psi_kind, k):
+    material, trial, stress, _, active = returned(phi, c, psi_kind, k)
+    assert np.count_nonzero(active == FALLBACK) == 0
+    tol = REL_TOL * stress_scale(trial, material)
+    # Returned stresses come back sorted (up to round-off): the return never leaves the sextant.
+    assert np.all(stress[:, 0] - stress[:, 1] >= -tol) and np.all(stress[:, 1] - stress[:, 2] >= -tol)
+    s = -np.sort(-stress, axis=1)
+    assert np.all(mc_value(s, material) <= tol), "returned stress outside the Mohr-Coulomb surface"
+    assert np.all(s[:, 0] <= material.effective_tension_cutoff + tol), "returned stress beyond the cutoff"
+
+
+@pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
+def test_plastic_on_surface_elastic_unchanged(phi, c, psi_kind, k):
+    material, trial, stress, dlam, active = returned(phi, c, psi_kind, k)
+    tol = REL_TOL * stress_scale(trial, material)
+    s = -np.sort(-stress, axis=1)
+    f = np.maximum(mc_value(s, material), s[:, 0] - material.effective_tension_cutoff)
+    plastic = active > 0
+    elastic = active == 0
+    # Both branches are exercised by every material (the trial families straddle the surface).
+    assert plastic.sum() > 100 and elastic.sum() > 100
+    assert np.all(np.abs(f[plastic]) <= tol[plastic]), "plastic point not on the yield surface"
+    # Elastic points: returned exactly as given (the kernel only sorts them) and inside the surface.
+    np.testing.assert_array_equal(stress[elastic], trial[elastic].astype(np.float32).astype(np.float64))
+    np.testing.assert_array_equal(dlam[elastic], 0.0)
+    f_trial = np.maximum(mc_value(trial, material), trial[:, 0] - material.effective_tension_cutoff)
+    assert np.all(f_trial[elastic] <= tol[elastic])
+    # ...and any trial clearly outside was returned.
+    assert np.all(active[f_trial > tol] > 0)
+
+
+@pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
+def test_multipliers_and_flow_rule_consistency(phi, c, psi_kind, k):
+    """s_trial - s = sum_a dlam_a D g_a over the active planes (set order = increasing plane index)."""
+    material, trial, stress, dlam, active = returned(phi, c, psi_kind, k)
+    tol = REL_TOL * stress_scale(trial, material)
+    g = plane_normals(math.sin(math.radians(material.dilatancy_angle)))
+    g[3:] = np.eye(3)  # tension planes are associated
+    e = elastic_dir(g, material)
+    rebuilt = np.zeros_like(trial)
+    for i in np.nonzero(active > 0)[0]:
+        planes = [a for a in range(6) if (active[i] >> a) & 1]
+        assert 1 <= len(planes) <= 3
+        lam = dlam[i, : len(planes)]
+        assert np.all(lam >= -tol[i]), f"negative plastic multiplier {lam} for planes {planes}"
+        np.testing.assert_array_equal(dlam[i, len(planes) :], 0.0)
+        rebuilt[i] = (lam[:, None] * e[planes]).sum(axis=0)
+    plastic = active > 0
+    err = np.abs((trial - stress) - rebuilt)[plastic].max(axis=1)
+    assert np.all(err <= tol[plastic]), f"flow-rule mismatch up to {np.max(err / tol[plastic]):.3g} x tol"
+
+
+@pytest.mark.parametrize("phi, c, k", [(p, c, k) for p in PHIS for c in COHESIONS for k in (0, 1)])
+def test_pure_shear_return_keeps_mean_stress_when_psi_zero(phi, c, k):
+    material, trial, stress, _, active = returned(phi, c, "psi0", k)
+    tol = REL_TOL * stress_scale(trial, material)
+    shear_only = (active > 0) & ((active & ~0b111) == 0)
+    assert shear_only.sum() > 50
+    dp = np.abs(stress.mean(axis=1) - trial.mean(axis=1))
+    # g = (1, 0, -1)-type gradients are trace-free when psi = 0: no volumetric plastic strain at all.
+    assert np.all(dp[shear_only] <= tol[shear_only])
+
+
+def test_every_kind_of_return_is_exercised():
+    """The random families reach the main plane, both edges, the apex and the tension corners."""
+    seen = set()
+    for phi, c, psi, k in itertools.product(PHIS, COHESIONS, ("psi0", "psiphi"), (0, 1)):
+        if psi == "psiphi" and phi == 0.0:
+            continue
+        seen |= set(np.unique(returned(phi, c, psi, k)[4]).tolist())
+    for mask in (0b1, 0b11, 0b101, 0b1000, 0b11000, 0b111000):
+        assert mask in seen, f"active set {mask:06b} never exercised (seen {sorted(seen)})"
+
+
+# ------------------------------------------------------------------ closest-point oracle (associated flow)
+def closest_point_oracle(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray:
+    """argmin (s - s_tr)^T D^-1 (s - s_tr) over all 6 MC plane permutations + 3 cutoff planes (SLSQP).
+
+    Variables are y = L^T s / S with 2G D^-1 = L L^T, so the objective is a plain squared distance (SLSQP's
+    initial identity Hessian is then exact and the QP converges to round-off).
+    """
+    phi = math.radians(material.friction_angle)
+    sp = math.sin(phi)
+    rows, limits = [], []
+    for i, j in itertools.permutations(range(3), 2):
+        n = np.zeros(3)
+        n[i] += 1 + sp
+        n[j] -= 1 - sp
+        rows.append(n)
+        limits.append(2.0 * material.cohesion * math.cos(phi))
+    for i in range(3):
+        rows.append(np.eye(3)[i])
+        limits.append(material.effective_tension_cutoff)
+    a = np.array(rows)
+    r = material.lame_lambda / (2.0 * material.shear_modulus)
+    compliance = np.eye(3) - r / (1.0 + 3.0 * r) * np.ones((3, 3))  # 2G D^-1
+    chol = np.linalg.cholesky(compliance)
+    to_s = np.linalg.inv(chol.T)
+    out = np.empty_like(trial)
+    for idx, s_tr in enumerate(trial):
+        scale = max(np.abs(s_tr).max(), material.cohesion, material.effective_tension_cutoff, 1.0)
+        b = np.array(limits) / scale
+        y_tr = chol.T @ (s_tr / scale)
+        a_y = a @ to_s
+        res = minimize(
+            lambda y, y_tr=y_tr: 0.5 * np.sum((y - y_tr) ** 2),
+            y_tr,
+            jac=lambda y, y_tr=y_tr: y - y_tr,
+            constraints=[{"type": "ineq", "fun": lambda y, b=b: b - a_y @ y, "jac": lambda y: -a_y}],
+            method="SLSQP",
+            options={"ftol": 1e-15, "maxiter": 500},
+        )
+        assert res.success, res.message
+        assert np.all(b - a_y @ res.x >= -1e-9)
+        out[idx] = np.sort(to_s @ res.x)[::-1] * scale
+    return out
+
+
+@pytest.mark.parametrize("phi", PHIS)
+def test_associated_return_is_closest_point_in_energy_norm(phi):
+    """psi = phi: the multi-surface return equals the energy-norm projection computed by scipy (SLSQP)."""
+    count = 0
+    for c, k in itertools.product(COHESIONS, (0, 1)):
+        material, trial, stress, _, active = returned(phi, c, "psi0" if phi == 0.0 else "psiphi", k)
+        rng = np.random.default_rng(int(phi * 10 + c + k))
+        pick = rng.choice(np.nonzero(active > 0)[0], size=12, replace=False)
+        oracle = closest_point_oracle(trial[pick], material)
+        tol = REL_TOL * stress_scale(trial[pick], material)
+        err = np.abs(oracle - stress[pick]).max(axis=1)
+        assert np.all(err <= tol), f"c={c} t={material.tension_cutoff}: max err/tol {np.max(err / tol):.3g}"
+        count += len(pick)
+    assert count == 96  # 5 angles x 96 = 480 oracle samples in all
+
+
+# ------------------------------------------------------------------ plane-strain wrapper
+@pytest.mark.parametrize("phi, c, psi_kind", [(30.0, 100.0, "psi0"), (42.5, 1000.0, "psiphi"), (0.0, 1000.0, "psi0"),
+                                              (60.0, 0.0, "psi0"), (17.5, 10000.0, "psiphi")])  # fmt: skip
+def test_plane_strain_wrapper_matches_principal_return(phi, c, psi_kind):
+    material = make_material(phi, c, psi_kind, 0.3 * c + 5.0)
+    rng = np.random.default_rng(7)
+    principal = random_trials(11, N_TRIAL, material).astype(np.float64)
+    theta = rng.uniform(-np.pi, np.pi, len(principal))
+    a, b, z = principal[:, 0], principal[:, 1], principal[:, 2]
+    mean, half = 0.5 * (a + b), 0.5 * (a - b)
+    c2, s2 = np.cos(2 * theta), np.sin(2 * theta)
+    trial = np.stack([mean + half * c2, mean - half * c2, half * s2, z], axis=1).astype(np.float32)
+    out = return_plane_strain(trial, material).astype(np.float64)
+
+    # Expected: return the principal triple, give each returned value back to the direction it came from.
+    t64 = trial.astype(np.float64)
+    m64 = 0.5 * (t64[:, 0] + t64[:, 1])
+    radius = np.hypot(0.5 * (t64[:, 0] - t64[:, 1]), t64[:, 2])
+    triple = np.stack([m64 + radius, m64 - radius, t64[:, 3]], axis=1)
+    order = np.argsort(-triple, axis=1, kind="stable")
+    ret, _, active = return_principal(triple, material)
+    back = np.empty_like(triple)
+    np.put_along_axis(back, order, ret.astype(np.float64), axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cos2 = np.where(radius > 0, 0.5 * (t64[:, 0] - t64[:, 1]) / radius, 1.0)
+        sin2 = np.where(radius > 0, t64[:, 2] / radius, 0.0)
+    new_mean, new_half = 0.5 * (back[:, 0] + back[:, 1]), 0.5 * (back[:, 0] - back[:, 1])
+    expected = np.stack([new_mean + new_half * cos2, new_mean - new_half * cos2, new_half * sin2, back[:, 2]], 1)
+
+    scale = np.maximum(np.abs(t64).max(axis=1), max(c, material.effective_tension_cutoff, 1.0))
+    # Same principal values as return_principal, same principal directions (and the same value on each).
+    err = np.abs(out - expected).max(axis=1)
+    assert np.all(err <= REL_TOL * scale), f"max err/scale {np.max(err / scale):.3g}"
+    # Directions explicitly: where both in-plane pairs are distinct, the returned tensor commutes with the trial
+    # one (sin of twice the angle between them ~ 0) and keeps the major axis (cos > 0). 1e-3 rad: float32 atan.
+    r_out = np.hypot(0.5 * (out[:, 0] - out[:, 1]), out[:, 2])
+    distinct = (radius > 1e-2 * scale) & (r_out > 1e-2 * scale)
+    assert distinct.sum() > 500
+    hx, hy = 0.5 * (t64[:, 0] - t64[:, 1]), t64[:, 2]
+    ox, oy = 0.5 * (out[:, 0] - out[:, 1]), out[:, 2]
+    sin_d = (hx * oy - hy * ox)[distinct] / (radius * r_out)[distinct]
+    cos_d = (hx * ox + hy * oy)[distinct] / (radius * r_out)[distinct]
+    assert np.all(np.abs(sin_d) <= 1e-3) and np.all(cos_d > 0.0)
+    # Clearly elastic points (yield value below -1e-3 S, so float32 and float64 agree) come back bit-for-bit.
+    srt = -np.sort(-triple, axis=1)
+    f_trial = np.maximum(mc_value(srt, material), srt[:, 0] - material.effective_tension_cutoff)
+    inside = f_trial < -1e-3 * scale
+    assert inside.sum() > 100
+    np.testing.assert_array_equal(out[inside], t64[inside])
