@@ -151,7 +151,7 @@ def run_case(case: dict) -> None:
 
 def spawn(case: dict, timeout: float) -> dict:
     """Run one case in a child process: a solver crash (e.g. a segfault) then costs that case only."""
-    cmd = [sys.executable, os.path.abspath(__file__), "--worker", json.dumps(case)]
+    cmd = [sys.executable, "-X", "faulthandler", os.path.abspath(__file__), "--worker", json.dumps(case)]
     rec = dict(case)
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
@@ -167,7 +167,8 @@ def spawn(case: dict, timeout: float) -> dict:
         sig = ""
         if isinstance(rc, int) and rc < 0:
             sig = f" ({signal.Signals(-rc).name})"
-        tail = " | ".join(line for line in err.strip().splitlines()[-3:])
+        lines = [ln.strip() for ln in err.splitlines() if ln.strip()]
+        tail = next((ln for ln in lines if ln.startswith("Fatal Python error")), lines[-1] if lines else "")
         rec["error"] = f"worker exited with {rc}{sig} during the " + (
             "trajectory run" if "step_ms" in rec else "per-step timing") + (f": {tail}" if tail else "")
         rec["crashed"] = True
@@ -291,8 +292,10 @@ def main(argv: list[str] | None = None) -> int:
             row += f" {fmt(r.get('traj_ms_per_step'))} | "
             if r.get("traj_s_median") is not None:
                 row += f"{r['traj_s_median']:.2f} ({r['traj_s_min']:.2f}) |"
+            elif r.get("traj_s_estimate") is not None:
+                row += f"~{r['traj_s_estimate']:.2f} (est.) |"
             else:
-                row += f"~{fmt(r.get('traj_s_estimate'), '.2f')} (est.) |"
+                row += " — |"
             row += f" {status(r)} |"
         lines.append(row)
     lines += ["", "Bold shape = the default config (linear / usf / flip).", ""]

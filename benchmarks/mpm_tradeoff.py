@@ -46,6 +46,29 @@ MATERIAL = MohrCoulomb(friction_angle=30.0, cohesion=100.0)
 FULL_COURANTS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0)
 QUICK_COURANTS = (0.2, 0.5)
 PPCS = (2, 4)
+CACHE_VERSION = 2  # bump when what a cached run records changes
+OVERRIDES: dict = {}  # SolverConfig fields set with --set (part of every run's key and cache check)
+
+
+def solver_config(**kw) -> SolverConfig:
+    return SolverConfig(**(OVERRIDES | kw))
+
+
+def override_tag() -> str:
+    return "".join(f"_{k}{v}" for k, v in sorted(OVERRIDES.items()))
+
+
+def parse_overrides(items: list[str]) -> dict:
+    fields = SolverConfig().as_dict()
+    out = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        if not sep or key not in fields or key in ("courant", "num_frames", "device", "domain", "cell_size"):
+            raise SystemExit(f"--set {item!r}: expected KEY=VALUE with KEY a SolverConfig field other than "
+                             "courant / num_frames / device / domain / cell_size")  # fmt: skip
+        default = fields[key]
+        out[key] = raw if isinstance(default, str) else type(default if default is not None else 0.0)(raw)
+    return out
 
 
 def source_hash() -> str:
@@ -63,15 +86,21 @@ def atomic_write(path: Path, write) -> None:
     os.close(fd)
     try:
         write(Path(tmp))
+        os.chmod(tmp, 0o644)  # mkstemp makes 0600 files
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
 
 
-def series(frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Runout length L(t) = max x - x0 and height H(t) = max y, per frame."""
-    return frames[..., 0].max(axis=1) - X0, frames[..., 1].max(axis=1)
+def series(frames: np.ndarray, ppc: int) -> tuple[np.ndarray, np.ndarray]:
+    """Runout length L(t) = max x - x0 and height H(t) = max y, per frame, of the material's extent.
+
+    Points sit half a spacing inside the column's edges, so half a spacing is added: L(0) = L0 and H(0) = H0 at
+    every resolution (otherwise 2 x 2 would read 2 % shorter than 4 x 4 before anything moves).
+    """
+    half = 0.5 * SolverConfig().cell_size / ppc
+    return frames[..., 0].max(axis=1) - X0 + half, frames[..., 1].max(axis=1) + half
 
 
 _warmed = False
@@ -89,7 +118,7 @@ def warm_up(device: str) -> None:
 
 
 def run_key(courant: float, ppc: int, frames: int) -> str:
-    return f"C{courant:g}_ppc{ppc}_F{frames}"
+    return f"C{courant:g}_ppc{ppc}_F{frames}{override_tag()}"
 
 
 def run_cached(runs_dir: Path, settings: dict) -> dict | None:
@@ -111,10 +140,11 @@ def run_cached(runs_dir: Path, settings: dict) -> dict | None:
 def run_worker(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, src: str) -> None:
     """Child process: one trajectory, saved as <key>.json + <key>.npz (progress bar on stderr)."""
     key = run_key(courant, ppc, frames)
-    settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src}
+    settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src, "version": CACHE_VERSION,
+                "overrides": OVERRIDES}  # fmt: skip
     warm_up(device)
     scene = ColumnScene(width=WIDTH, height=HEIGHT, x0=X0, particles_per_cell=ppc)
-    config = SolverConfig(courant=courant, num_frames=frames, device=device)
+    config = solver_config(courant=courant, num_frames=frames, device=device)
     t0 = time.perf_counter()
     solver = MPMSolver([scene], [MATERIAL], config)
     t1 = time.perf_counter()
@@ -125,7 +155,7 @@ def run_worker(courant: float, ppc: int, frames: int, device: str, runs_dir: Pat
         status, error = "unstable", str(err)
         traj = np.stack(err.frames) if err.frames else solver.positions()[None]
     wall = time.perf_counter() - t1
-    length, height = series(traj)
+    length, height = series(traj, ppc)
     rec = settings | describe(courant, ppc, config) | {
         "status": status,
         "error": error,
@@ -161,7 +191,8 @@ def describe(courant: float, ppc: int, config: SolverConfig) -> dict:
 
 def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, src: str, fresh: bool) -> dict:
     """Cached result, or one child process per run: a solver crash (segfault) then costs that run only."""
-    settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src}
+    settings = {"courant": courant, "ppc": ppc, "frames": frames, "source_hash": src, "version": CACHE_VERSION,
+                "overrides": OVERRIDES}  # fmt: skip
     if not fresh:
         rec = run_cached(runs_dir, settings)
         if rec is not None:
@@ -179,7 +210,7 @@ def run_one(courant: float, ppc: int, frames: int, device: str, runs_dir: Path, 
     lines = [ln.strip() for ln in proc.stderr.replace("\r", "\n").splitlines() if ln.strip()]
     lines = [ln for ln in lines if not re.search(r"\d+/\d+ \[", ln)]
     tail = next((ln for ln in lines if "error" in ln.lower()), lines[-1] if lines else "")
-    config = SolverConfig(courant=courant, num_frames=frames, device=device)
+    config = solver_config(courant=courant, num_frames=frames, device=device)
     rec = settings | describe(courant, ppc, config) | {
         "status": "crashed",
         "error": f"solver process exited with {rc}{sig} after frame >= {max(done, default=0)} of {frames}"
@@ -239,6 +270,7 @@ def compare(runs: list[dict], runs_dir: Path, cell: float) -> dict:
     for r in runs:
         r["runout_norm"] = (r["L"][-1] - WIDTH) / WIDTH if r["status"] == "ok" else None
         r["height_norm"] = r["H"][-1] / HEIGHT if r["status"] == "ok" else None
+    for r in runs:
         if r["status"] != "ok":
             continue
         x = positions[r["key"]]
@@ -365,10 +397,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--device", default="auto")
     ap.add_argument("--out", default="outputs/benchmarks")
     ap.add_argument("--fresh", action="store_true", help="ignore cached runs")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a SolverConfig field for every run, e.g. --set flip_ratio=1.0 (repeatable)")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.worker:
         job = json.loads(args.worker)
+        OVERRIDES.update(job["overrides"])
         run_worker(job["courant"], job["ppc"], job["frames"], job["device"], Path(job["runs_dir"]),
                    job["source_hash"])  # fmt: skip
         return 0
@@ -382,7 +417,8 @@ def main(argv: list[str] | None = None) -> int:
     runs_dir = out / "mpm_tradeoff_runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     src = source_hash()
-    config = SolverConfig()
+    OVERRIDES.update(parse_overrides(args.set))
+    config = solver_config()
 
     runs = []
     t_start = time.perf_counter()
@@ -395,14 +431,16 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  C={c:<5g} ppc={ppc}: {rec['steps_per_frame']} steps/frame, {note}{extra}", flush=True)
     ref = compare(runs, runs_dir, config.cell_size)
 
-    suffix = "_quick" if args.quick else ""
+    suffix = ("_quick" if args.quick else "") + override_tag()
     lines = [
         f"# MPM speed-accuracy trade ({frames} frames = {frames * config.frame_dt:g} s)",
         "",
         f"Column {WIDTH} x {HEIGHT} m at x0 = {X0}, phi = {MATERIAL.friction_angle:g} deg, "
         f"c = {MATERIAL.cohesion / 1e3:g} kPa, E = {MATERIAL.youngs_modulus:g} Pa "
         f"(c_p = {MATERIAL.p_wave_speed:.2f} m/s, dx/c_p = {cfl_time_step(config.cell_size, MATERIAL) * 1e6:.1f} us); "
-        f"solver {config.shape} / {config.scheme} / {config.transfer}, cell {config.cell_size} m, "
+        f"solver {config.shape} / {config.scheme} / {config.transfer}, flip_ratio {config.flip_ratio}, "
+        f"damping {config.damping}, wall friction {config.wall_friction}, cell {config.cell_size} m"
+        + (f" (--set {OVERRIDES})" if OVERRIDES else "") + ", "
         f"device `{ref['device']}`. "
         f"Reference: Courant {ref['courant']:g}, {ref['ppc']}x{ref['ppc']} points per cell.",
         "",

@@ -7,10 +7,11 @@ particles_per_cell: ${scale.particles_per_cell}
 shape: linear          # linear | quadratic (B-spline)
 transfer: flip         # flip (FLIP/PIC blend) | apic
 scheme: usf            # usf (update stress first, as CB-Geo) | usl
-flip_ratio: 0.99
+flip_ratio: 1.0          # pure FLIP, as CB-Geo (a per-step PIC share makes dissipation grow as dt shrinks)
 damping: 0.05
 wall_friction: 0.4
-courant: 0.5           # dt = courant * dx / c_p, unless dt is set
+wall_contact: unilateral  # unilateral (walls only push) | bilateral (CB-Geo: zero normal velocity always)
+courant: 0.5           # dt = courant * dx / c_p, unless dt is set (see README: speed-accuracy trade)
 dt: null
 gravity: 9.81
 gravity_ramp: 0.0

@@ -113,7 +113,7 @@ def stress_scale(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray:
     )  # fmt: skip
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def returned(phi: float, c: float, psi_kind: str, k: int):
     material = make_material(phi, c, psi_kind, tension_cutoffs(c)[k])
     seed = zlib.crc32(repr((phi, c, psi_kind, k)).encode())  # deterministic across processes
@@ -124,10 +124,54 @@ def returned(phi: float, c: float, psi_kind: str, k: int):
 
 
 # ------------------------------------------------------------------ tests
+# Regression (fixed by solving the principal-space return in float64): for steep angles with dilatancy the
+# vertex where an edge meets the tension cutoff (planes {0, 1, 3}; condition number ~170-3000) and, for c = 0,
+# the edge {0, 1} missed the float32 yield check and fell back to the hydrostatic tip (t, t, t).
 @pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
-def test_no_fallback_and_admissible(phi, c, psi_kind, k):
-    material, trial, stress, _, active = returned(phi, c, psi_kind, k)
+def test_no_fallback(phi, c, psi_kind, k):
+    active = returned(phi, c, psi_kind, k)[4]
     assert np.count_nonzero(active == FALLBACK) == 0
+
+
+@pytest.mark.parametrize(
+    "phi, psi, c, t, trial, expected",
+    [
+        # Associated: closest points (energy norm) from the SLSQP oracle below; on planes 0, 1 and 3.
+        (42.5, 42.5, 100.0, 35.0, (745.7523, 13.00344, 13.00344), (35.0, -273.7581, -273.7581)),
+        (60.0, 60.0, 1000.0, 305.0, (8052.08, -9.02, -9.02), None),
+        # c = 0: the edge s2 = s3 of the cone (planes 0 and 1).
+        (60.0, 60.0, 0.0, 5.0, (993.46893, 16.770214, 16.770214), (-27.32513, -380.58995, -380.58995)),
+        # Non-associated (psi = phi / 4): the float64 active-set solution on planes {0, 1, 3}.
+        (60.0, 15.0, 100.0, 35.0, (453.263, -210.065, -258.084), (35.0, -258.923, -258.923)),
+    ],
+)
+def test_vertex_return_reproducer(phi, psi, c, t, trial, expected):
+    """The once-failing corner and edge returns, one trial stress each, against the oracle / float64 values."""
+    material = MohrCoulomb(friction_angle=phi, cohesion=c, tension_cutoff=t, dilatancy_angle=psi)
+    trial = np.array([trial], dtype=np.float32)
+    if expected is None:
+        expected = closest_point_oracle(trial.astype(np.float64), material)[0]
+    stress, _, active = return_principal(trial, material)
+    scale = float(np.abs(trial).max())
+    assert active[0] != FALLBACK
+    np.testing.assert_allclose(stress[0], expected, atol=REL_TOL * scale)
+
+
+@pytest.mark.parametrize("phi", [70.0, 80.0, 89.0])
+@pytest.mark.parametrize("psi_fraction", [0.0, 0.5, 1.0])
+def test_no_fallback_at_steep_angles(phi, psi_fraction):
+    """The material allows phi < 90: returns stay admissible up to there, with or without dilatancy."""
+    material = MohrCoulomb(friction_angle=phi, cohesion=100.0, dilatancy_angle=psi_fraction * phi)
+    trial = np.random.default_rng(int(phi)).normal(scale=5000.0, size=(20000, 3))
+    stress, _, active = return_principal(trial, material)
+    assert np.count_nonzero(active == FALLBACK) == 0
+    s = -np.sort(-stress, axis=1)
+    assert np.all(mc_value(s, material) <= REL_TOL * stress_scale(-np.sort(-trial, axis=1), material))
+
+
+@pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
+def test_returned_stress_admissible(phi, c, psi_kind, k):
+    material, trial, stress, _, active = returned(phi, c, psi_kind, k)
     tol = REL_TOL * stress_scale(trial, material)
     # Returned stresses come back sorted (up to round-off): the return never leaves the sextant.
     assert np.all(stress[:, 0] - stress[:, 1] >= -tol) and np.all(stress[:, 1] - stress[:, 2] >= -tol)
@@ -144,8 +188,8 @@ def test_plastic_on_surface_elastic_unchanged(phi, c, psi_kind, k):
     f = np.maximum(mc_value(s, material), s[:, 0] - material.effective_tension_cutoff)
     plastic = active > 0
     elastic = active == 0
-    # Both branches are exercised by every material (the trial families straddle the surface).
-    assert plastic.sum() > 100 and elastic.sum() > 100
+    # Both branches are exercised (phi = c = 0 leaves only the hydrostatic line s <= t: nothing is elastic).
+    assert plastic.sum() > 100 and (elastic.sum() > 100 or phi == c == 0.0)
     assert np.all(np.abs(f[plastic]) <= tol[plastic]), "plastic point not on the yield surface"
     # Elastic points: returned exactly as given (the kernel only sorts them) and inside the surface.
     np.testing.assert_array_equal(stress[elastic], trial[elastic].astype(np.float32).astype(np.float64))
@@ -153,7 +197,7 @@ def test_plastic_on_surface_elastic_unchanged(phi, c, psi_kind, k):
     f_trial = np.maximum(mc_value(trial, material), trial[:, 0] - material.effective_tension_cutoff)
     assert np.all(f_trial[elastic] <= tol[elastic])
     # ...and any trial clearly outside was returned.
-    assert np.all(active[f_trial > tol] > 0)
+    assert np.all(active[f_trial > tol] != 0)
 
 
 @pytest.mark.parametrize("phi, c, psi_kind, k", MATERIAL_CASES)
@@ -182,7 +226,7 @@ def test_pure_shear_return_keeps_mean_stress_when_psi_zero(phi, c, k):
     material, trial, stress, _, active = returned(phi, c, "psi0", k)
     tol = REL_TOL * stress_scale(trial, material)
     shear_only = (active > 0) & ((active & ~0b111) == 0)
-    assert shear_only.sum() > 50
+    assert shear_only.sum() > 10  # coverage: high c and phi leave fewer pure-shear returns
     dp = np.abs(stress.mean(axis=1) - trial.mean(axis=1))
     # g = (1, 0, -1)-type gradients are trace-free when psi = 0: no volumetric plastic strain at all.
     assert np.all(dp[shear_only] <= tol[shear_only])
@@ -223,12 +267,12 @@ def closest_point_oracle(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray
     compliance = np.eye(3) - r / (1.0 + 3.0 * r) * np.ones((3, 3))  # 2G D^-1
     chol = np.linalg.cholesky(compliance)
     to_s = np.linalg.inv(chol.T)
+    a_y = a @ to_s
     out = np.empty_like(trial)
     for idx, s_tr in enumerate(trial):
         scale = max(np.abs(s_tr).max(), material.cohesion, material.effective_tension_cutoff, 1.0)
         b = np.array(limits) / scale
         y_tr = chol.T @ (s_tr / scale)
-        a_y = a @ to_s
         res = minimize(
             lambda y, y_tr=y_tr: 0.5 * np.sum((y - y_tr) ** 2),
             y_tr,

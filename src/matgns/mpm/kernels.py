@@ -77,8 +77,48 @@ def node_index(scene: int, i: int, j: int, grid: GridSpec) -> int:
 
 
 @wp.func
+def within_grid(x: wp.vec2, grid: GridSpec) -> bool:
+    """Finite and inside the ghost layers, so every support node exists (guards memory, not physics)."""
+    margin = float(grid.pad - 1) * grid.dx
+    ok_x = wp.isfinite(x[0]) and x[0] >= -margin and x[0] <= grid.length_x + margin
+    ok_y = wp.isfinite(x[1]) and x[1] >= -margin and x[1] <= grid.length_y + margin
+    return ok_x and ok_y
+
+
+@wp.func
 def grid_coord(x: wp.vec2, grid: GridSpec) -> wp.vec2:
     return wp.vec2(x[0] * grid.inv_dx + float(grid.pad), x[1] * grid.inv_dx + float(grid.pad))
+
+
+UNILATERAL = 0
+BILATERAL = 1
+
+
+@wp.func
+def wall_constraint(v_new: wp.vec2, v_old: wp.vec2, acc: wp.vec2, axis: int, inward: float, dt: float,
+                    mu: float, contact: int) -> wp.vec4:
+    """Apply one wall (normal along ``axis``, pointing ``inward`` = +1 or -1) to a node; (v_new, v_old) out.
+
+    UNILATERAL: the wall only pushes. Inward-bound normal velocity is removed and the tangential velocity loses
+    at most mu times that normal velocity change (Coulomb on the contact impulse); a node moving away is free.
+    BILATERAL (the CB-Geo convention): the normal velocity is always zero, and friction mu |a_n| dt acts only
+    while the nodal acceleration presses into the wall.
+    """
+    t_axis = 1 - axis
+    vn = inward * v_new[axis]
+    vt = v_new[t_axis]
+    if contact == BILATERAL:
+        a_n = inward * acc[axis]
+        if a_n < 0.0:
+            vt = wp.sign(vt) * wp.max(wp.abs(vt) - mu * (-a_n) * dt, 0.0)
+        vn = 0.0
+        v_old[axis] = 0.0
+    elif vn < 0.0:
+        vt = wp.sign(vt) * wp.max(wp.abs(vt) - mu * (-vn), 0.0)
+        vn = 0.0
+    v_new[axis] = inward * vn
+    v_new[t_axis] = vt
+    return wp.vec4(v_new[0], v_new[1], v_old[0], v_old[1])
 
 
 @wp.kernel
@@ -87,17 +127,14 @@ def grid_update(
     dt: float,
     damping: float,
     wall_friction: float,
+    contact: int,
     grid_m: wp.array(dtype=float),
     grid_mv: wp.array(dtype=wp.vec2),
     grid_f: wp.array(dtype=wp.vec2),
     grid_v_old: wp.array(dtype=wp.vec2),
     grid_v: wp.array(dtype=wp.vec2),
 ):
-    """Velocities from momenta, Cundall local damping, then walls: zero normal velocity, Coulomb friction.
-
-    Friction acts on the tangential velocity only while the node presses into the wall, with the normal
-    reaction taken from the nodal acceleration (the CB-Geo convention), and never reverses the motion.
-    """
+    """Velocities from momenta, Cundall local damping, then the walls (see wall_constraint) with friction."""
     idx = wp.tid()
     m = grid_m[idx]
     if m <= grid.mass_threshold:
@@ -118,31 +155,20 @@ def grid_update(
     xi = float(i - grid.pad) * grid.dx
     yj = float(j - grid.pad) * grid.dx
     eps = 1.0e-6 * grid.dx
-    # Walls normal to x (left at 0, right at length_x): normal component 0, friction on y.
-    if xi <= eps or xi >= grid.length_x - eps:
-        a_n = acc[0]
-        if xi >= grid.length_x - eps:
-            a_n = -acc[0]
-        v_old = wp.vec2(0.0, v_old[1])
-        v_t = v_new[1]
-        if a_n < 0.0:
-            dv = wall_friction * (-a_n) * dt
-            v_t = wp.sign(v_t) * wp.max(wp.abs(v_t) - dv, 0.0)
-        v_new = wp.vec2(0.0, v_t)
-    # Walls normal to y (floor at 0, lid at length_y): normal component 0, friction on x.
-    if yj <= eps or yj >= grid.length_y - eps:
-        a_n = acc[1]
-        if yj >= grid.length_y - eps:
-            a_n = -acc[1]
-        v_old = wp.vec2(v_old[0], 0.0)
-        v_t = v_new[0]
-        if a_n < 0.0:
-            dv = wall_friction * (-a_n) * dt
-            v_t = wp.sign(v_t) * wp.max(wp.abs(v_t) - dv, 0.0)
-        v_new = wp.vec2(v_t, 0.0)
-    grid_v_old[idx] = v_old
-    grid_v[idx] = v_new
-
+    # Nodes on a wall and the ghost layers behind it belong to that wall.
+    out = wp.vec4(v_new[0], v_new[1], v_old[0], v_old[1])
+    if xi <= eps:
+        out = wall_constraint(v_new, v_old, acc, 0, 1.0, dt, wall_friction, contact)
+    elif xi >= grid.length_x - eps:
+        out = wall_constraint(v_new, v_old, acc, 0, -1.0, dt, wall_friction, contact)
+    v_new = wp.vec2(out[0], out[1])
+    v_old = wp.vec2(out[2], out[3])
+    if yj <= eps:
+        out = wall_constraint(v_new, v_old, acc, 1, 1.0, dt, wall_friction, contact)
+    elif yj >= grid.length_y - eps:
+        out = wall_constraint(v_new, v_old, acc, 1, -1.0, dt, wall_friction, contact)
+    grid_v[idx] = wp.vec2(out[0], out[1])
+    grid_v_old[idx] = wp.vec2(out[2], out[3])
 
 
 @functools.cache
@@ -176,6 +202,8 @@ def particle_kernels(shape: int) -> SimpleNamespace:
     ):
         """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
         p = wp.tid()
+        if not within_grid(x[p], grid):
+            return
         s = scene_of[p]
         g = scenes[s].gravity * gravity_scale
         fx = grid_coord(x[p], grid)
@@ -260,6 +288,8 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         Scatters the internal (-V sigma grad w) and gravity forces of the updated stress in the same pass.
         """
         p = wp.tid()
+        if not within_grid(x[p], grid):
+            return
         s = scene_of[p]
         xp = x[p]
         sp = scenes[s]
@@ -302,6 +332,9 @@ def particle_kernels(shape: int) -> SimpleNamespace:
     ):
         """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (update stress last)."""
         p = wp.tid()
+        if not within_grid(x[p], grid):
+            wp.atomic_min(bad_particle, 0, p)
+            return
         s = scene_of[p]
         xp = x[p]
         fx = grid_coord(xp, grid)
@@ -336,6 +369,23 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         else:
             v[p] = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
         x_new = xp + dt * v_pic
+        # Quadratic B-splines reach past the wall nodes, so a point can overshoot a wall by a sliver: put it
+        # back on the wall and drop its velocity into the wall. Overshoots of half a cell or more are errors.
+        slack = 0.5 * grid.dx
+        vp = v[p]
+        if x_new[0] < 0.0 and x_new[0] > -slack:
+            x_new = wp.vec2(0.0, x_new[1])
+            vp = wp.vec2(wp.max(vp[0], 0.0), vp[1])
+        if x_new[0] > grid.length_x and x_new[0] < grid.length_x + slack:
+            x_new = wp.vec2(grid.length_x, x_new[1])
+            vp = wp.vec2(wp.min(vp[0], 0.0), vp[1])
+        if x_new[1] < 0.0 and x_new[1] > -slack:
+            x_new = wp.vec2(x_new[0], 0.0)
+            vp = wp.vec2(vp[0], wp.max(vp[1], 0.0))
+        if x_new[1] > grid.length_y and x_new[1] < grid.length_y + slack:
+            x_new = wp.vec2(x_new[0], grid.length_y)
+            vp = wp.vec2(vp[0], wp.min(vp[1], 0.0))
+        v[p] = vp
         x[p] = x_new
         new_sig = stress[p]
         if with_stress == 1:

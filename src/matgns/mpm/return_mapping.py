@@ -15,7 +15,8 @@ size (the multi-surface method) and accept the first whose multipliers are >= 0 
 true yield function (re-sorted, so a return that leaves the sextant is caught). This covers the main plane,
 both edges, the apex and every corner with the cutoff, for phi = 0 (Tresca) up to any friction angle.
 
-Everything is scaled by 2G so the solve is O(1)-conditioned in float32.
+The principal-space return runs in float64 and is scaled by 2G so each solve is O(1)-conditioned; the
+stresses themselves are stored in float32.
 """
 
 from __future__ import annotations
@@ -39,43 +40,45 @@ FALLBACK = -1
 
 @wp.struct
 class ReturnResult:
-    stress: wp.vec3  # returned principal stresses, same order as the (sorted) trial
-    dlam: wp.vec3  # plastic multipliers (scaled by 2G: stress units), per active plane in set order
+    stress: wp.vec3d  # returned principal stresses, same order as the (sorted) trial
+    dlam: wp.vec3d  # plastic multipliers (stress units: scaled by 2G), per active plane in set order
     active: int  # bitmask of active planes; 0 elastic; -1 fallback (no active set satisfied the conditions)
 
 
 @wp.func
-def plane_normal(i: int, s: float) -> wp.vec3:
+def plane_normal(i: int, s: wp.float64) -> wp.vec3d:
     """Gradient of plane i; s is sin(phi) for the yield function or sin(psi) for the plastic potential."""
+    one = wp.float64(1.0)
+    zero = wp.float64(0.0)
     if i == 0:
-        return wp.vec3(1.0 + s, 0.0, -(1.0 - s))
+        return wp.vec3d(one + s, zero, -(one - s))
     if i == 1:
-        return wp.vec3(1.0 + s, -(1.0 - s), 0.0)
+        return wp.vec3d(one + s, -(one - s), zero)
     if i == 2:
-        return wp.vec3(0.0, 1.0 + s, -(1.0 - s))
+        return wp.vec3d(zero, one + s, -(one - s))
     if i == 3:
-        return wp.vec3(1.0, 0.0, 0.0)
+        return wp.vec3d(one, zero, zero)
     if i == 4:
-        return wp.vec3(0.0, 1.0, 0.0)
-    return wp.vec3(0.0, 0.0, 1.0)
+        return wp.vec3d(zero, one, zero)
+    return wp.vec3d(zero, zero, one)
 
 
 @wp.func
-def plane_limit(i: int, k_mc: float, t: float) -> float:
+def plane_limit(i: int, k_mc: wp.float64, t: wp.float64) -> wp.float64:
     if i < 3:
         return k_mc
     return t
 
 
 @wp.func
-def elastic_direction(g: wp.vec3, lam_over_2g: float) -> wp.vec3:
+def elastic_direction(g: wp.vec3d, lam_over_2g: wp.float64) -> wp.vec3d:
     """D g / (2G) for isotropic elasticity in principal space."""
-    tr = g[0] + g[1] + g[2]
-    return g + wp.vec3(lam_over_2g * tr, lam_over_2g * tr, lam_over_2g * tr)
+    tr = lam_over_2g * (g[0] + g[1] + g[2])
+    return g + wp.vec3d(tr, tr, tr)
 
 
 @wp.func
-def sort_desc(s: wp.vec3) -> wp.vec3:
+def sort_desc(s: wp.vec3d) -> wp.vec3d:
     a = s[0]
     b = s[1]
     c = s[2]
@@ -91,11 +94,11 @@ def sort_desc(s: wp.vec3) -> wp.vec3:
         tmp = a
         a = b
         b = tmp
-    return wp.vec3(a, b, c)
+    return wp.vec3d(a, b, c)
 
 
 @wp.func
-def yield_value(s: wp.vec3, sin_phi: float, k_mc: float, t: float) -> float:
+def yield_value(s: wp.vec3d, sin_phi: wp.float64, k_mc: wp.float64, t: wp.float64) -> wp.float64:
     """The true yield function max(F_mc, F_t) of an unsorted principal stress triple."""
     q = sort_desc(s)
     f_mc = (q[0] - q[2]) + (q[0] + q[2]) * sin_phi - k_mc
@@ -105,22 +108,24 @@ def yield_value(s: wp.vec3, sin_phi: float, k_mc: float, t: float) -> float:
 
 @wp.func
 def try_active_set(
-    s_tr: wp.vec3,
+    s_tr: wp.vec3d,
     a: int,
     b: int,
     c: int,
     k: int,
-    sin_phi: float,
-    sin_psi: float,
-    k_mc: float,
-    t: float,
-    lam_over_2g: float,
-    scale: float,
+    sin_phi: wp.float64,
+    sin_psi: wp.float64,
+    k_mc: wp.float64,
+    t: wp.float64,
+    lam_over_2g: wp.float64,
+    scale: wp.float64,
 ) -> ReturnResult:
     """Solve the return for active planes (a, b, c)[:k]; result.active < 0 when the set is not admissible."""
+    zero = wp.float64(0.0)
+    tiny = wp.float64(1.0e-12)
     res = ReturnResult()
     res.stress = s_tr
-    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.dlam = wp.vec3d(zero, zero, zero)
     res.active = FALLBACK
     n_a = plane_normal(a, sin_phi)
     n_b = plane_normal(b, sin_phi)
@@ -132,34 +137,35 @@ def try_active_set(
     r_a = (wp.dot(n_a, s_tr) - plane_limit(a, k_mc, t)) / scale
     r_b = (wp.dot(n_b, s_tr) - plane_limit(b, k_mc, t)) / scale
     r_c = (wp.dot(n_c, s_tr) - plane_limit(c, k_mc, t)) / scale
-    dl = wp.vec3(0.0, 0.0, 0.0)
+    dl = wp.vec3d(zero, zero, zero)
     if k == 1:
         m11 = wp.dot(n_a, e_a)
-        if m11 < 1.0e-7:
+        if m11 < tiny:
             return res
-        dl = wp.vec3(r_a / m11, 0.0, 0.0)
+        dl = wp.vec3d(r_a / m11, zero, zero)
     elif k == 2:
         m11 = wp.dot(n_a, e_a)
         m12 = wp.dot(n_a, e_b)
         m21 = wp.dot(n_b, e_a)
         m22 = wp.dot(n_b, e_b)
         det2 = m11 * m22 - m12 * m21
-        if wp.abs(det2) < 1.0e-7:
+        if wp.abs(det2) < tiny:
             return res
-        dl = wp.vec3((m22 * r_a - m12 * r_b) / det2, (m11 * r_b - m21 * r_a) / det2, 0.0)
+        dl = wp.vec3d((m22 * r_a - m12 * r_b) / det2, (m11 * r_b - m21 * r_a) / det2, zero)
     else:
-        m = wp.mat33(
+        m = wp.mat33d(
             wp.dot(n_a, e_a), wp.dot(n_a, e_b), wp.dot(n_a, e_c),
             wp.dot(n_b, e_a), wp.dot(n_b, e_b), wp.dot(n_b, e_c),
             wp.dot(n_c, e_a), wp.dot(n_c, e_b), wp.dot(n_c, e_c),
         )  # fmt: skip
-        if wp.abs(wp.determinant(m)) < 1.0e-7:
+        if wp.abs(wp.determinant(m)) < tiny:
             return res
-        dl = wp.inverse(m) * wp.vec3(r_a, r_b, r_c)
-    if dl[0] < -MULTIPLIER_TOL or dl[1] < -MULTIPLIER_TOL or dl[2] < -MULTIPLIER_TOL:
+        dl = wp.inverse(m) * wp.vec3d(r_a, r_b, r_c)
+    neg = wp.float64(-MULTIPLIER_TOL)
+    if dl[0] < neg or dl[1] < neg or dl[2] < neg:
         return res
     s_new = s_tr - scale * (dl[0] * e_a + dl[1] * e_b + dl[2] * e_c)
-    if yield_value(s_new, sin_phi, k_mc, t) > YIELD_TOL * scale:
+    if yield_value(s_new, sin_phi, k_mc, t) > wp.float64(YIELD_TOL) * scale:
         return res
     mask = 1 << a
     if k > 1:
@@ -173,33 +179,41 @@ def try_active_set(
 
 
 @wp.func
-def violated_planes(s: wp.vec3, sin_phi: float, k_mc: float, t: float, tol: float) -> int:
+def violated_planes(s: wp.vec3d, sin_phi: wp.float64, k_mc: wp.float64, t: wp.float64) -> int:
     """Bitmask of the planes the trial stress violates: every admissible active set contains one of them."""
     mask = 0
     for i in range(6):
-        if wp.dot(plane_normal(i, sin_phi), s) - plane_limit(i, k_mc, t) > tol:
+        if wp.dot(plane_normal(i, sin_phi), s) - plane_limit(i, k_mc, t) > wp.float64(0.0):
             mask = mask | (1 << i)
     return mask
 
 
 @wp.func
 def mohr_coulomb_return(
-    s_tr: wp.vec3, sin_phi: float, sin_psi: float, k_mc: float, t: float, lam_over_2g: float
+    s_tr: wp.vec3d,
+    sin_phi: wp.float64,
+    sin_psi: wp.float64,
+    k_mc: wp.float64,
+    t: wp.float64,
+    lam_over_2g: wp.float64,
 ) -> ReturnResult:
     """Return a sorted (s1 >= s2 >= s3) trial principal stress onto the Mohr-Coulomb + tension-cutoff domain.
 
     k_mc = 2 c cos(phi); t is the effective tension cutoff (<= the apex c cot(phi)). Active sets are tried
     by size; a set is skipped unless the trial violates at least one of its planes (with non-negative
     multipliers and a positive-definite elastic coupling, a set of satisfied planes cannot be active).
+    Computed in float64: corner and edge systems at steep angles with dilatancy are too ill-conditioned
+    (condition numbers up to ~3000) for a float32 solve to pass the yield check.
     """
-    scale = wp.max(wp.max(wp.abs(s_tr[0]), wp.abs(s_tr[2])), wp.max(wp.max(k_mc, t), 1.0))
+    one = wp.float64(1.0)
+    scale = wp.max(wp.max(wp.abs(s_tr[0]), wp.abs(s_tr[2])), wp.max(wp.max(k_mc, t), one))
     res = ReturnResult()
     res.stress = s_tr
-    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.dlam = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
     res.active = ELASTIC
-    if yield_value(s_tr, sin_phi, k_mc, t) <= YIELD_TOL * scale:
+    if yield_value(s_tr, sin_phi, k_mc, t) <= wp.float64(YIELD_TOL) * scale:
         return res
-    violated = violated_planes(s_tr, sin_phi, k_mc, t, 0.0)
+    violated = violated_planes(s_tr, sin_phi, k_mc, t)
     for a in range(6):
         if (violated >> a) & 1 == 1:
             res = try_active_set(s_tr, a, a, a, 1, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
@@ -220,8 +234,8 @@ def mohr_coulomb_return(
                         return res
     # No admissible active set (should not happen; counted by the tests): fall back to the hydrostatic state
     # at the tip of the elastic domain, which is always admissible.
-    res.stress = wp.vec3(t, t, t)
-    res.dlam = wp.vec3(0.0, 0.0, 0.0)
+    res.stress = wp.vec3d(t, t, t)
+    res.dlam = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
     res.active = FALLBACK
     return res
 
@@ -243,29 +257,34 @@ def plane_strain_return(
     s_b = mean - radius
     s_z = sig[3]
     # Sort (s_a >= s_b always) and remember where the out-of-plane stress went.
-    trial = wp.vec3(s_a, s_b, s_z)
+    da = wp.float64(s_a)
+    db = wp.float64(s_b)
+    dz = wp.float64(s_z)
+    trial = wp.vec3d(da, db, dz)
     zpos = 2
     if s_z >= s_a:
-        trial = wp.vec3(s_z, s_a, s_b)
+        trial = wp.vec3d(dz, da, db)
         zpos = 0
     elif s_z >= s_b:
-        trial = wp.vec3(s_a, s_z, s_b)
+        trial = wp.vec3d(da, dz, db)
         zpos = 1
-    res = mohr_coulomb_return(trial, sin_phi, sin_psi, k_mc, t, lam_over_2g)
+    res = mohr_coulomb_return(
+        trial, wp.float64(sin_phi), wp.float64(sin_psi), wp.float64(k_mc), wp.float64(t), wp.float64(lam_over_2g)
+    )
     if res.active == ELASTIC:
         return sig
     out = res.stress
-    new_a = out[0]
-    new_b = out[1]
-    new_z = out[2]
+    new_a = float(out[0])
+    new_b = float(out[1])
+    new_z = float(out[2])
     if zpos == 0:
-        new_z = out[0]
-        new_a = out[1]
-        new_b = out[2]
+        new_z = float(out[0])
+        new_a = float(out[1])
+        new_b = float(out[2])
     elif zpos == 1:
-        new_a = out[0]
-        new_z = out[1]
-        new_b = out[2]
+        new_a = float(out[0])
+        new_z = float(out[1])
+        new_b = float(out[2])
     new_mean = 0.5 * (new_a + new_b)
     new_half = 0.5 * (new_a - new_b)
     return wp.vec4(new_mean + new_half * c2, new_mean - new_half * c2, new_half * s2, new_z)
@@ -273,14 +292,14 @@ def plane_strain_return(
 
 @wp.kernel
 def principal_return_kernel(
-    trial: wp.array(dtype=wp.vec3),
-    sin_phi: float,
-    sin_psi: float,
-    k_mc: float,
-    t: float,
-    lam_over_2g: float,
-    out_stress: wp.array(dtype=wp.vec3),
-    out_dlam: wp.array(dtype=wp.vec3),
+    trial: wp.array(dtype=wp.vec3d),
+    sin_phi: wp.float64,
+    sin_psi: wp.float64,
+    k_mc: wp.float64,
+    t: wp.float64,
+    lam_over_2g: wp.float64,
+    out_stress: wp.array(dtype=wp.vec3d),
+    out_dlam: wp.array(dtype=wp.vec3d),
     out_active: wp.array(dtype=int),
 ):
     i = wp.tid()
@@ -324,15 +343,15 @@ def return_principal(trial: np.ndarray, material) -> tuple[np.ndarray, np.ndarra
     tests and by anyone who wants to inspect the constitutive update on its own.
     """
     init_warp()
-    trial = np.ascontiguousarray(trial, dtype=np.float32).reshape(-1, 3)
+    trial = np.ascontiguousarray(trial, dtype=np.float64).reshape(-1, 3)
     n = trial.shape[0]
-    out_s = wp.zeros(n, dtype=wp.vec3, device="cpu")
-    out_l = wp.zeros(n, dtype=wp.vec3, device="cpu")
+    out_s = wp.zeros(n, dtype=wp.vec3d, device="cpu")
+    out_l = wp.zeros(n, dtype=wp.vec3d, device="cpu")
     out_a = wp.zeros(n, dtype=int, device="cpu")
     wp.launch(
         principal_return_kernel,
         dim=n,
-        inputs=[wp.array(trial, dtype=wp.vec3, device="cpu"), *_material_scalars(material)],
+        inputs=[wp.array(trial, dtype=wp.vec3d, device="cpu"), *(wp.float64(v) for v in _material_scalars(material))],
         outputs=[out_s, out_l, out_a],
         device="cpu",
     )

@@ -19,6 +19,7 @@ from matgns.mpm.warp_setup import init_warp, resolve_device
 SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
 TRANSFERS = ("flip", "apic")
 SCHEMES = ("usf", "usl")
+CONTACTS = {"unilateral": K.UNILATERAL, "bilateral": K.BILATERAL}
 GHOST_LAYERS = 2
 
 
@@ -34,8 +35,11 @@ class SimulationError(RuntimeError):
 class SolverConfig:
     """Numerical settings shared by every scene of a run (SI units).
 
-    Defaults follow the reference CB-Geo set-up (cell 0.025 m, Cundall damping 0.05, wall friction 0.4,
-    frames every 0.0025 s, 400 frames); ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given.
+    Defaults follow the reference CB-Geo set-up (cell 0.025 m, linear shape functions, update-stress-first, pure
+    FLIP, Cundall damping 0.05, wall friction 0.4, frames every 0.0025 s, 400 frames), except for the walls:
+    ``wall_contact="unilateral"`` lets material leave a wall and takes friction from the contact impulse, where
+    CB-Geo's ``"bilateral"`` glues nodes to the wall and over-brakes sliding under FLIP (see the README).
+    ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given.
     """
 
     cell_size: float = 0.025
@@ -43,9 +47,10 @@ class SolverConfig:
     shape: str = "linear"
     transfer: str = "flip"
     scheme: str = "usf"
-    flip_ratio: float = 0.99
+    flip_ratio: float = 1.0
     damping: float = 0.05
     wall_friction: float = 0.4
+    wall_contact: str = "unilateral"
     courant: float = 0.5
     dt: float | None = None
     gravity: float = 9.81
@@ -61,6 +66,7 @@ class SolverConfig:
             ("shape", self.shape in SHAPES, f"one of {sorted(SHAPES)}"),
             ("transfer", self.transfer in TRANSFERS, f"one of {list(TRANSFERS)}"),
             ("scheme", self.scheme in SCHEMES, f"one of {list(SCHEMES)}"),
+            ("wall_contact", self.wall_contact in CONTACTS, f"one of {sorted(CONTACTS)}"),
             ("cell_size", self.cell_size > 0.0, "> 0 m"),
             ("flip_ratio", 0.0 <= self.flip_ratio <= 1.0, "[0, 1]"),
             ("damping", 0.0 <= self.damping < 1.0, "[0, 1)"),
@@ -137,6 +143,10 @@ class MPMSolver:
         rho = np.concatenate([np.full(n, m.density) for m, n in zip(self.materials, self.counts)])
         self.num_particles = len(x)
         self.particle_mass = (vol * rho).astype(np.float32)
+        # P-wave modulus K + 4G/3 per particle: with the current density it gives the current CFL limit.
+        self._p_modulus = np.concatenate(
+            [np.full(n, m.bulk_modulus + 4.0 * m.shear_modulus / 3.0) for m, n in zip(self.materials, self.counts)]
+        )
 
         lx, ly = config.domain
         self.grid = K.GridSpec()
@@ -166,6 +176,9 @@ class MPMSolver:
         self.grid_v = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.bad = wp.array([self.num_particles], dtype=int, device=d)
         self.step_count = 0
+        self.time = 0.0
+        self.initial_dt = self.dt
+        self.dt_changes = 0
         self._record_launches(num_nodes)
 
     def _scene_params(self, m: MohrCoulomb) -> K.SceneParams:
@@ -194,7 +207,7 @@ class MPMSolver:
         )  # fmt: skip
         self._grid = wp.launch(
             K.grid_update, dim=num_nodes, device=d, record_cmd=True,
-            inputs=[self.grid, self.dt, c.damping, c.wall_friction, *grid],
+            inputs=[self.grid, self.dt, c.damping, c.wall_friction, CONTACTS[c.wall_contact], *grid],
         )  # fmt: skip
         self._g2p = wp.launch(
             PK.g2p, dim=n, device=d, record_cmd=True,
@@ -208,7 +221,7 @@ class MPMSolver:
             self._usf = [
                 wp.launch(
                     K.grid_update, dim=num_nodes, device=d, record_cmd=True,
-                    inputs=[self.grid, 0.0, 0.0, 0.0, *grid],
+                    inputs=[self.grid, 0.0, 0.0, 0.0, CONTACTS[c.wall_contact], *grid],
                 ),
                 wp.launch(
                     PK.stress_and_force, dim=n, device=d, record_cmd=True,
@@ -222,7 +235,7 @@ class MPMSolver:
         """Advance every scene by one time step dt."""
         ramp = self.config.gravity_ramp
         if ramp > 0.0:
-            scale = min(1.0, (self.step_count + 1) * self.dt / ramp)
+            scale = min(1.0, (self.time + self.dt) / ramp)
             self._p2g.set_param_by_name("gravity_scale", scale)
             if self._usf:
                 self._usf[1].set_param_by_name("gravity_scale", scale)
@@ -235,6 +248,7 @@ class MPMSolver:
         self._grid.launch()
         self._g2p.launch()
         self.step_count += 1
+        self.time += self.dt
 
     def positions(self) -> np.ndarray:
         return self.x.numpy().copy()
@@ -265,11 +279,41 @@ class MPMSolver:
                 frames,
             )
 
+    def cfl_limit(self) -> float:
+        """dx / max(c_p + |v|) with each point's current density: dilatant flow lowers density and so the limit."""
+        rho = self.particle_mass / self.volume.numpy()
+        speed = np.sqrt(self._p_modulus / rho) + np.sqrt((self.v.numpy() ** 2).sum(axis=1))
+        return float(self.config.cell_size / speed.max())
+
+    def _adapt_time_step(self, frame: int, frames: list[np.ndarray]) -> None:
+        """Keep dt under courant x the current CFL limit (shrinking it frame by frame when needed).
+
+        An explicit ``mpm.dt`` is never changed: a breach of the limit is then an error.
+        """
+        limit = self.cfl_limit()
+        if self.config.dt is not None:
+            if self.dt > limit:
+                raise SimulationError(
+                    f"at frame {frame} (step {self.step_count}) the CFL limit has fallen to {limit:.4g} s, below "
+                    f"mpm.dt={self.dt:.4g} s (dilatancy lowers the density; fast flow adds |v|); set mpm.dt=null "
+                    f"to let the solver adapt it",
+                    frames,
+                )
+            return
+        steps = math.ceil(self.config.frame_dt / (self.config.courant * limit) - 1e-9)
+        if steps > self.steps_per_frame:
+            self.steps_per_frame = steps
+            self.dt = self.config.frame_dt / steps
+            self.dt_changes += 1
+            for launch in (self._grid, self._g2p, *self._usf[1:]):
+                launch.set_param_by_name("dt", self.dt)
+
     def run(self, num_frames: int | None = None, progress: bool = False, desc: str = "mpm") -> np.ndarray:
         """Step until ``num_frames`` frames after the initial one; returns positions [T + 1, N_total, 2]."""
         num_frames = int(self.config.num_frames if num_frames is None else num_frames)
         frames = [self.positions()]
         for frame in tqdm(range(1, num_frames + 1), desc=desc, disable=not progress, unit="frame"):
+            self._adapt_time_step(frame, frames)
             for _ in range(self.steps_per_frame):
                 self.step()
             self._check(frame, frames)
@@ -284,7 +328,8 @@ class MPMSolver:
             attrs = scene.attributes() | {
                 "g": self.config.gravity,
                 "frame_dt": self.config.frame_dt,
-                "dt": self.dt,
+                "dt": self.initial_dt,
+                "dt_final": self.dt,
                 "steps_per_frame": self.steps_per_frame,
                 "shape": self.config.shape,
                 "transfer": self.config.transfer,

@@ -1,0 +1,143 @@
+"""Loud, specific failures: out-of-range settings name their key, CFL breaches name the limit, blow-ups keep frames."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from matgns.mpm.material import MohrCoulomb, cfl_time_step
+from matgns.mpm.scene import ColumnScene
+from matgns.mpm.solver import MPMSolver, SimulationError, SolverConfig
+
+
+# ------------------------------------------------------------------ CFL
+def test_dt_above_cfl_limit_names_the_limit():
+    material = MohrCoulomb()
+    limit = cfl_time_step(0.025, material)  # dx / c_p = 6.46e-4 s for the default material
+    with pytest.raises(ValueError, match="CFL") as info:
+        MPMSolver([ColumnScene()], [material], SolverConfig(dt=1.01 * limit))
+    message = str(info.value)
+    assert f"{limit:.4g}" in message and "mpm.dt" in message
+    # The fastest material of a batch sets the limit: a stiffer second material lowers it.
+    stiff = MohrCoulomb(youngs_modulus=8.0e6)
+    stiff_limit = cfl_time_step(0.025, stiff)
+    with pytest.raises(ValueError, match=re.escape(f"{stiff_limit:.4g}")):
+        SolverConfig(dt=0.9 * limit).time_step([material, stiff])
+
+
+def test_dt_at_cfl_limit_is_accepted_and_divides_the_frame():
+    material = MohrCoulomb()
+    limit = cfl_time_step(0.025, material)
+    config = SolverConfig(dt=limit)
+    dt, steps = config.time_step([material])
+    assert dt <= limit and steps * dt == pytest.approx(config.frame_dt, rel=1e-12)
+
+
+# ------------------------------------------------------------------ out-of-range settings
+@pytest.mark.parametrize(
+    "key, value",
+    [
+        ("friction_angle", 90.0), ("friction_angle", -1.0), ("friction_angle", float("nan")),
+        ("cohesion", -1.0), ("density", 0.0), ("youngs_modulus", -2.0e6),
+        ("poisson_ratio", 0.5), ("poisson_ratio", 0.0), ("tension_cutoff", -1.0),
+        ("dilatancy_angle", 31.0), ("dilatancy_angle", -1.0), ("cohesion", float("inf")),
+    ],
+)  # fmt: skip
+def test_material_out_of_range_names_key(key, value):
+    with pytest.raises(ValueError, match=rf"material\.{key}="):
+        MohrCoulomb(**{key: value})
+
+
+@pytest.mark.parametrize(
+    "kwargs, key",
+    [
+        ({"width": 0.0}, "width"), ({"height": 1.5}, "height"), ({"height": -0.1}, "height"),
+        ({"x0": 0.8}, "x0"), ({"x0": -0.1}, "x0"), ({"jitter": 0.5}, "jitter"),
+        ({"particles_per_cell": 0}, "particles_per_cell"), ({"cell_size": 0.0}, "cell_size"),
+    ],
+)  # fmt: skip
+def test_scene_out_of_range_names_key(kwargs, key):
+    with pytest.raises(ValueError, match=rf"scene\.{key}="):
+        ColumnScene(**kwargs)
+
+
+def test_scene_without_points_is_refused():
+    with pytest.raises(ValueError, match="holds no material point"):
+        ColumnScene(width=0.005, height=0.3)  # narrower than one point spacing (0.0125 m)
+
+
+@pytest.mark.parametrize(
+    "kwargs, key",
+    [
+        ({"courant": 0.0}, "courant"), ({"courant": 1.5}, "courant"), ({"damping": 1.0}, "damping"),
+        ({"flip_ratio": 1.5}, "flip_ratio"), ({"shape": "cubic"}, "shape"), ({"transfer": "pic"}, "transfer"),
+        ({"scheme": "musl"}, "scheme"), ({"wall_friction": -0.1}, "wall_friction"), ({"dt": 0.0}, "dt"),
+        ({"gravity": -9.81}, "gravity"), ({"gravity_ramp": -1.0}, "gravity_ramp"), ({"frame_dt": 0.0}, "frame_dt"),
+        ({"num_frames": 0}, "num_frames"), ({"max_cfl_velocity": 0.0}, "max_cfl_velocity"),
+        ({"empty_node_mass_fraction": 1.0}, "empty_node_mass_fraction"), ({"cell_size": -0.025}, "cell_size"),
+        ({"domain": (1.01, 1.0)}, "domain[0]"), ({"domain": (1.0, 0.0)}, "domain[1]"),
+    ],
+)  # fmt: skip
+def test_config_out_of_range_names_key(kwargs, key):
+    with pytest.raises(ValueError, match=rf"mpm\.{re.escape(key)}="):
+        SolverConfig(**kwargs)
+
+
+def test_unknown_device_names_key():
+    with pytest.raises(ValueError, match=r"mpm\.device="):
+        MPMSolver([ColumnScene()], [MohrCoulomb()], SolverConfig(device="cuda:99"))
+
+
+def test_batch_mismatches_are_refused():
+    with pytest.raises(ValueError, match="one material per scene"):
+        MPMSolver([ColumnScene(), ColumnScene()], [MohrCoulomb()])
+    with pytest.raises(ValueError, match="cell_size/domain"):
+        MPMSolver([ColumnScene(cell_size=0.05)], [MohrCoulomb()], SolverConfig())
+
+
+# ------------------------------------------------------------------ blow-ups
+def test_blow_up_names_particle_and_steps_and_keeps_frames():
+    """A particle kicked out of the box mid-run: the error names it and the step range; frames so far are kept."""
+    scene = ColumnScene(x0=0.35)  # away from the walls, so the kicked corner point flies out to the left
+    config = SolverConfig(max_cfl_velocity=1.0)
+    solver = MPMSolver([scene], [MohrCoulomb()], config)
+    reference = MPMSolver([scene], [MohrCoulomb()], config).run(3)
+    kick_after = 3 * solver.steps_per_frame
+    plain_step = solver.step
+
+    def step_with_kick():
+        if solver.step_count == kick_after:  # first step of frame 4, after frame 3 was checked and recorded
+            v = solver.velocities()
+            v[0] = (-1000.0, 0.0)  # point 0: bottom-left corner, the lowest index, so the one reported
+            solver.v.assign(v)
+        plain_step()
+
+    solver.step = step_with_kick
+    with pytest.raises(SimulationError) as info:
+        solver.run(10)
+    message = str(info.value)
+    spf = solver.steps_per_frame
+    assert "particle 0 (scene 0)" in message
+    assert f"steps {3 * spf + 1}..{4 * spf} (frame 4)" in message
+    # The frames recorded before the failure (0..3) come with the error, identical to an undisturbed run
+    # (CPU kernels are deterministic; 1e-6 m allows for atomics reordering on a GPU).
+    frames = np.stack(info.value.frames)
+    assert frames.shape == (4, solver.num_particles, 2)
+    np.testing.assert_allclose(frames, reference, atol=1e-6)
+
+
+def test_speed_limit_breach_names_step_and_keeps_frames():
+    """dt at the CFL limit with max_cfl_velocity tiny: the collapse soon moves a point > 0.01 cell per step."""
+    material = MohrCoulomb()
+    solver = MPMSolver([ColumnScene()], [material], SolverConfig(dt=cfl_time_step(0.025, material),
+                                                                  max_cfl_velocity=0.01))  # fmt: skip
+    with pytest.raises(SimulationError, match=r"moves more than 0\.01 cells per step") as info:
+        solver.run(100)
+    found = re.search(r"at step (\d+) \(frame (\d+)\)", str(info.value))
+    assert found, str(info.value)
+    step, frame = int(found.group(1)), int(found.group(2))
+    assert step == frame * solver.steps_per_frame and frame > 1
+    assert len(info.value.frames) == frame  # frames 0 .. frame - 1
+    np.testing.assert_array_equal(info.value.frames[0], ColumnScene().positions().astype(np.float32))
