@@ -171,6 +171,98 @@ def grid_update(
     grid_v_old[idx] = wp.vec2(out[2], out[3])
 
 
+@wp.struct
+class Stencil:
+    """The nodes a point talks to: base node, per-axis weights and weight derivatives (grid units)."""
+
+    wx: wp.vec3
+    wy: wp.vec3
+    gx: wp.vec3
+    gy: wp.vec3
+    bx: int
+    by: int
+
+
+@wp.func
+def stencil(x: wp.vec2, grid: GridSpec, shape: int) -> Stencil:
+    fx = grid_coord(x, grid)
+    wx = shape_weights(fx[0], shape)
+    wy = shape_weights(fx[1], shape)
+    st = Stencil()
+    st.wx = wp.vec3(wx[1], wx[2], wx[3])
+    st.wy = wp.vec3(wy[1], wy[2], wy[3])
+    st.gx = shape_grads(fx[0], shape)
+    st.gy = shape_grads(fx[1], shape)
+    st.bx = int(wx[0])
+    st.by = int(wy[0])
+    return st
+
+
+@wp.func
+def stencil_weight(st: Stencil, a: int, b: int) -> float:
+    return st.wx[a] * st.wy[b]
+
+
+@wp.func
+def stencil_grad(st: Stencil, a: int, b: int, grid: GridSpec) -> wp.vec2:
+    return wp.vec2(st.gx[a] * st.wy[b], st.wx[a] * st.gy[b]) * grid.inv_dx
+
+
+@wp.func
+def stencil_node(st: Stencil, a: int, b: int, scene: int, grid: GridSpec) -> int:
+    return node_index(scene, st.bx + a, st.by + b, grid)
+
+
+@wp.func
+def stencil_position(st: Stencil, a: int, b: int, grid: GridSpec) -> wp.vec2:
+    return wp.vec2(float(st.bx + a - grid.pad), float(st.by + b - grid.pad)) * grid.dx
+
+
+@wp.func
+def constitutive_update(
+    p: int,
+    vel_grad: wp.mat22,
+    dt: float,
+    sp: SceneParams,
+    stress: wp.array(dtype=wp.vec4),
+    volume: wp.array(dtype=float),
+) -> wp.vec4:
+    """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
+    de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
+    spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
+    sig = stress[p]
+    sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
+    sig2 = sig2 + spin * sig2 - sig2 * spin
+    tr = de[0, 0] + de[1, 1]
+    sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
+    trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
+    new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
+    stress[p] = new_sig
+    volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
+    return new_sig
+
+
+@wp.func
+def keep_inside(x_new: wp.vec2, vp: wp.vec2, grid: GridSpec) -> wp.vec4:
+    """Quadratic B-splines reach past the wall nodes, so a point can overshoot a wall by a sliver: put it back
+    on the wall and drop its velocity into the wall. Overshoots of half a cell or more are left to be reported.
+    Returns (x, v)."""
+    slack = 0.5 * grid.dx
+    if x_new[0] < 0.0 and x_new[0] > -slack:
+        x_new = wp.vec2(0.0, x_new[1])
+        vp = wp.vec2(wp.max(vp[0], 0.0), vp[1])
+    if x_new[0] > grid.length_x and x_new[0] < grid.length_x + slack:
+        x_new = wp.vec2(grid.length_x, x_new[1])
+        vp = wp.vec2(wp.min(vp[0], 0.0), vp[1])
+    if x_new[1] < 0.0 and x_new[1] > -slack:
+        x_new = wp.vec2(x_new[0], 0.0)
+        vp = wp.vec2(vp[0], wp.max(vp[1], 0.0))
+    if x_new[1] > grid.length_y and x_new[1] < grid.length_y + slack:
+        x_new = wp.vec2(x_new[0], grid.length_y)
+        vp = wp.vec2(vp[0], wp.min(vp[1], 0.0))
+    return wp.vec4(x_new[0], x_new[1], vp[0], vp[1])
+
+
 @functools.cache
 def particle_kernels(shape: int) -> SimpleNamespace:
     """The particle kernels for one shape function, with the support size a compile-time constant.
@@ -182,6 +274,18 @@ def particle_kernels(shape: int) -> SimpleNamespace:
     SHAPE = shape  # noqa: N806 (captured by the kernels as compile-time constants)
     SUPPORT = 2 if shape == LINEAR else 3  # noqa: N806
     module = f"matgns_mpm_particles_{'linear' if shape == LINEAR else 'quadratic'}"
+
+    @wp.func
+    def scatter_force(
+        st: Stencil, s: int, sig: wp.vec4, vol: float, mp: float, g: wp.vec2, grid: GridSpec,
+        grid_f: wp.array(dtype=wp.vec2),
+    ):  # fmt: skip
+        """Internal (-V sigma grad w) plus gravity (w m g) forces onto the stencil's nodes."""
+        sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
+        for a in range(SUPPORT):
+            for b in range(SUPPORT):
+                force = -vol * (sig2 * stencil_grad(st, a, b, grid)) + stencil_weight(st, a, b) * mp * g
+                wp.atomic_add(grid_f, stencil_node(st, a, b, s, grid), force)
 
     @wp.kernel(module=module)
     def p2g(
@@ -202,72 +306,20 @@ def particle_kernels(shape: int) -> SimpleNamespace:
     ):
         """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
         p = wp.tid()
-        if not within_grid(x[p], grid):
+        xp = x[p]
+        if not within_grid(xp, grid):
             return
         s = scene_of[p]
-        g = scenes[s].gravity * gravity_scale
-        fx = grid_coord(x[p], grid)
-        wx = shape_weights(fx[0], SHAPE)
-        wy = shape_weights(fx[1], SHAPE)
-        gx = shape_grads(fx[0], SHAPE)
-        gy = shape_grads(fx[1], SHAPE)
-        bx = int(wx[0])
-        by = int(wy[0])
-        sig = wp.mat22(stress[p][0], stress[p][2], stress[p][2], stress[p][1])
+        st = stencil(xp, grid, SHAPE)
         mp = mass[p]
-        vol = volume[p]
         for a in range(SUPPORT):
             for b in range(SUPPORT):
-                w = wx[a + 1] * wy[b + 1]
-                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-                xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
-                idx = node_index(s, bx + a, by + b, grid)
+                w = stencil_weight(st, a, b)
+                idx = stencil_node(st, a, b, s, grid)
                 wp.atomic_add(grid_m, idx, w * mp)
-                wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (xi - x[p])))
-                if with_force == 1:
-                    wp.atomic_add(grid_f, idx, -vol * (sig * grad) + w * mp * g)
-
-
-    @wp.func
-    def velocity_gradient(p: int, s: int, x: wp.vec2, grid: GridSpec, grid_v: wp.array(dtype=wp.vec2)) -> wp.mat22:
-        fx = grid_coord(x, grid)
-        wx = shape_weights(fx[0], SHAPE)
-        wy = shape_weights(fx[1], SHAPE)
-        gx = shape_grads(fx[0], SHAPE)
-        gy = shape_grads(fx[1], SHAPE)
-        bx = int(wx[0])
-        by = int(wy[0])
-        vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
-        for a in range(SUPPORT):
-            for b in range(SUPPORT):
-                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-                vel_grad = vel_grad + wp.outer(grid_v[node_index(s, bx + a, by + b, grid)], grad)
-        return vel_grad
-
-
-    @wp.func
-    def constitutive_update(
-        p: int,
-        vel_grad: wp.mat22,
-        dt: float,
-        sp: SceneParams,
-        stress: wp.array(dtype=wp.vec4),
-        volume: wp.array(dtype=float),
-    ) -> wp.vec4:
-        """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
-        de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
-        spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
-        sig = stress[p]
-        sig2 = wp.mat22(sig[0], sig[2], sig[2], sig[1])
-        sig2 = sig2 + spin * sig2 - sig2 * spin
-        tr = de[0, 0] + de[1, 1]
-        sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
-        trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
-        new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
-        stress[p] = new_sig
-        volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
-        return new_sig
-
+                wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (stencil_position(st, a, b, grid) - xp)))
+        if with_force == 1:
+            scatter_force(st, s, stress[p], volume[p], mp, scenes[s].gravity * gravity_scale, grid, grid_f)
 
     @wp.kernel(module=module)
     def stress_and_force(
@@ -283,34 +335,20 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         mass: wp.array(dtype=float),
         grid_f: wp.array(dtype=wp.vec2),
     ):
-        """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes.
-
-        Scatters the internal (-V sigma grad w) and gravity forces of the updated stress in the same pass.
-        """
+        """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes."""
         p = wp.tid()
-        if not within_grid(x[p], grid):
+        xp = x[p]
+        if not within_grid(xp, grid):
             return
         s = scene_of[p]
-        xp = x[p]
-        sp = scenes[s]
-        new_sig = constitutive_update(p, velocity_gradient(p, s, xp, grid, grid_v), dt, sp, stress, volume)
-        g = sp.gravity * gravity_scale
-        fx = grid_coord(xp, grid)
-        wx = shape_weights(fx[0], SHAPE)
-        wy = shape_weights(fx[1], SHAPE)
-        gx = shape_grads(fx[0], SHAPE)
-        gy = shape_grads(fx[1], SHAPE)
-        bx = int(wx[0])
-        by = int(wy[0])
-        sig = wp.mat22(new_sig[0], new_sig[2], new_sig[2], new_sig[1])
-        mp = mass[p]
-        vol = volume[p]
+        st = stencil(xp, grid, SHAPE)
+        vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
         for a in range(SUPPORT):
             for b in range(SUPPORT):
-                w = wx[a + 1] * wy[b + 1]
-                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-                wp.atomic_add(grid_f, node_index(s, bx + a, by + b, grid), -vol * (sig * grad) + w * mp * g)
-
+                vel_grad = vel_grad + wp.outer(grid_v[stencil_node(st, a, b, s, grid)], stencil_grad(st, a, b, grid))
+        sp = scenes[s]
+        new_sig = constitutive_update(p, vel_grad, dt, sp, stress, volume)
+        scatter_force(st, s, new_sig, volume[p], mass[p], sp.gravity * gravity_scale, grid, grid_f)
 
     @wp.kernel(module=module)
     def g2p(
@@ -330,67 +368,42 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         volume: wp.array(dtype=float),
         bad_particle: wp.array(dtype=int),
     ):
-        """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (update stress last)."""
+        """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (USL)."""
         p = wp.tid()
-        if not within_grid(x[p], grid):
+        xp = x[p]
+        if not within_grid(xp, grid):
             wp.atomic_min(bad_particle, 0, p)
             return
         s = scene_of[p]
-        xp = x[p]
-        fx = grid_coord(xp, grid)
-        wx = shape_weights(fx[0], SHAPE)
-        wy = shape_weights(fx[1], SHAPE)
-        gx = shape_grads(fx[0], SHAPE)
-        gy = shape_grads(fx[1], SHAPE)
-        bx = int(wx[0])
-        by = int(wy[0])
+        st = stencil(xp, grid, SHAPE)
         v_pic = wp.vec2(0.0, 0.0)
         dv = wp.vec2(0.0, 0.0)
         vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
         b_mat = wp.mat22(0.0, 0.0, 0.0, 0.0)
         for a in range(SUPPORT):
             for b in range(SUPPORT):
-                w = wx[a + 1] * wy[b + 1]
-                grad = wp.vec2(gx[a] * wy[b + 1], wx[a + 1] * gy[b]) * grid.inv_dx
-                idx = node_index(s, bx + a, by + b, grid)
+                w = stencil_weight(st, a, b)
+                idx = stencil_node(st, a, b, s, grid)
                 vi = grid_v[idx]
-                xi = wp.vec2(float(bx + a - grid.pad), float(by + b - grid.pad)) * grid.dx
                 v_pic = v_pic + w * vi
                 dv = dv + w * (vi - grid_v_old[idx])
-                vel_grad = vel_grad + wp.outer(vi, grad)
-                b_mat = b_mat + w * wp.outer(vi, xi - xp)
+                vel_grad = vel_grad + wp.outer(vi, stencil_grad(st, a, b, grid))
+                b_mat = b_mat + w * wp.outer(vi, stencil_position(st, a, b, grid) - xp)
+        vp = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
         if apic == 1:
             # B D^-1 with D = dx^2/4 (quadratic B-spline) or dx^2/3 (linear, the usual approximation).
             d_inv = 4.0 * grid.inv_dx * grid.inv_dx
             if SHAPE == LINEAR:
                 d_inv = 3.0 * grid.inv_dx * grid.inv_dx
             affine[p] = b_mat * d_inv
-            v[p] = v_pic
-        else:
-            v[p] = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
-        x_new = xp + dt * v_pic
-        # Quadratic B-splines reach past the wall nodes, so a point can overshoot a wall by a sliver: put it
-        # back on the wall and drop its velocity into the wall. Overshoots of half a cell or more are errors.
-        slack = 0.5 * grid.dx
-        vp = v[p]
-        if x_new[0] < 0.0 and x_new[0] > -slack:
-            x_new = wp.vec2(0.0, x_new[1])
-            vp = wp.vec2(wp.max(vp[0], 0.0), vp[1])
-        if x_new[0] > grid.length_x and x_new[0] < grid.length_x + slack:
-            x_new = wp.vec2(grid.length_x, x_new[1])
-            vp = wp.vec2(wp.min(vp[0], 0.0), vp[1])
-        if x_new[1] < 0.0 and x_new[1] > -slack:
-            x_new = wp.vec2(x_new[0], 0.0)
-            vp = wp.vec2(vp[0], wp.max(vp[1], 0.0))
-        if x_new[1] > grid.length_y and x_new[1] < grid.length_y + slack:
-            x_new = wp.vec2(x_new[0], grid.length_y)
-            vp = wp.vec2(vp[0], wp.min(vp[1], 0.0))
-        v[p] = vp
+            vp = v_pic
+        moved = keep_inside(xp + dt * v_pic, vp, grid)
+        x_new = wp.vec2(moved[0], moved[1])
+        v[p] = wp.vec2(moved[2], moved[3])
         x[p] = x_new
         new_sig = stress[p]
         if with_stress == 1:
             new_sig = constitutive_update(p, vel_grad, dt, scenes[s], stress, volume)
-
         finite = wp.isfinite(x_new[0]) and wp.isfinite(x_new[1]) and wp.isfinite(new_sig[0]) and wp.isfinite(new_sig[1])
         inside = x_new[0] >= 0.0 and x_new[0] <= grid.length_x and x_new[1] >= 0.0 and x_new[1] <= grid.length_y
         if not (finite and inside):

@@ -280,9 +280,15 @@ class MPMSolver:
             )
 
     def cfl_limit(self) -> float:
-        """dx / max(c_p + |v|) with each point's current density: dilatant flow lowers density and so the limit."""
-        rho = self.particle_mass / self.volume.numpy()
-        speed = np.sqrt(self._p_modulus / rho) + np.sqrt((self.v.numpy() ** 2).sum(axis=1))
+        """dx / max(c_p + |v|), with c_p = sqrt((K + 4G/3) / rho) at each point's current density.
+
+        Loosened points set the limit: with psi > 0 the bulk dilates without bound (no critical state) and runs
+        blow up unless dt follows; a quantile instead of the maximum was tried and is not safe (phi 60 / psi 30
+        diverged at the 0.9 quantile). With psi = 0, tension-cutoff opening at free surfaces lowers the limit
+        too (dt 3.1e-4 -> 1.1e-4 s in a phi = 30 collapse), which costs time, not accuracy.
+        """
+        c_p = np.sqrt(self._p_modulus * self.volume.numpy() / self.particle_mass)
+        speed = c_p + np.sqrt((self.v.numpy() ** 2).sum(axis=1))
         return float(self.config.cell_size / speed.max())
 
     def _adapt_time_step(self, frame: int, frames: list[np.ndarray]) -> None:
