@@ -26,23 +26,17 @@ def run_generate(cfg: DictConfig) -> dict[str, Path]:
     )  # fmt: skip
     log.info("dataset %s: %s", data["name"], {k: str(v) for k, v in files.items()})
     if cfg.export_npz:
-        export_reference(out, files)
+        export_reference(out)
     if cfg.render:
         render_examples(out, files, int(cfg.render_count))
     return files
 
 
-def export_reference(dataset_dir: Path, files: dict[str, Path]) -> Path:
+def export_reference(dataset_dir: Path) -> Path:
     """Write ``npz/{split}.npz`` + ``npz/metadata.json`` in the reference GNS format."""
-    from matgns.data.npz_format import export_npz
-    from matgns.data.store import TrajectoryStore
+    from matgns.data.convert import hdf5_to_npz
 
-    target = dataset_dir / "npz"
-    target.mkdir(parents=True, exist_ok=True)
-    for split, path in files.items():
-        with TrajectoryStore(path) as store:
-            feature = "cohesion" if store.metadata.get("vary") == "cohesion" else "tan_phi"
-            export_npz(iter(store), target / f"{split}.npz", material_feature=feature, metadata=store.metadata)
+    target = hdf5_to_npz(dataset_dir)
     log.info("reference-format export: %s", target)
     return target
 
