@@ -397,6 +397,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--device", default="auto")
     ap.add_argument("--out", default="outputs/benchmarks")
     ap.add_argument("--fresh", action="store_true", help="ignore cached runs")
+    ap.add_argument("--figure", default=None, help="also save the plot here (e.g. docs/figures/mpm_tradeoff.png)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a SolverConfig field for every run, e.g. --set flip_ratio=1.0 (repeatable)")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
@@ -471,6 +472,8 @@ def main(argv: list[str] | None = None) -> int:
                        for r in runs]}  # fmt: skip
     atomic_write(out / f"mpm_tradeoff{suffix}.json", lambda p: p.write_text(json.dumps(record, indent=1)))
     plot(runs, ref, out / f"mpm_tradeoff{suffix}.png", config.frame_dt)
+    if args.figure:
+        plot(runs, ref, Path(args.figure), config.frame_dt)
     print(f"wrote {out}/mpm_tradeoff{suffix}.md/.json/.png in {time.perf_counter() - t_start:.0f} s")
     return 0
 

@@ -162,7 +162,7 @@ def test_energy_never_rises_during_collapse():
             solver.run(1)
     energy = np.array(energy)
     ep0 = energy[0]
-    # 1 % of E_p(0): room for elastic strain energy flowing back into motion (measured max rise 1.1e-5 E_p(0)).
+    # 1 % of E_p(0): room for elastic strain energy flowing back into motion (measured max rise 8.5e-6 E_p(0)).
     assert np.diff(energy).max() < 0.01 * ep0
     # Plastic work and floor friction dissipate: measured E(1 s) = 0.72 E(0); 0.9 is a loose bound.
     assert energy[-1] < 0.9 * ep0
@@ -186,7 +186,7 @@ def test_cohesive_vertical_cut_critical_height():
         p0 = frames[0, sl]
         corner = np.argmax(p0[:, 0] + p0[:, 1])  # the top-right corner point
         moved.append(float(np.linalg.norm(frames[-1, sl][corner] - p0[corner])))
-    # Stands: corner moves < 5 mm (elastic settlement; measured 0.17 and 0.47 mm).
+    # Stands: corner moves < 5 mm (elastic settlement; measured 0.31 and 0.62 mm).
     assert moved[0] < 0.005 and moved[1] < 0.005, moved
     # Collapses: corner moves > 3 cm (measured 10 and 14 cm).
     assert moved[2] > 0.03 and moved[3] > 0.03, moved
