@@ -99,7 +99,7 @@ def test_batch_mismatches_are_refused():
 
 # ------------------------------------------------------------------ blow-ups
 def test_blow_up_names_particle_and_steps_and_keeps_frames():
-    """A particle kicked out of the box mid-run: the error names it and the step range; frames so far are kept."""
+    """A particle kicked out of the box mid-run: the error names it and its step; frames so far are kept."""
     scene = ColumnScene(x0=0.35)  # away from the walls, so the kicked corner point flies out to the left
     config = SolverConfig(max_cfl_velocity=1.0)
     solver = MPMSolver([scene], [MohrCoulomb()], config)
@@ -120,7 +120,12 @@ def test_blow_up_names_particle_and_steps_and_keeps_frames():
     message = str(info.value)
     spf = solver.steps_per_frame
     assert "particle 0 (scene 0)" in message
-    assert f"steps {3 * spf + 1}..{4 * spf} (frame 4)" in message
+    # On the CPU the flag is read every step, so the report names one step, inside frame 4 (the kicked momentum
+    # is shared with the point's grid nodes, so the point leaves the box a step or two after the kick).
+    found = re.search(r"at step (\d+) \(frame 4\)", message)
+    assert found, message
+    assert 3 * spf < int(found.group(1)) <= 4 * spf
+    assert solver.step_count == int(found.group(1)), "the run must stop at the step it reports"
     # The frames recorded before the failure (0..3) come with the error, identical to an undisturbed run
     # (CPU kernels are deterministic; 1e-6 m allows for atomics reordering on a GPU).
     frames = np.stack(info.value.frames)

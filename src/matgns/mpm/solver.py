@@ -176,6 +176,8 @@ class MPMSolver:
         self.grid_v = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.bad = wp.array([self.num_particles], dtype=int, device=d)
         self.step_count = 0
+        # On the CPU the flag is a zero-copy read, so a failure is pinned to its step; a GPU checks per frame.
+        self._check_every_step = self.device == "cpu"
         self.time = 0.0
         self.initial_dt = self.dt
         self.dt_changes = 0
@@ -260,17 +262,19 @@ class MPMSolver:
         """Particle stresses [N, 4] = (sxx, syy, sxy, szz), tension positive."""
         return self.stress.numpy().copy()
 
-    def _check(self, frame: int, frames: list[np.ndarray]) -> None:
+    def _check_particles(self, frame: int, frames: list[np.ndarray], steps: str) -> None:
         bad = int(self.bad.numpy()[0])
         if bad < self.num_particles:
             scene = int(np.searchsorted(self.offsets, bad, side="right") - 1)
-            first = self.step_count - self.steps_per_frame + 1
             raise SimulationError(
                 f"particle {bad} (scene {scene}) became NaN or left the box [0, {self.config.domain[0]}] x "
-                f"[0, {self.config.domain[1]}] during steps {first}..{self.step_count} (frame {frame}); "
-                f"position {self.x.numpy()[bad].tolist()}",
+                f"[0, {self.config.domain[1]}] {steps} (frame {frame}); position {self.x.numpy()[bad].tolist()}",
                 frames,
             )
+
+    def _check(self, frame: int, frames: list[np.ndarray]) -> None:
+        first = self.step_count - self.steps_per_frame + 1
+        self._check_particles(frame, frames, f"during steps {first}..{self.step_count}")
         vmax = float(np.sqrt((self.v.numpy() ** 2).sum(axis=1).max()))
         if vmax * self.dt > self.config.max_cfl_velocity * self.config.cell_size:
             raise SimulationError(
@@ -322,6 +326,8 @@ class MPMSolver:
             self._adapt_time_step(frame, frames)
             for _ in range(self.steps_per_frame):
                 self.step()
+                if self._check_every_step:
+                    self._check_particles(frame, frames, f"at step {self.step_count}")
             self._check(frame, frames)
             frames.append(self.positions())
         return np.stack(frames)
