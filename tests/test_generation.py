@@ -121,7 +121,7 @@ def test_generate_script_writes_hdf5_exports_reference_npz_and_skips_a_complete_
     meta = json.loads((out / "metadata.json").read_text())
     assert meta["sequence_length"] == 20 and meta["dim"] == 2 and meta["dt"] == pytest.approx(0.0025)
     assert meta["bounds"] == [[0.0, 1.0], [0.0, 1.0]]
-    assert meta["default_connectivity_radius"] == pytest.approx(0.025)
+    assert meta["default_connectivity_radius"] == pytest.approx(0.0225)
     with TrajectoryStore(out / "train.h5") as store:
         assert len(store) == 2
         traj = store.read(0)

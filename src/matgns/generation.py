@@ -132,8 +132,10 @@ def solver_config(mpm: Mapping[str, Any]) -> SolverConfig:
     return SolverConfig(**kwargs)
 
 
-def plan_hash(specs: Sequence[TrajectorySpec], config: SolverConfig) -> str:
-    text = json.dumps({"solver": config.as_dict(), "specs": [s.as_dict() for s in specs]}, sort_keys=True)
+def plan_hash(specs: Sequence[TrajectorySpec], config: SolverConfig, radius: float) -> str:
+    """Identifies a dataset: every trajectory's scene and material, the solver and the metadata it records."""
+    text = json.dumps({"solver": config.as_dict(), "specs": [s.as_dict() for s in specs], "radius": radius},
+                      sort_keys=True)  # fmt: skip
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -193,7 +195,8 @@ def generate_dataset(
     out = Path(out_dir)
     specs = plan_dataset(data, mpm)
     config = solver_config(mpm)
-    digest = plan_hash(specs, config)
+    radius = float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025)))
+    digest = plan_hash(specs, config, radius)
     splits = [s for s in SPLIT_NAMES if any(spec.split == s for spec in specs)]
     files = {s: out / f"{s}.h5" for s in splits}
     if all(_existing_complete(files[s], digest) for s in splits) and (out / "metadata.json").exists():
@@ -231,7 +234,7 @@ def generate_dataset(
         stats,
         bounds=[[0.0, float(config.domain[0])], [0.0, float(config.domain[1])]],
         sequence_length=int(config.num_frames),
-        connectivity_radius=float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025))),
+        connectivity_radius=radius,
         dim=2,
         dt=float(config.frame_dt),
         plan_sha256=digest,
