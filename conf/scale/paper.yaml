@@ -2,3 +2,14 @@
 name: paper
 particles_per_cell: 4
 connectivity_radius: 0.020
+# GNS sizes and the training budget at this scale (model/gns.yaml and trainer/default.yaml read them).
+model:
+  latent_dim: 128
+  num_message_passing: 10
+train:
+  batch_size: 2
+  lr: 1.0e-4
+  decay_steps: 5.0e6
+  max_steps: 2000000
+  val_check_interval: 10000
+  rollout_steps: 300

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import os
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
@@ -10,21 +11,24 @@ from omegaconf import DictConfig, OmegaConf
 log = logging.getLogger("matgns")
 
 
-def run_generate(cfg: DictConfig) -> dict[str, Path]:
-    """Generate the dataset of ``cfg.data`` with the solver ``cfg.mpm``; optionally export and render it."""
+def _generate(cfg: DictConfig, workers: int, batch_size: int) -> dict[str, Path]:
     from matgns.generation import generate_dataset
     from matgns.mpm.warp_setup import init_warp
 
     data = OmegaConf.to_container(cfg.data, resolve=True)
     mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
-    out = Path(cfg.dataset_dir)
     cache = Path(cfg.paths.cache_dir) / "warp"
     init_warp(cache)
-    files = generate_dataset(
-        data, mpm, out, workers=int(cfg.workers), batch_size=int(cfg.batch_size), cache_dir=cache,
-        progress=bool(cfg.progress),
-    )  # fmt: skip
+    files = generate_dataset(data, mpm, Path(cfg.dataset_dir), workers=workers, batch_size=batch_size,
+                             cache_dir=cache, progress=bool(cfg.progress))  # fmt: skip
     log.info("dataset %s: %s", data["name"], {k: str(v) for k, v in files.items()})
+    return files
+
+
+def run_generate(cfg: DictConfig) -> dict[str, Path]:
+    """Generate the dataset of ``cfg.data`` with the solver ``cfg.mpm``; optionally export and render it."""
+    out = Path(cfg.dataset_dir)
+    files = _generate(cfg, int(cfg.workers), int(cfg.batch_size))
     if cfg.export_npz:
         export_reference(out)
     if cfg.render:
@@ -56,3 +60,106 @@ def render_examples(dataset_dir: Path, files: dict[str, Path], count: int) -> li
         written.append(animate(traj, target / f"{split}_{traj.name}.gif", stride=4))
     log.info("renders: %s", [str(p) for p in written])
     return written
+
+
+def _offline_wandb(cfg: DictConfig) -> None:
+    """wandb must never hang or fail without network: offline unless a key exists and offline=false."""
+    os.environ.setdefault("WANDB_SILENT", "true")
+    if "wandb" in (cfg.get("logger") or {}):
+        if not os.environ.get("WANDB_API_KEY") or cfg.logger.wandb.get("offline", True):
+            cfg.logger.wandb.offline = True
+            os.environ["WANDB_MODE"] = "offline"
+
+
+def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig) -> str | None:
+    """``last`` finds the newest ``checkpoints/last.ckpt`` among this task's runs."""
+    if ckpt_path in (None, "", "null"):
+        return None
+    if ckpt_path == "last":
+        runs = sorted(Path(cfg.paths.log_dir, cfg.task_name).glob("**/checkpoints/last.ckpt"), key=os.path.getmtime)
+        if not runs:
+            raise FileNotFoundError(f"ckpt_path=last: no last.ckpt under {Path(cfg.paths.log_dir, cfg.task_name)}")
+        return str(runs[-1])
+    if not Path(ckpt_path).exists():
+        raise FileNotFoundError(f"ckpt_path={ckpt_path} does not exist")
+    return str(ckpt_path)
+
+
+def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None):
+    from matgns.data.datamodule import GNSDataModule
+
+    loader = OmegaConf.to_container(cfg.loader, resolve=True)
+    return GNSDataModule(
+        dataset_dir, window_kind=cfg.window.kind, window_bound=cfg.window.bound,
+        material_keys=list(cfg.material_keys), material_normalization=material_normalization, seed=int(cfg.seed),
+        **loader,
+    )  # fmt: skip
+
+
+def run_train(cfg: DictConfig) -> dict:
+    """Generate the dataset if missing, pretrain the GNS, check a rollout; returns checkpoint and log paths."""
+    import lightning as L
+    import torch
+    from hydra.utils import instantiate
+
+    from matgns.lit import GNSModule
+    from matgns.rollout import rollout
+
+    L.seed_everything(int(cfg.seed), workers=True)
+    from matgns.generation import dataset_is_current
+
+    dataset_dir = Path(cfg.dataset_dir)
+    data = OmegaConf.to_container(cfg.data, resolve=True)
+    mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
+    if not dataset_is_current(data, mpm, dataset_dir):
+        if not cfg.generate_if_missing:
+            raise FileNotFoundError(f"dataset_dir={dataset_dir} is missing or outdated (generate_if_missing=false)")
+        log.info("dataset %s is missing or outdated: generating it first", dataset_dir)
+        _generate(cfg, int(cfg.generation.workers), int(cfg.generation.batch_size))
+    datamodule = build_datamodule(cfg, dataset_dir)
+    datamodule.setup("fit")
+    meta = datamodule.metadata
+    net = OmegaConf.to_container(cfg.model.net, resolve=True) | {
+        "dim": int(meta["dim"]),
+        "connectivity_radius": float(meta["default_connectivity_radius"]),
+        "material_dim": len(cfg.material_keys),
+    }
+    norm = datamodule.material_normalization
+    module = GNSModule(
+        model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
+        validation=OmegaConf.to_container(cfg.model.validation, resolve=True),
+        material={"keys": list(cfg.material_keys), "normalization": {k: list(v) for k, v in (norm or {}).items()}},
+    )  # fmt: skip
+    n_params = sum(p.numel() for p in module.parameters())
+    trainable = sum(p.numel() for p in module.parameters() if p.requires_grad)
+    log.info("GNS: %d parameters (%d trainable)", n_params, trainable)
+    _offline_wandb(cfg)
+    loggers = [instantiate(c) for c in (cfg.get("logger") or {}).values() if c]
+    callbacks = [instantiate(c) for c in (cfg.get("callbacks") or {}).values() if c]
+    trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks)
+    for logger in loggers:
+        logger.log_hyperparams(OmegaConf.to_container(cfg, resolve=True) | {"n_parameters": n_params})
+    trainer.fit(module, datamodule=datamodule, ckpt_path=_resolve_ckpt(cfg.ckpt_path, cfg))
+
+    ckpt = trainer.checkpoint_callback
+    best = getattr(ckpt, "best_model_path", "") or ""
+    last = getattr(ckpt, "last_model_path", "") or ""
+    result = {"best_checkpoint": best, "last_checkpoint": last, "output_dir": str(cfg.paths.output_dir)}
+    if int(cfg.final_check_steps) > 0 and not trainer.fast_dev_run:
+        traj = datamodule.val_dataset[0]
+        model = module.gns.eval()
+        n = traj["positions"].shape[1]
+        steps = min(int(cfg.final_check_steps), traj["positions"].shape[0] - model.config.input_sequence_length)
+        out = rollout(model, traj["positions"], traj["particle_type"], torch.zeros(n, dtype=torch.long),
+                      traj["material"][None], num_steps=steps)  # fmt: skip
+        result["final_rollout"] = {"steps": out.num_frames - model.config.input_sequence_length,
+                                   "failure": out.failure}  # fmt: skip
+        if out.failure is not None:
+            log.warning("final check: the %d-step rollout stopped: %s", steps, out.failure)
+        else:
+            mse = float(((out.positions - traj["positions"][: out.num_frames]) ** 2).mean())
+            result["final_rollout"]["position_mse"] = mse
+            log.info("final check: %d-step rollout of %s stays finite and inside the box (MSE %.3g)",
+                     steps, traj["name"], mse)  # fmt: skip
+    print(f"checkpoints: best {best or '-'} | last {last or '-'}\nlogs: {cfg.paths.output_dir}")
+    return result

@@ -177,6 +177,19 @@ def _existing_complete(path: Path, digest: str) -> bool:
         return False
 
 
+def dataset_is_current(data: Mapping[str, Any], mpm: Mapping[str, Any], out_dir: str | os.PathLike[str]) -> bool:
+    """True when ``out_dir`` holds this preset's dataset as planned now, or a dataset of foreign origin (an
+    imported reference dataset has no plan, and is never overwritten); False when missing or outdated."""
+    meta_path = Path(out_dir) / "metadata.json"
+    if not meta_path.exists():
+        return False
+    recorded = json.loads(meta_path.read_text()).get("plan_sha256")
+    if recorded is None:
+        return True
+    radius = float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025)))
+    return recorded == plan_hash(plan_dataset(data, mpm), solver_config(mpm), radius)
+
+
 def generate_dataset(
     data: Mapping[str, Any],
     mpm: Mapping[str, Any],

@@ -1,0 +1,16 @@
+model_checkpoint:
+  _target_: lightning.pytorch.callbacks.ModelCheckpoint
+  dirpath: ${paths.output_dir}/checkpoints
+  filename: "best-{step}"
+  monitor: val/rollout_mse
+  mode: min
+  save_top_k: 1
+  save_last: true
+  auto_insert_metric_name: false
+lr_monitor:
+  _target_: lightning.pytorch.callbacks.LearningRateMonitor
+  logging_interval: step
+rollout_media:
+  _target_: matgns.callbacks.RolloutMedia
+  every_n_validations: 2
+  dirpath: ${paths.output_dir}/media

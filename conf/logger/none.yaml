@@ -1,0 +1,2 @@
+# No loggers (tests, quick checks).
+{}

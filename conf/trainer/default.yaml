@@ -1,0 +1,14 @@
+# lightning.Trainer arguments (lightning-hydra-template layout).
+_target_: lightning.pytorch.trainer.Trainer
+default_root_dir: ${paths.output_dir}
+accelerator: auto
+devices: 1
+max_steps: ${scale.train.max_steps}
+max_epochs: -1
+val_check_interval: ${scale.train.val_check_interval}
+check_val_every_n_epoch: null
+log_every_n_steps: 25
+gradient_clip_val: null
+deterministic: false
+enable_progress_bar: ${progress}
+num_sanity_val_steps: 0

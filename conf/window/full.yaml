@@ -1,0 +1,3 @@
+# One-step samples from every frame of every trajectory.
+kind: full
+bound: null

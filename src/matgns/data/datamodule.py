@@ -1,0 +1,292 @@
+"""Lightning data module of the GNS: one-step training samples, whole trajectories for rollouts.
+
+``dataset_dir`` holds ``metadata.json`` and the split files, either matgns HDF5 (``train.h5``,
+``valid.h5``, ``test.h5``) or the reference format (``train.npz``, ...; detected by suffix, HDF5 first).
+Training uses ``OneStepDataset`` over the train split within a window (``full`` or ``early``); validation
+rolls out the ``valid`` split (the ``test`` split if there is no ``valid``), testing the ``test`` split.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import lightning as L
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+
+from matgns.data.npz_format import load_metadata_json
+from matgns.data.samples import (
+    MATERIAL_FEATURES,
+    HDF5Source,
+    MemorySource,
+    OneStepDataset,
+    TrajectoryDataset,
+    TrajectorySource,
+    check_window,
+    collate_graphs,
+    fit_material_normalization,
+    material_features,
+)
+from matgns.data.stats import REFERENCE_METADATA_KEYS, STATS_KEYS
+from matgns.data.store import DatasetError
+
+__all__ = ["GNSDataModule", "select_per_material"]
+
+log = logging.getLogger(__name__)
+
+SPLITS = ("train", "valid", "test")
+FORMATS = {".h5": "hdf5", ".npz": "npz"}
+
+
+def _default_num_workers() -> int:
+    return min(2, os.cpu_count() or 1)
+
+
+def select_per_material(source: TrajectorySource, n: int | None, vary: str | None = None) -> list[int]:
+    """Indices of the first ``n`` trajectories (split order) of each distinct material (all if ``n`` is None).
+
+    The material of a trajectory is ``material[vary]`` when the dataset names its varied key (metadata
+    ``vary``), otherwise its whole material dict.
+    """
+    if n is None:
+        return list(range(len(source)))
+    if int(n) < 1:
+        raise ValueError(f"n_per_material={n} must be >= 1 (or None for all trajectories)")
+    kept: list[int] = []
+    seen: dict[Any, int] = {}
+    for i in range(len(source)):
+        material = source.material(i)
+        if vary is not None and vary in material:
+            key: Any = round(float(material[vary]), 9)
+        else:
+            key = tuple(sorted((k, round(float(v), 9) if isinstance(v, (int, float)) else v)
+                               for k, v in material.items()))  # fmt: skip
+        if seen.get(key, 0) < int(n):
+            seen[key] = seen.get(key, 0) + 1
+            kept.append(i)
+    short = {k: c for k, c in seen.items() if c < int(n)}
+    if short:
+        log.warning("n_per_material=%d: some materials have fewer trajectories in train: %s", int(n), short)
+    return kept
+
+
+class GNSDataModule(L.LightningDataModule):
+    """Train/val/test data of a GNS (see module docs).
+
+    ``window_kind`` / ``window_bound``: one-step sample window (``bound`` in units of tau_c, for
+    ``early``). ``material_keys``: material features fed to the model (``()``: none, pretraining);
+    normalised with ``material_normalization`` if given (e.g. restored from a checkpoint), otherwise with
+    mean/std fitted on the distinct values of the (selected) train trajectories. ``n_per_material``: keep
+    only the first n train trajectories of each material (data-budget studies). ``rollout_max_frames``:
+    truncate validation/test trajectories. ``allow_pickle`` / ``material_feature`` apply to ``.npz``.
+    """
+
+    def __init__(
+        self,
+        dataset_dir: str | os.PathLike[str],
+        *,
+        batch_size: int = 2,
+        rollout_batch_size: int = 1,
+        num_workers: int | None = None,
+        pin_memory: bool | None = None,
+        window_kind: str = "full",
+        window_bound: float | None = None,
+        material_keys: Sequence[str] = (),
+        material_normalization: Mapping[str, Sequence[float]] | None = None,
+        n_per_material: int | None = None,
+        rollout_max_frames: int | None = None,
+        seed: int = 0,
+        allow_pickle: bool = False,
+        material_feature: str = "tan_phi",
+    ) -> None:
+        super().__init__()
+        self.dataset_dir = Path(dataset_dir)
+        if int(batch_size) < 1 or int(rollout_batch_size) < 1:
+            raise ValueError(f"batch_size={batch_size} and rollout_batch_size={rollout_batch_size} must be >= 1")
+        self.batch_size = int(batch_size)
+        self.rollout_batch_size = int(rollout_batch_size)
+        self.num_workers = _default_num_workers() if num_workers is None else int(num_workers)
+        if self.num_workers < 0:
+            raise ValueError(f"num_workers={num_workers} must be >= 0")
+        cuda = torch.cuda.is_available()
+        self.pin_memory = cuda if pin_memory is None else bool(pin_memory) and cuda
+        check_window(window_kind, window_bound)
+        self.window_kind = window_kind
+        self.window_bound = window_bound
+        self.material_keys = tuple(material_keys)
+        for key in self.material_keys:  # unknown names fail here, before any file is opened
+            if key not in MATERIAL_FEATURES:
+                raise ValueError(f"material key {key!r} is not supported; allowed: {', '.join(MATERIAL_FEATURES)}")
+        self._given_normalization = None
+        if material_normalization is not None:
+            self._given_normalization = {k: (float(v[0]), float(v[1])) for k, v in material_normalization.items()}
+        if n_per_material is not None and int(n_per_material) < 1:
+            raise ValueError(f"n_per_material={n_per_material} must be >= 1 (or None for all trajectories)")
+        self.n_per_material = None if n_per_material is None else int(n_per_material)
+        self.rollout_max_frames = rollout_max_frames
+        self.seed = int(seed)
+        self.allow_pickle = bool(allow_pickle)
+        self.material_feature = material_feature
+        self.format, self.split_paths = self._find_splits()
+        self._metadata = load_metadata_json(self.dataset_dir / "metadata.json", required=REFERENCE_METADATA_KEYS)
+        self.material_normalization: dict[str, tuple[float, float]] | None = self._given_normalization
+        self.train_dataset: OneStepDataset | None = None
+        self.val_dataset: TrajectoryDataset | None = None
+        self.test_dataset: TrajectoryDataset | None = None
+
+    # ------------------------------------------------------------------------------------------ files
+
+    def _find_splits(self) -> tuple[str, dict[str, Path]]:
+        folder = self.dataset_dir
+        if not folder.is_dir():
+            raise FileNotFoundError(f"dataset_dir {folder} does not exist or is not a folder")
+        found = sorted(p.name for p in folder.iterdir())
+        paths: dict[str, Path] = {}
+        suffix = fmt = ""
+        for suffix, fmt in FORMATS.items():  # noqa: B007 (the matching pair is used below)
+            paths = {s: folder / f"{s}{suffix}" for s in SPLITS if (folder / f"{s}{suffix}").is_file()}
+            if paths:
+                break
+        if not paths:
+            raise FileNotFoundError(
+                f"dataset_dir {folder} holds no split file (expected train/valid/test .h5 or .npz); "
+                f"found: {found or 'nothing'}"
+            )
+        if "train" not in paths:
+            raise FileNotFoundError(f"dataset_dir {folder}: no train{suffix} split; found: {found}")
+        if "valid" not in paths and "test" not in paths:
+            raise FileNotFoundError(
+                f"dataset_dir {folder}: neither valid{suffix} nor test{suffix} (needed for rollouts); found: {found}"
+            )
+        if not (folder / "metadata.json").is_file():
+            raise FileNotFoundError(f"dataset_dir {folder}: no metadata.json; found: {found}")
+        return fmt, paths
+
+    def _source(self, split: str) -> TrajectorySource:
+        path = self.split_paths[split]
+        if self.format == "npz":
+            source: TrajectorySource = MemorySource.from_npz(
+                path, self._metadata, allow_pickle=self.allow_pickle, material_feature=self.material_feature
+            )
+        else:
+            source = HDF5Source(path)
+        dim = int(self._metadata["dim"])
+        for i, name in enumerate(source.names):
+            if source.dim(i) != dim:
+                raise DatasetError(
+                    f"{path}: trajectory '{name}' has positions of dim {source.dim(i)} but "
+                    f"{self.dataset_dir / 'metadata.json'} says dim={dim}"
+                )
+        return source
+
+    # ------------------------------------------------------------------------------------- properties
+
+    @property
+    def metadata(self) -> dict[str, Any]:
+        """The dataset's ``metadata.json`` (bounds, sequence_length, connectivity radius, dim, dt, stats)."""
+        return dict(self._metadata)
+
+    @property
+    def normalization_stats(self) -> dict[str, torch.Tensor]:
+        """``vel_mean``, ``vel_std``, ``acc_mean``, ``acc_std`` float32 [dim] (per-frame units)."""
+        return {k: torch.tensor(self._metadata[k], dtype=torch.float32) for k in STATS_KEYS}
+
+    @property
+    def material_dim(self) -> int:
+        return len(self.material_keys)
+
+    # ------------------------------------------------------------------------------------------ setup
+
+    def setup(self, stage: str | None = None) -> None:
+        if self.train_dataset is None:
+            train = self._source("train")
+            vary = self._metadata.get("vary")
+            selected = select_per_material(train, self.n_per_material, vary)
+            if self.material_normalization is None and self.material_keys:
+                feats = [material_features(train.material(i), self.material_keys, dtype=np.float64) for i in selected]
+                self.material_normalization = fit_material_normalization(
+                    {k: [f[j] for f in feats] for j, k in enumerate(self.material_keys)}
+                )
+                log.info("material normalization fitted on train (distinct values): %s", self.material_normalization)
+                single = [k for k, (_, std) in self.material_normalization.items() if std <= 1e-8]
+                if single:
+                    log.warning("material feature(s) %s take a single value in train: std floored at 1e-8, so any "
+                                "other value normalises to a huge number", single)  # fmt: skip
+            self.train_dataset = OneStepDataset(
+                train, window_kind=self.window_kind, window_bound=self.window_bound, material_keys=self.material_keys,
+                material_normalization=self.material_normalization, trajectories=selected,
+            )  # fmt: skip
+            if self.n_per_material is not None:
+                log.info("n_per_material=%d: %d of %d train trajectories kept", self.n_per_material,
+                         len(selected), len(train))  # fmt: skip
+            log.info("train %s", self.train_dataset.summary())
+        rollout_kwargs = {
+            "material_keys": self.material_keys,
+            "material_normalization": self.material_normalization,
+            "max_frames": self.rollout_max_frames,
+        }
+        if self.val_dataset is None:
+            split = "valid" if "valid" in self.split_paths else "test"
+            if split == "test":
+                log.warning("%s has no valid split: validating on the test split", self.dataset_dir)
+            self.val_dataset = TrajectoryDataset(self._source(split), **rollout_kwargs)
+            log.info("val: %d trajectories from %s", len(self.val_dataset), self.split_paths[split])
+        if self.test_dataset is None and stage in (None, "test", "predict"):
+            split = "test" if "test" in self.split_paths else "valid"
+            self.test_dataset = TrajectoryDataset(self._source(split), **rollout_kwargs)
+            log.info("test: %d trajectories from %s", len(self.test_dataset), self.split_paths[split])
+
+    # ------------------------------------------------------------------------------------ dataloaders
+
+    def _loader(self, dataset: Any, batch_size: int, shuffle: bool) -> DataLoader:
+        generator = None
+        if shuffle:
+            generator = torch.Generator()
+            generator.manual_seed(self.seed)
+        return DataLoader(
+            dataset, batch_size=batch_size, shuffle=shuffle, generator=generator, collate_fn=collate_graphs,
+            num_workers=self.num_workers, pin_memory=self.pin_memory,
+            persistent_workers=self.num_workers > 0,
+        )  # fmt: skip
+
+    def _need(self, dataset: Any, what: str) -> Any:
+        if dataset is None:
+            raise RuntimeError(f"GNSDataModule.{what}: call setup() first")
+        return dataset
+
+    def train_dataloader(self) -> DataLoader:
+        return self._loader(self._need(self.train_dataset, "train_dataloader"), self.batch_size, shuffle=True)
+
+    def val_dataloader(self) -> DataLoader:
+        return self._loader(self._need(self.val_dataset, "val_dataloader"), self.rollout_batch_size, shuffle=False)
+
+    def test_dataloader(self) -> DataLoader:
+        return self._loader(self._need(self.test_dataset, "test_dataloader"), self.rollout_batch_size, shuffle=False)
+
+    def state_dict(self) -> dict[str, Any]:
+        """Stored in Lightning checkpoints: the material normalization and the data set-up."""
+        return {
+            "material_keys": list(self.material_keys),
+            "material_normalization": self.material_normalization,
+            "window_kind": self.window_kind,
+            "window_bound": self.window_bound,
+            "n_per_material": self.n_per_material,
+        }
+
+    def load_state_dict(self, state_dict: dict[str, Any]) -> None:
+        """Resuming: Lightning calls this after ``setup``, so a stored normalization that differs is only
+        reported (pass ``material_normalization=`` to the constructor to reuse a checkpoint's)."""
+        norm = state_dict.get("material_normalization")
+        if norm is None:
+            return
+        stored = {k: tuple(float(x) for x in v) for k, v in norm.items()}
+        if self.material_normalization is None:
+            self.material_normalization = stored
+        elif stored != self.material_normalization:
+            log.warning("checkpoint material normalization %s differs from this data module's %s",
+                        stored, self.material_normalization)  # fmt: skip

@@ -1,0 +1,104 @@
+"""Lightning wrapper of the GNS: noisy one-step training, rollout validation, exponential learning-rate decay."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import lightning as L
+import torch
+
+from matgns.data.trajectory import KINEMATIC_TYPE
+from matgns.metrics import MaskedMSE, RolloutMSE
+from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
+from matgns.rollout import RolloutResult, rollout
+
+
+def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -> float:
+    """The reference schedule as a factor of ``lr``: lr * 0.1^(step / decay_steps), never below ``lr_min``."""
+    return max(lr_min / lr, 0.1 ** (step / decay_steps))
+
+
+class GNSModule(L.LightningModule):
+    """Pretrains a GNS on one-step samples; validates with full rollouts of the validation trajectories.
+
+    Everything needed to rebuild the network (sizes, dataset statistics and bounds, material normalisation)
+    is in the hyperparameters, so ``GNSModule.load_from_checkpoint(path)`` needs nothing else.
+    """
+
+    def __init__(
+        self,
+        model: Mapping[str, Any],
+        metadata: Mapping[str, Any],
+        optimizer: Mapping[str, Any] | None = None,
+        validation: Mapping[str, Any] | None = None,
+        material: Mapping[str, Any] | None = None,
+    ):
+        super().__init__()
+        self.save_hyperparameters()
+        self.gns = GNS(GNSConfig.from_dict(model), metadata)
+        self.opt = {"lr": 1e-4, "decay_steps": 5e6, "lr_min": 1e-6} | dict(optimizer or {})
+        self.val = {"rollout_steps": 100, "one_step_frames": 16} | dict(validation or {})
+        self.val_acc_mse = MaskedMSE()
+        self.val_pos_mse = MaskedMSE()
+        self.val_rollout = RolloutMSE(max_steps=max(1, int(self.val["rollout_steps"])))
+        self.last_rollout: dict[str, torch.Tensor] | None = None
+        self.rollout_failures: list[dict] = []
+
+    # ------------------------------------------------------------------ training
+    def forward(self, position_seq, particle_type, batch, material=None):
+        return self.gns(position_seq, particle_type, batch, material)
+
+    def one_step_loss(self, sample: Mapping[str, torch.Tensor]) -> torch.Tensor:
+        """MSE of the normalised acceleration over non-kinematic particles, on noisy inputs."""
+        types = sample["particle_type"]
+        noisy, target = noisy_training_pair(self.gns, sample["position_seq"], sample["target_position"], types)
+        pred = self.gns(noisy, types, sample["batch"], sample.get("material"))
+        mask = types != KINEMATIC_TYPE
+        return ((pred - target) ** 2)[mask].mean()
+
+    def training_step(self, sample: Mapping[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
+        loss = self.one_step_loss(sample)
+        self.log("train/loss", loss, prog_bar=True, batch_size=int(sample["ptr"].numel() - 1))
+        self.log("train/lr", self.optimizers().param_groups[0]["lr"], batch_size=1)
+        return loss
+
+    def configure_optimizers(self):
+        lr = float(self.opt["lr"])
+        optimizer = torch.optim.Adam(self.parameters(), lr=lr)
+        decay, floor = float(self.opt["decay_steps"]), float(self.opt["lr_min"])
+        schedule = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda step: exponential_decay(step, lr, decay, floor))
+        return {"optimizer": optimizer, "lr_scheduler": {"scheduler": schedule, "interval": "step"}}
+
+    # ------------------------------------------------------------------ validation
+    def validation_step(self, trajectories: Mapping[str, torch.Tensor], batch_idx: int) -> None:
+        positions = trajectories["positions"]  # [T, N, D], graphs concatenated along N
+        types, graph, material = trajectories["particle_type"], trajectories["batch"], trajectories.get("material")
+        length = self.gns.config.input_sequence_length
+        mask = types != KINEMATIC_TYPE
+        # One-step errors (teacher forcing) on evenly spaced frames.
+        frames = torch.linspace(length, positions.shape[0] - 1, int(self.val["one_step_frames"])).long().unique()
+        for t in frames.tolist():
+            seq = positions[t - length : t].transpose(0, 1)
+            pred = self.gns(seq, types, graph, material)
+            self.val_acc_mse.update(pred, self.gns.target_acceleration(seq, positions[t]), mask)
+            self.val_pos_mse.update(self.gns.next_positions(seq, pred), positions[t], mask)
+        steps = min(int(self.val["rollout_steps"]), positions.shape[0] - length)
+        result: RolloutResult = rollout(self.gns, positions, types, graph, material, num_steps=steps)
+        if result.failure is not None:
+            self.rollout_failures.append(result.failure | {"batch_idx": batch_idx})
+        self.val_rollout.update(result.positions, positions, length, mask)
+        if batch_idx == 0:
+            self.last_rollout = {"predicted": result.positions.detach().cpu(), "truth": positions.detach().cpu(),
+                                 "batch": graph.detach().cpu(), "particle_type": types.detach().cpu()}  # fmt: skip
+
+    def on_validation_epoch_end(self) -> None:
+        self.log("val/one_step_acc_mse", self.val_acc_mse.compute())
+        self.log("val/one_step_pos_mse", self.val_pos_mse.compute())
+        for key, value in self.val_rollout.compute().items():
+            self.log(f"val/rollout_mse_{key}" if key != "mean" else "val/rollout_mse", value, prog_bar=key == "mean")
+        self.log("val/rollout_failures", float(len(self.rollout_failures)))
+        self.val_acc_mse.reset()
+        self.val_pos_mse.reset()
+        self.val_rollout.reset()
+        self.rollout_failures = []

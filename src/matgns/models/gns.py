@@ -1,0 +1,241 @@
+"""The graph network simulator (Sanchez-Gonzalez et al. 2020) with the reference GNS feature construction.
+
+Inputs follow the reference implementations (DeepMind learning_to_simulate; geoelements gns after its
+December 2024 edge-update fix) so their datasets, metadata and checkpoints make sense here:
+
+* node features: the 5 most recent velocities (per-frame differences, dt = 1), normalised with the dataset's
+  velocity statistics; the distances of the latest position to the lower and upper bound of each axis over
+  the connectivity radius R, clipped to [-1, 1]; a learned particle-type embedding; optional material
+  features (the multi-task baseline) -> 30 (+ M) in 2D;
+* edge features: relative displacement (sender - receiver) / R and its norm -> 3 in 2D;
+* encoder MLPs, ``num_message_passing`` unshared interaction blocks (edge MLP on [x_i, x_j, e_ij], sum
+  aggregation, node MLP on [x_i, sum], LayerNorm, residuals on nodes and edges), a decoder MLP without
+  LayerNorm -> normalised acceleration; x' = x + v + a in per-frame units.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+import torch
+from torch import nn
+from torch_geometric.nn import MessagePassing
+
+from matgns.data.trajectory import KINEMATIC_TYPE
+from matgns.graph import radius_graph
+from matgns.models.mlp import MLP
+
+INPUT_SEQUENCE_LENGTH = 6
+
+
+@dataclass(frozen=True)
+class GNSConfig:
+    """Sizes of the network; defaults are the reference GNS (latent 128, 10 blocks, 2 hidden layers of 128)."""
+
+    dim: int = 2
+    latent_dim: int = 128
+    hidden_dim: int = 128
+    mlp_hidden_layers: int = 2
+    num_message_passing: int = 10
+    num_particle_types: int = 9
+    type_embedding_dim: int = 16
+    material_dim: int = 0
+    connectivity_radius: float = 0.025
+    noise_std: float = 6.7e-4
+    max_neighbors: int = 128
+    input_sequence_length: int = INPUT_SEQUENCE_LENGTH
+
+    def __post_init__(self) -> None:
+        checks = (
+            ("dim", self.dim in (2, 3), "2 or 3"),
+            ("latent_dim", self.latent_dim >= 1, ">= 1"),
+            ("hidden_dim", self.hidden_dim >= 1, ">= 1"),
+            ("mlp_hidden_layers", self.mlp_hidden_layers >= 1, ">= 1"),
+            ("num_message_passing", self.num_message_passing >= 1, ">= 1"),
+            ("num_particle_types", self.num_particle_types >= 1, ">= 1"),
+            ("type_embedding_dim", self.type_embedding_dim >= 0, ">= 0"),
+            ("material_dim", self.material_dim >= 0, ">= 0"),
+            ("connectivity_radius", self.connectivity_radius > 0, "> 0 m"),
+            ("noise_std", self.noise_std >= 0, ">= 0"),
+            ("max_neighbors", self.max_neighbors >= 1, ">= 1"),
+            ("input_sequence_length", self.input_sequence_length >= 2, ">= 2 frames"),
+        )
+        for key, ok, allowed in checks:
+            if not ok:
+                raise ValueError(f"model.{key}={getattr(self, key)!r} is outside the allowed range {allowed}")
+
+    @property
+    def num_velocities(self) -> int:
+        return self.input_sequence_length - 1
+
+    @property
+    def node_in_dim(self) -> int:
+        return self.num_velocities * self.dim + 2 * self.dim + self.type_embedding_dim + self.material_dim
+
+    @property
+    def edge_in_dim(self) -> int:
+        return self.dim + 1
+
+    @classmethod
+    def from_dict(cls, values: Mapping[str, Any]) -> GNSConfig:
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ValueError(f"unknown model key(s) {unknown}; allowed: {sorted(known)}")
+        return cls(**dict(values))
+
+
+class InteractionBlock(MessagePassing):
+    """One message-passing step: e' = e + f([x_i, x_j, e]), x' = x + g([x_i, sum_j e'_ij]) (PyG idiom)."""
+
+    def __init__(self, latent_dim: int, hidden_dim: int, mlp_hidden_layers: int):
+        super().__init__(aggr="add")
+        self.edge_mlp = MLP(3 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
+        self.node_mlp = MLP(2 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
+
+    def forward(self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        e_new = self.edge_updater(edge_index, x=x, e=e)
+        aggregated = self.propagate(edge_index, e=e_new, size=(x.shape[0], x.shape[0]))
+        x_new = self.node_mlp(torch.cat([x, aggregated], dim=-1))
+        return x + x_new, e + e_new
+
+    def edge_update(self, x_i: torch.Tensor, x_j: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+        return self.edge_mlp(torch.cat([x_i, x_j, e], dim=-1))
+
+    def message(self, e: torch.Tensor) -> torch.Tensor:
+        return e
+
+
+class GNS(nn.Module):
+    """Encoder-processor-decoder that maps the last positions of every particle to its next acceleration.
+
+    Dataset statistics and bounds are buffers, so a checkpoint carries everything needed to run it.
+    """
+
+    def __init__(self, config: GNSConfig, metadata: Mapping[str, Any]):
+        super().__init__()
+        self.config = config
+        c = config
+        dim = int(metadata["dim"])
+        if dim != c.dim:
+            raise ValueError(f"dataset dim={dim} differs from model.dim={c.dim}")
+        noise = c.noise_std
+        keys = ("vel_mean", "vel_std", "acc_mean", "acc_std")
+        stats = {k: torch.as_tensor(metadata[k], dtype=torch.float32) for k in keys}
+        for key, value in stats.items():
+            if value.shape != (dim,):
+                raise ValueError(f"metadata.{key} has shape {tuple(value.shape)}; expected ({dim},)")
+        self.register_buffer("vel_mean", stats["vel_mean"])
+        self.register_buffer("vel_std", torch.sqrt(stats["vel_std"] ** 2 + noise**2))
+        self.register_buffer("acc_mean", stats["acc_mean"])
+        self.register_buffer("acc_std", torch.sqrt(stats["acc_std"] ** 2 + noise**2))
+        bounds = torch.as_tensor(metadata["bounds"], dtype=torch.float32)
+        if bounds.shape != (dim, 2):
+            raise ValueError(f"metadata.bounds has shape {tuple(bounds.shape)}; expected ({dim}, 2)")
+        self.register_buffer("bounds", bounds)
+
+        self.type_embedding = nn.Embedding(c.num_particle_types, c.type_embedding_dim) if c.type_embedding_dim else None
+        self.node_encoder = MLP(c.node_in_dim, c.hidden_dim, c.latent_dim, c.mlp_hidden_layers)
+        self.edge_encoder = MLP(c.edge_in_dim, c.hidden_dim, c.latent_dim, c.mlp_hidden_layers)
+        self.processor = nn.ModuleList(
+            InteractionBlock(c.latent_dim, c.hidden_dim, c.mlp_hidden_layers) for _ in range(c.num_message_passing)
+        )
+        self.decoder = MLP(c.latent_dim, c.hidden_dim, c.dim, c.mlp_hidden_layers, layer_norm=False)
+
+    # ------------------------------------------------------------------ features
+    def build_graph(self, positions: torch.Tensor, batch: torch.Tensor) -> torch.Tensor:
+        """Neighbours within R (self included) of the latest positions, per graph."""
+        return radius_graph(positions, self.config.connectivity_radius, batch, loop=True,
+                            max_num_neighbors=self.config.max_neighbors)  # fmt: skip
+
+    def node_features(
+        self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+        material: torch.Tensor | None = None,
+    ) -> torch.Tensor:  # fmt: skip
+        """[N, 5 D + 2 D + embedding + M] from positions [N, 6, D] (see the module docstring)."""
+        velocities = position_seq[:, 1:] - position_seq[:, :-1]
+        parts = [((velocities - self.vel_mean) / self.vel_std).flatten(1)]
+        last = position_seq[:, -1]
+        radius = self.config.connectivity_radius
+        lower = (last - self.bounds[:, 0]) / radius
+        upper = (self.bounds[:, 1] - last) / radius
+        parts.append(torch.clamp(torch.cat([lower, upper], dim=-1), -1.0, 1.0))
+        if self.type_embedding is not None:
+            parts.append(self.type_embedding(particle_type))
+        if self.config.material_dim:
+            if material is None or material.shape[-1] != self.config.material_dim:
+                got = None if material is None else tuple(material.shape)
+                raise ValueError(f"model expects material features of size {self.config.material_dim}; got {got}")
+            parts.append(material[batch])
+        return torch.cat(parts, dim=-1)
+
+    def edge_features(self, positions: torch.Tensor, edge_index: torch.Tensor) -> torch.Tensor:
+        senders, receivers = edge_index
+        displacement = (positions[senders] - positions[receivers]) / self.config.connectivity_radius
+        return torch.cat([displacement, displacement.norm(dim=-1, keepdim=True)], dim=-1)
+
+    # ------------------------------------------------------------------ network
+    def forward(
+        self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+        material: torch.Tensor | None = None, edge_index: torch.Tensor | None = None,
+    ) -> torch.Tensor:  # fmt: skip
+        """Normalised acceleration [N, D] of every particle."""
+        last = position_seq[:, -1]
+        if edge_index is None:
+            edge_index = self.build_graph(last, batch)
+        x = self.node_encoder(self.node_features(position_seq, particle_type, batch, material))
+        e = self.edge_encoder(self.edge_features(last, edge_index))
+        for block in self.processor:
+            x, e = block(x, edge_index, e)
+        return self.decoder(x)
+
+    def next_positions(self, position_seq: torch.Tensor, normalised_acceleration: torch.Tensor) -> torch.Tensor:
+        """Semi-implicit Euler in per-frame units: x' = x + v + a."""
+        acceleration = normalised_acceleration * self.acc_std + self.acc_mean
+        last = position_seq[:, -1]
+        return last + (last - position_seq[:, -2]) + acceleration
+
+    def predict_positions(
+        self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+        material: torch.Tensor | None = None,
+    ) -> torch.Tensor:  # fmt: skip
+        return self.next_positions(position_seq, self(position_seq, particle_type, batch, material))
+
+    def target_acceleration(self, position_seq: torch.Tensor, target_position: torch.Tensor) -> torch.Tensor:
+        """The normalised acceleration that takes position_seq to target_position (noise-corrected inputs)."""
+        acceleration = target_position - 2.0 * position_seq[:, -1] + position_seq[:, -2]
+        return (acceleration - self.acc_mean) / self.acc_std
+
+
+def random_walk_noise(
+    position_seq: torch.Tensor, particle_type: torch.Tensor, noise_std: float, generator: torch.Generator | None = None
+) -> torch.Tensor:
+    """Position noise [N, 6, D] from a random walk on the 5 velocities (the reference GNS training noise).
+
+    Each velocity gets N(0, (noise_std / sqrt(5))^2) per step, accumulated, so the last velocity carries std
+    ``noise_std``; the first position is left clean and kinematic particles get none.
+    """
+    n, length, dim = position_seq.shape
+    num_velocities = length - 1
+    step = torch.randn((n, num_velocities, dim), generator=generator, device=position_seq.device,
+                       dtype=position_seq.dtype) * (noise_std / num_velocities**0.5)  # fmt: skip
+    velocity_noise = torch.cumsum(step, dim=1)
+    position_noise = torch.cat([torch.zeros_like(velocity_noise[:, :1]), torch.cumsum(velocity_noise, dim=1)], dim=1)
+    return position_noise * (particle_type != KINEMATIC_TYPE)[:, None, None].to(position_noise.dtype)
+
+
+def noisy_training_pair(
+    model: GNS, position_seq: torch.Tensor, target_position: torch.Tensor, particle_type: torch.Tensor,
+    generator: torch.Generator | None = None,
+) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
+    """(noisy inputs, normalised target acceleration): the target is corrected for the noise on the last
+    position, so the model learns to undo its own drift, as in the reference."""
+    noise = random_walk_noise(position_seq, particle_type, model.config.noise_std, generator)
+    noisy = position_seq + noise
+    return noisy, model.target_acceleration(noisy, target_position + noise[:, -1])
+
+
+def config_dict(config: GNSConfig) -> dict[str, Any]:
+    return asdict(config)
