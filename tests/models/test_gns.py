@@ -31,7 +31,8 @@ def test_parameter_count_matches_the_reference_formula():
     c = GNSConfig()
     model = GNS(c, META)
     latent, hidden = c.latent_dim, c.hidden_dim
-    block = mlp_params([3 * latent, hidden, hidden, latent], True) + mlp_params([2 * latent, hidden, hidden, latent], True)
+    edge_mlp = mlp_params([3 * latent, hidden, hidden, latent], True)
+    block = edge_mlp + mlp_params([2 * latent, hidden, hidden, latent], True)
     expected = (
         c.num_particle_types * c.type_embedding_dim
         + mlp_params([30, hidden, hidden, latent], True)
