@@ -28,7 +28,7 @@ progress: true
 loader:
   batch_size: ${scale.train.batch_size}
   rollout_batch_size: 1
-  num_workers: 2
+  num_workers: ${scale.train.num_workers}
   n_per_material: null
   rollout_max_frames: null
 # Material features the model sees (the multi-task baseline); () for pretraining on one material.

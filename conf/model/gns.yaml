@@ -7,7 +7,7 @@ net:
   num_message_passing: ${scale.model.num_message_passing}
   num_particle_types: 9
   type_embedding_dim: 16
-  noise_std: 6.7e-4
+  noise_std: ${scale.model.noise_std}   # random-walk velocity noise (reference 6.7e-4; see scale/cpu.yaml)
   max_neighbors: 128
   # connectivity_radius and material_dim are taken from the dataset and material_keys
 optimizer:

@@ -8,10 +8,16 @@ connectivity_radius: 0.0225
 model:
   latent_dim: 64
   num_message_passing: 10
+  # The reference noise 6.7e-4 is ~2x this data's velocity std (3.5e-4) and 37x its acceleration std: at a CPU
+  # budget the model then only learns to undo the noise and its rollouts barely move (measured: 4 mm of 157 mm
+  # after 5,000 steps, rollout MSE 3.5e-4 = no better than freezing). 1e-4 moves (130 of 157 mm, 1.6e-4 at 1,500).
+  noise_std: 1.0e-4
+# Measured here: 145 ms per step of 2 samples (~900 particles, ~7 edges each), so 5,000 steps take ~13 min.
 train:
   batch_size: 2
   lr: 1.0e-3
-  decay_steps: 6000
-  max_steps: 6000
+  decay_steps: 5000
+  max_steps: 5000
   val_check_interval: 1000
   rollout_steps: 100
+  num_workers: 0        # loading is light; on 2 cores worker processes only compete with torch's threads

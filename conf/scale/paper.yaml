@@ -6,6 +6,7 @@ connectivity_radius: 0.020
 model:
   latent_dim: 128
   num_message_passing: 10
+  noise_std: 6.7e-4
 train:
   batch_size: 2
   lr: 1.0e-4
@@ -13,3 +14,4 @@ train:
   max_steps: 2000000
   val_check_interval: 10000
   rollout_steps: 300
+  num_workers: 4

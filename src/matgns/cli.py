@@ -71,29 +71,34 @@ def _offline_wandb(cfg: DictConfig) -> None:
             os.environ["WANDB_MODE"] = "offline"
 
 
-def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig) -> str | None:
-    """``last`` finds the newest ``checkpoints/last.ckpt`` among this task's runs."""
+def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -> str | None:
+    """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task``."""
     if ckpt_path in (None, "", "null"):
         return None
-    if ckpt_path == "last":
-        runs = sorted(Path(cfg.paths.log_dir, cfg.task_name).glob("**/checkpoints/last.ckpt"), key=os.path.getmtime)
+    if ckpt_path in ("last", "best"):
+        root = Path(cfg.paths.log_dir, task)
+        pattern = "last.ckpt" if ckpt_path == "last" else "best-*.ckpt"
+        runs = sorted(root.glob(f"**/checkpoints/{pattern}"), key=os.path.getmtime)
         if not runs:
-            raise FileNotFoundError(f"ckpt_path=last: no last.ckpt under {Path(cfg.paths.log_dir, cfg.task_name)}")
+            raise FileNotFoundError(f"ckpt_path={ckpt_path}: no {pattern} under {root}; train first or give a path")
         return str(runs[-1])
     if not Path(ckpt_path).exists():
         raise FileNotFoundError(f"ckpt_path={ckpt_path} does not exist")
     return str(ckpt_path)
 
 
-def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None):
+def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None, **overrides):
+    """The GNSDataModule of a train / evaluate config (``loader``, ``window``, ``material_keys``, ``seed``)."""
     from matgns.data.datamodule import GNSDataModule
 
-    loader = OmegaConf.to_container(cfg.loader, resolve=True)
-    return GNSDataModule(
-        dataset_dir, window_kind=cfg.window.kind, window_bound=cfg.window.bound,
-        material_keys=list(cfg.material_keys), material_normalization=material_normalization, seed=int(cfg.seed),
-        **loader,
-    )  # fmt: skip
+    kwargs = OmegaConf.to_container(cfg.loader, resolve=True) if "loader" in cfg else {}
+    kwargs |= {
+        "window_kind": cfg.window.kind if "window" in cfg else "full",
+        "window_bound": cfg.window.bound if "window" in cfg else None,
+        "material_keys": list(cfg.get("material_keys", [])),
+        "seed": int(cfg.get("seed", 0)),
+    }
+    return GNSDataModule(dataset_dir, material_normalization=material_normalization, **(kwargs | overrides))
 
 
 def run_train(cfg: DictConfig) -> dict:
@@ -139,7 +144,7 @@ def run_train(cfg: DictConfig) -> dict:
     trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks)
     for logger in loggers:
         logger.log_hyperparams(OmegaConf.to_container(cfg, resolve=True) | {"n_parameters": n_params})
-    trainer.fit(module, datamodule=datamodule, ckpt_path=_resolve_ckpt(cfg.ckpt_path, cfg))
+    trainer.fit(module, datamodule=datamodule, ckpt_path=_resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name))
 
     ckpt = trainer.checkpoint_callback
     best = getattr(ckpt, "best_model_path", "") or ""
@@ -163,3 +168,34 @@ def run_train(cfg: DictConfig) -> dict:
                      steps, traj["name"], mse)  # fmt: skip
     print(f"checkpoints: best {best or '-'} | last {last or '-'}\nlogs: {cfg.paths.output_dir}")
     return result
+
+
+def run_evaluate(cfg: DictConfig) -> dict:
+    """Roll out a checkpoint on ``cfg.split`` of the dataset and write metrics, rollouts, GIFs and plots."""
+    from matgns.data.samples import TrajectoryDataset
+    from matgns.evaluation import evaluate_split
+    from matgns.lit import GNSModule
+
+    ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, "train")
+    if ckpt is None:
+        raise ValueError("ckpt_path is required (a path, `last` or `best`)")
+    module = GNSModule.load_from_checkpoint(ckpt, map_location="cpu")
+    material = module.hparams.get("material") or {}
+    keys = list(material.get("keys", []))
+    datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
+                                  material_keys=keys, rollout_max_frames=cfg.max_frames,
+                                  allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
+    if cfg.split not in datamodule.split_paths:
+        raise ValueError(f"split={cfg.split!r} not in {cfg.dataset_dir}; available: {sorted(datamodule.split_paths)}")
+    dataset = TrajectoryDataset(datamodule._source(cfg.split), material_keys=keys,
+                                material_normalization=datamodule.material_normalization or None,
+                                max_frames=cfg.max_frames)  # fmt: skip
+    out = Path(cfg.paths.output_dir)
+    report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count), save_pkl=bool(cfg.save_pkl),
+                            one_step_frames=int(cfg.one_step_frames))  # fmt: skip
+    s = report["summary"]
+    print(f"checkpoint {ckpt}\n{cfg.split}: {len(report['trajectories'])} trajectories, "
+          f"rollout MSE {s['rollout_mse']:.3g}, one-step position MSE {s['one_step_pos_mse']:.3g}, "
+          f"acceleration MSE {s['one_step_acc_mse']:.3g}\n"
+          f"wrote {out}/metrics.json, metrics.csv, rollouts.h5, runout_height.png and GIFs")  # fmt: skip
+    return report

@@ -60,7 +60,6 @@ class GNSModule(L.LightningModule):
     def training_step(self, sample: Mapping[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
         loss = self.one_step_loss(sample)
         self.log("train/loss", loss, prog_bar=True, batch_size=int(sample["ptr"].numel() - 1))
-        self.log("train/lr", self.optimizers().param_groups[0]["lr"], batch_size=1)
         return loss
 
     def configure_optimizers(self):

@@ -382,6 +382,24 @@ def _as_source(source: TrajectorySource | str | os.PathLike[str]) -> TrajectoryS
 class _SplitDataset(Dataset):
     """Shared set-up: a source, a subset of its trajectories and their material feature vectors."""
 
+    @classmethod
+    def from_npz(
+        cls,
+        npz_path: str | os.PathLike[str],
+        metadata: Mapping[str, Any] | str | os.PathLike[str] | None = None,
+        allow_pickle: bool = False,
+        *,
+        material_feature: str = "tan_phi",
+        scene_defaults: Mapping[str, Any] | None = None,
+        **kwargs: Any,
+    ) -> _SplitDataset:
+        """The same dataset over a reference/plain ``.npz`` split, loaded into memory (see ``iter_npz``)."""
+        source = MemorySource.from_npz(
+            npz_path, metadata, allow_pickle=allow_pickle, material_feature=material_feature,
+            scene_defaults=scene_defaults,
+        )  # fmt: skip
+        return cls(source, **kwargs)
+
     def __init__(
         self,
         source: TrajectorySource | str | os.PathLike[str],
@@ -470,24 +488,6 @@ class OneStepDataset(_SplitDataset):
                 "target; raise window.bound or use window.kind=full)"
             )
 
-    @classmethod
-    def from_npz(
-        cls,
-        npz_path: str | os.PathLike[str],
-        metadata: Mapping[str, Any] | str | os.PathLike[str] | None = None,
-        allow_pickle: bool = False,
-        *,
-        material_feature: str = "tan_phi",
-        scene_defaults: Mapping[str, Any] | None = None,
-        **kwargs: Any,
-    ) -> OneStepDataset:
-        """Same dataset over a reference/plain ``.npz`` split, loaded into memory (see ``iter_npz``)."""
-        source = MemorySource.from_npz(
-            npz_path, metadata, allow_pickle=allow_pickle, material_feature=material_feature,
-            scene_defaults=scene_defaults,
-        )  # fmt: skip
-        return cls(source, **kwargs)
-
     def _window_text(self) -> str:
         if self.window_kind == "full":
             return "full (t >= 6)"
@@ -569,24 +569,6 @@ class TrajectoryDataset(_SplitDataset):
             trajectories=trajectories,
         )  # fmt: skip
         self.max_frames = None if max_frames is None else int(max_frames)
-
-    @classmethod
-    def from_npz(
-        cls,
-        npz_path: str | os.PathLike[str],
-        metadata: Mapping[str, Any] | str | os.PathLike[str] | None = None,
-        allow_pickle: bool = False,
-        *,
-        material_feature: str = "tan_phi",
-        scene_defaults: Mapping[str, Any] | None = None,
-        **kwargs: Any,
-    ) -> TrajectoryDataset:
-        """Same dataset over a reference/plain ``.npz`` split, loaded into memory."""
-        source = MemorySource.from_npz(
-            npz_path, metadata, allow_pickle=allow_pickle, material_feature=material_feature,
-            scene_defaults=scene_defaults,
-        )  # fmt: skip
-        return cls(source, **kwargs)
 
     def __len__(self) -> int:
         return len(self.trajectory_ids)

@@ -1,0 +1,22 @@
+# @package _global_
+# Primary config of `python evaluate.py ckpt_path=...`: roll out a trained GNS on a split and write metrics,
+# rollouts, GIFs and runout / height plots into the run folder.
+defaults:
+  - _self_
+  - paths: default
+  - hydra: default
+  - mpm: default
+  - scale: cpu
+  - data: pretrain
+  - optional experiment: null
+
+task_name: evaluate
+# A checkpoint path, or `last` / `best` for the newest last.ckpt / best-*.ckpt of the train task.
+ckpt_path: last
+dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
+split: test
+max_frames: null        # truncate trajectories (null: whole trajectories)
+render_count: 2         # side-by-side GIFs (ground truth vs GNS) for the first trajectories
+save_pkl: false         # also the reference rollout pickles (initial_positions, predicted_rollout, ...)
+one_step_frames: 32
+allow_pickle: false

@@ -1,0 +1,154 @@
+"""Evaluate a trained GNS on a split: per-trajectory metrics, saved rollouts, GIFs and runout / height plots."""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import pickle
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from matgns.atomic import atomic_path, atomic_write
+from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
+from matgns.metrics import HORIZONS
+from matgns.rollout import rollout
+
+log = logging.getLogger("matgns")
+
+
+def runout_and_height(positions: np.ndarray, particle_type: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame: the deposit's horizontal extent (max x - min x) and its height (max y), in metres."""
+    pts = positions if particle_type is None else positions[:, particle_type != KINEMATIC_TYPE]
+    return pts[..., 0].max(axis=1) - pts[..., 0].min(axis=1), pts[..., 1].max(axis=1)
+
+
+def trajectory_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int,
+                       particle_type: np.ndarray) -> dict[str, float]:  # fmt: skip
+    """Rollout position MSE averaged over the predicted frames and at the standard horizons."""
+    mask = particle_type != KINEMATIC_TYPE
+    frames = min(len(predicted), len(truth))
+    err = ((predicted[input_length:frames, mask] - truth[input_length:frames, mask]) ** 2).mean(axis=(1, 2))
+    out = {"rollout_mse": float(err.mean()) if len(err) else float("nan"), "rollout_steps": int(len(err))}
+    for h in HORIZONS:
+        if h <= len(err):
+            out[f"rollout_mse_h{h}"] = float(err[h - 1])
+    return out
+
+
+def one_step_errors(model, positions: torch.Tensor, particle_type: torch.Tensor, material: torch.Tensor | None,
+                    frames: int = 32) -> dict[str, float]:  # fmt: skip
+    """Teacher-forced one-step normalised-acceleration and position MSE on evenly spaced frames."""
+    length = model.config.input_sequence_length
+    batch = torch.zeros(positions.shape[1], dtype=torch.long)
+    mask = particle_type != KINEMATIC_TYPE
+    acc, pos = [], []
+    with torch.inference_mode():
+        for t in torch.linspace(length, positions.shape[0] - 1, frames).long().unique().tolist():
+            seq = positions[t - length : t].transpose(0, 1)
+            pred = model(seq, particle_type, batch, material)
+            acc.append(float(((pred - model.target_acceleration(seq, positions[t])) ** 2)[mask].mean()))
+            pos.append(float(((model.next_positions(seq, pred) - positions[t]) ** 2)[mask].mean()))
+    return {"one_step_acc_mse": float(np.mean(acc)), "one_step_pos_mse": float(np.mean(pos))}
+
+
+def plot_runout_height(rows: Sequence[Mapping[str, Any]], path: Path) -> Path:
+    """Normalised runout (L - L0) / L0 and height H / H0 against t / tau_c, prediction vs truth."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 4), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_l, ax_h = fig.subplots(1, 2)
+    for k, row in enumerate(rows):
+        color = f"C{k % 10}"
+        t = row["t_over_tau"]
+        for ax, key, norm in ((ax_l, "runout", "L0"), (ax_h, "height", "H0")):
+            ref = row[norm]
+            shift = ref if key == "runout" else 0.0
+            truth = (np.asarray(row[f"{key}_true"]) - shift) / ref
+            pred = (np.asarray(row[f"{key}_pred"]) - shift) / ref
+            ax.plot(t[: len(truth)], truth, color=color, lw=1.5, label=f"{row['name']} MPM" if k < 4 else None)
+            ax.plot(t[: len(pred)], pred, color=color, lw=1.2, ls="--", label=f"{row['name']} GNS" if k < 4 else None)
+    ax_l.set(xlabel="t / tau_c", ylabel="(L - L0) / L0", title="runout")
+    ax_h.set(xlabel="t / tau_c", ylabel="H / H0", title="height")
+    ax_l.legend(fontsize=7)
+    for ax in (ax_l, ax_h):
+        ax.grid(alpha=0.3)
+    with atomic_path(path, keep_suffix=True) as tmp:
+        fig.savefig(tmp, dpi=120)
+    return path
+
+
+def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2, save_pkl: bool = False,
+                   one_step_frames: int = 32) -> dict[str, Any]:  # fmt: skip
+    """Roll out every trajectory of ``dataset`` (a TrajectoryDataset) and write the evaluation outputs."""
+    from matgns.data.store import assemble_split, write_part
+    from matgns.viz import animate
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    model.eval()
+    length = model.config.input_sequence_length
+    rows, predictions, pickles = [], [], []
+    for i in range(len(dataset)):
+        traj = dataset[i]
+        positions, types = traj["positions"], traj["particle_type"]
+        n = positions.shape[1]
+        material = traj["material"][None] if traj["material"].numel() else None
+        result = rollout(model, positions, types, torch.zeros(n, dtype=torch.long), material)
+        pred, truth = result.positions.numpy(), positions.numpy()
+        types_np = types.numpy()
+        row: dict[str, Any] = {"name": traj["name"]} | trajectory_metrics(pred, truth, length, types_np)
+        row |= one_step_errors(model, positions, types, material, one_step_frames)
+        row["failure"] = result.failure
+        runout_t, height_t = runout_and_height(truth, types_np)
+        runout_p, height_p = runout_and_height(pred, types_np)
+        tau = float(traj["tau_c"])
+        row |= {"L0": float(runout_t[0]), "H0": float(height_t[0]),
+                "t_over_tau": np.arange(len(truth)) * float(traj["frame_dt"]) / tau,
+                "runout_true": runout_t, "height_true": height_t, "runout_pred": runout_p, "height_pred": height_p,
+                "final_runout_error": float(abs(runout_p[-1] - runout_t[len(runout_p) - 1]) / runout_t[0])}  # fmt: skip
+        rows.append(row)
+        scene = {"H0": float(height_t[0]), "L0": float(runout_t[0]), "g": 9.81, "frame_dt": float(traj["frame_dt"])}
+        predictions.append(Trajectory(traj["name"], pred, types_np, scene=scene))
+        if save_pkl:
+            pickles.append({"initial_positions": truth[:length].transpose(1, 0, 2), "predicted_rollout": pred[length:],
+                            "ground_truth_rollout": truth[length:], "particle_types": types_np})  # fmt: skip
+        if i < render_count:
+            gt = Trajectory("MPM", truth[: len(pred)], types_np, scene=scene)
+            animate([gt, Trajectory("GNS", pred, types_np, scene=scene)], out / f"rollout_{traj['name']}.gif",
+                    stride=4, labels=["MPM (ground truth)", "GNS"])  # fmt: skip
+        log.info("%s: rollout MSE %.3g over %d steps%s", traj["name"], row["rollout_mse"], row["rollout_steps"],
+                 "" if result.failure is None else f" (stopped: {result.failure})")  # fmt: skip
+
+    parts = out / "parts"
+    for traj in predictions:
+        write_part(parts, traj)
+    assemble_split(parts, [t.name for t in predictions], out / "rollouts.h5", {"source": "matgns.evaluate"})
+    for p in parts.glob("*"):
+        p.unlink()
+    parts.rmdir()
+    if save_pkl:
+        for traj, record in zip(predictions, pickles):
+            with atomic_path(out / f"rollout_{traj.name}.pkl") as tmp, open(tmp, "wb") as f:
+                pickle.dump(record, f)
+    scalar_keys = [k for k, v in rows[0].items() if isinstance(v, int | float) and not isinstance(v, bool)]
+    table = [{"name": r["name"], **{k: r[k] for k in scalar_keys}, "failed": r["failure"] is not None} for r in rows]
+
+    def write_csv(tmp: Path) -> None:
+        with open(tmp, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(table[0]))
+            writer.writeheader()
+            writer.writerows(table)
+
+    atomic_write(out / "metrics.csv", write_csv)
+    summary = {k: float(np.nanmean([r[k] for r in rows])) for k in scalar_keys if k not in ("L0", "H0")}
+    report = {"summary": summary, "trajectories": [dict(t, failure=r["failure"]) for t, r in zip(table, rows)]}
+    atomic_write(out / "metrics.json", lambda tmp: tmp.write_text(json.dumps(report, indent=1)))
+    plot_runout_height(rows, out / "runout_height.png")
+    return report

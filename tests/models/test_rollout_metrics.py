@@ -1,0 +1,93 @@
+"""Rollout mechanics (shapes, kinematic particles, NaN / escape reports) and the torchmetrics metrics."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+
+from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
+from matgns.lit import exponential_decay
+from matgns.metrics import MaskedMSE, RolloutMSE
+from matgns.models.gns import GNS, GNSConfig
+from matgns.rollout import rollout
+
+META = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [1e-3, 1e-3],
+        "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4]}  # fmt: skip
+
+
+class ConstantAcceleration(GNS):
+    """A GNS whose prediction is a fixed normalised acceleration: rollouts become analytic."""
+
+    def __init__(self, acc: tuple[float, float]):
+        super().__init__(GNSConfig(latent_dim=8, hidden_dim=8, num_message_passing=1, noise_std=0.0), META)
+        self.acc = torch.tensor(acc)
+
+    def forward(self, position_seq, particle_type, batch, material=None, edge_index=None):
+        return self.acc.expand(position_seq.shape[0], 2)
+
+
+def straight_line(frames: int, n: int, v=(1e-3, 0.0)) -> torch.Tensor:
+    x0 = torch.rand(n, 2) * 0.2 + 0.4
+    return torch.stack([x0 + k * torch.tensor(v) for k in range(frames)])
+
+
+def test_rollout_is_analytic_for_a_known_model_and_batches_graphs():
+    model = ConstantAcceleration((0.0, -1.0))  # a = -1e-4 per frame^2 in y
+    truth = straight_line(30, 10)
+    batch = torch.tensor([0] * 4 + [1] * 6)
+    out = rollout(model, truth, torch.full((10,), SAND_TYPE), batch)
+    assert out.failure is None and out.positions.shape == (30, 10, 2)
+    assert torch.equal(out.positions[:6], truth[:6])
+    k = torch.arange(1, 25, dtype=torch.float32)
+    expected_y = truth[5, :, 1][None] - 1e-4 * (k * (k + 1) / 2)[:, None]  # sum of the velocity decrements
+    torch.testing.assert_close(out.positions[6:, :, 1], expected_y, atol=1e-5, rtol=0)  # float32 over 24 steps
+    torch.testing.assert_close(out.positions[6:, :, 0], truth[6:, :, 0], atol=1e-5, rtol=0)
+
+
+def test_kinematic_particles_follow_the_ground_truth():
+    model = ConstantAcceleration((5.0, 5.0))
+    truth = straight_line(12, 5)
+    types = torch.tensor([KINEMATIC_TYPE, SAND_TYPE, SAND_TYPE, KINEMATIC_TYPE, SAND_TYPE])
+    out = rollout(model, truth, types, torch.zeros(5, dtype=torch.long))
+    assert torch.equal(out.positions[:, 0], truth[:, 0]) and torch.equal(out.positions[:, 3], truth[:, 3])
+    assert not torch.allclose(out.positions[-1, 1], truth[-1, 1])
+
+
+def test_escape_and_nan_are_reported_with_their_step():
+    model = ConstantAcceleration((0.0, -300.0))  # -0.03 per frame^2: leaves the floor within a few steps
+    truth = straight_line(40, 3)
+    truth[:, :, 1] = 0.05
+    out = rollout(model, truth, torch.full((3,), SAND_TYPE), torch.zeros(3, dtype=torch.long))
+    assert out.failure is not None and out.failure["reason"] == "left the domain"
+    # y_k = 0.05 - 0.03 k (k + 1) / 2 drops below -R = -0.025 at k = 2 (0.05 - 0.09).
+    assert out.failure["step"] == 2 and out.num_frames == 6 + 1
+    nan_model = ConstantAcceleration((float("nan"), 0.0))
+    out = rollout(nan_model, straight_line(10, 2), torch.full((2,), SAND_TYPE), torch.zeros(2, dtype=torch.long))
+    assert out.failure["reason"] == "non-finite" and out.failure["step"] == 1
+
+
+def test_rollout_needs_the_input_window():
+    with pytest.raises(ValueError, match="at least 6 frames"):
+        rollout(ConstantAcceleration((0, 0)), straight_line(4, 2), torch.full((2,), SAND_TYPE),
+                torch.zeros(2, dtype=torch.long))  # fmt: skip
+
+
+def test_masked_mse_and_rollout_mse_by_horizon():
+    m = MaskedMSE()
+    m.update(torch.tensor([[1.0, 1.0], [3.0, 3.0]]), torch.zeros(2, 2), torch.tensor([True, False]))
+    assert m.compute().item() == pytest.approx(1.0)
+    r = RolloutMSE(max_steps=20, horizons=(1, 5, 10, 50))
+    truth = torch.zeros(16, 4, 2)
+    pred = truth.clone()
+    pred[6:] += torch.arange(1, 11, dtype=torch.float32)[:, None, None]  # error k at predicted step k
+    r.update(pred, truth, 6)
+    out = r.compute()
+    assert out["h1"].item() == pytest.approx(1.0) and out["h5"].item() == pytest.approx(25.0)
+    assert out["h10"].item() == pytest.approx(100.0) and "h50" not in out
+    assert out["mean"].item() == pytest.approx(sum(k * k for k in range(1, 11)) / 10)
+
+
+def test_learning_rate_schedule_decays_tenfold_per_decay_steps_to_a_floor():
+    assert exponential_decay(0, 1e-4, 5e6, 1e-6) == 1.0
+    assert exponential_decay(5_000_000, 1e-4, 5e6, 1e-6) == pytest.approx(0.1)
+    assert exponential_decay(50_000_000, 1e-4, 5e6, 1e-6) == pytest.approx(0.01)  # floor 1e-6 / 1e-4

@@ -1,0 +1,99 @@
+"""End to end on a tiny dataset: train (Hydra compose, in process), reload, evaluate (the real entry point)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from matgns.cli import run_train
+from matgns.data.store import TrajectoryStore
+from matgns.lit import GNSModule
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
+        "scale.train.max_steps=6", "scale.train.val_check_interval=3", "scale.train.rollout_steps=8",
+        "progress=false", "final_check_steps=10", "trainer.log_every_n_steps=1"]  # fmt: skip
+
+
+def compose_train(tmp: Path, *overrides: str):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return compose("train", overrides=[*TINY, f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+                                           f"paths.output_dir={tmp / 'logs' / 'train' / 'run'}", *overrides])  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("e2e")
+    result = run_train(compose_train(tmp, "logger=csv"))
+    return tmp, result
+
+
+def test_train_generates_the_missing_dataset_trains_and_checks_a_rollout(trained):
+    tmp, result = trained
+    assert (tmp / "data" / "smoke_cpu" / "train.h5").exists()
+    assert Path(result["last_checkpoint"]).exists() and Path(result["best_checkpoint"]).exists()
+    assert result["final_rollout"]["failure"] is None and result["final_rollout"]["steps"] == 10
+    metrics = (tmp / "logs" / "train" / "run" / "csv" / "metrics.csv").read_text()
+    for key in ("train/loss", "val/rollout_mse", "val/one_step_acc_mse", "val/one_step_pos_mse", "val/rollout_mse_h5"):
+        assert key in metrics
+    assert list((tmp / "logs" / "train" / "run" / "media").glob("rollout_step*.png"))
+
+
+def test_reloaded_checkpoint_predicts_identically(trained):
+    _, result = trained
+    ckpt = result["last_checkpoint"]
+    a = GNSModule.load_from_checkpoint(ckpt, map_location="cpu").gns.eval()
+    b = GNSModule.load_from_checkpoint(ckpt, map_location="cpu").gns.eval()
+    with TrajectoryStore(Path(ckpt).parents[4] / "data" / "smoke_cpu" / "valid.h5") as store:
+        traj = store.read(0)
+    seq = torch.as_tensor(traj.positions[:6]).transpose(0, 1)
+    types = torch.as_tensor(traj.particle_type)
+    batch = torch.zeros(len(types), dtype=torch.long)
+    with torch.no_grad():
+        assert torch.equal(a(seq, types, batch), b(seq, types, batch))
+    assert a.config.connectivity_radius == pytest.approx(0.0225)
+    torch.testing.assert_close(a.bounds, torch.tensor([[0.0, 1.0], [0.0, 1.0]]))
+
+
+def test_wandb_logger_runs_offline_without_network(tmp_path):
+    cfg = compose_train(tmp_path, "logger=default", "scale.train.max_steps=2", "scale.train.val_check_interval=2")
+    env = {k: os.environ.pop(k) for k in ("WANDB_API_KEY",) if k in os.environ}
+    try:
+        result = run_train(cfg)
+    finally:
+        os.environ.update(env)
+    assert Path(result["last_checkpoint"]).exists()
+    assert list((tmp_path / "logs" / "train" / "run" / "wandb").glob("offline-run-*"))
+
+
+def test_evaluate_script_writes_metrics_rollouts_plots_and_gifs(trained, tmp_path):
+    tmp, result = trained
+    out = tmp_path / "eval"
+    cmd = [sys.executable, str(ROOT / "evaluate.py"), "experiment=smoke", f"paths.data_dir={tmp / 'data'}",
+           f"ckpt_path={result['last_checkpoint']}", f"hydra.run.dir={out}", "split=test", "render_count=1",
+           "save_pkl=true"]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=os.environ | {"PROJECT_ROOT": str(ROOT)})
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = json.loads((out / "metrics.json").read_text())
+    assert len(report["trajectories"]) == 1
+    row = report["trajectories"][0]
+    assert row["rollout_steps"] == 15 and np.isfinite(row["rollout_mse"]) and "rollout_mse_h10" in row
+    assert (out / "metrics.csv").read_text().startswith("name,")
+    with TrajectoryStore(out / "rollouts.h5") as store:
+        assert store.read(0).positions.shape[0] == 21  # 20 frames plus the initial one
+    assert (out / "runout_height.png").stat().st_size > 0
+    assert list(out.glob("rollout_*.gif")) and list(out.glob("rollout_*.pkl"))
+    assert "rollout MSE" in run.stdout
+
+
+def test_debug_fast_dev_run(tmp_path):
+    result = run_train(compose_train(tmp_path, "debug=fdr"))
+    assert "final_rollout" not in result
