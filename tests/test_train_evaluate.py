@@ -25,8 +25,9 @@ TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_messag
 
 def compose_train(tmp: Path, *overrides: str):
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        return compose("train", overrides=[*TINY, f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
-                                           f"paths.output_dir={tmp / 'logs' / 'train' / 'run'}", *overrides])  # fmt: skip
+        paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+                 f"paths.output_dir={tmp / 'logs' / 'train' / 'run'}"]  # fmt: skip
+        return compose("train", overrides=[*TINY, *paths, *overrides])
 
 
 @pytest.fixture(scope="module")
