@@ -25,9 +25,10 @@ SCALES = {
     "cpu": (0.0125, 0.0225, 64, 10),
     "paper": (0.00625, 0.020, 128, 10),
 }
+# A box large enough for the biggest column at a fixed spacing, so the neighbour count stays that of the scale.
 META = {
     "dim": 2,
-    "bounds": [[0.0, 1.0], [0.0, 1.0]],
+    "bounds": [[0.0, 10.0], [0.0, 10.0]],
     "vel_mean": [0.0, 0.0],
     "vel_std": [3e-4, 3e-4],
     "acc_mean": [0.0, 0.0],
@@ -42,7 +43,6 @@ def column(n: int, spacing: float, seed: int = 0) -> torch.Tensor:
     ix, iy = np.meshgrid(np.arange(side), np.arange(ny))
     rng = np.random.default_rng(seed)
     pts = np.stack([ix.ravel(), iy.ravel()], 1) * spacing + spacing / 2
-    pts = pts / max(1.0, pts.max() / 0.98)  # keep inside the box (denser for the largest N)
     pts += rng.uniform(-0.05, 0.05, pts.shape) * spacing
     v = rng.normal(scale=3e-4, size=pts.shape)
     return torch.tensor(np.stack([pts + k * v for k in range(6)], 1), dtype=torch.float32)
@@ -117,8 +117,10 @@ def main() -> None:
             GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius),
             META,
         )
-        seq = torch.cat([column(n, spacing, 0), column(n, spacing, 1)])
-        batch = torch.repeat_interleave(torch.arange(2), n)
+        a, b = column(n, spacing, 0), column(n, spacing, 1)
+        seq = torch.cat([a, b])
+        batch = torch.repeat_interleave(torch.arange(2), torch.tensor([len(a), len(b)]))
+        n = len(a)
         t = train_step_timing(model, seq, batch, repeats)
         truth = torch.cat([column(n, spacing, 0).transpose(0, 1)] * 4)[: 6 + (5 if args.quick else 20)]
         one = torch.zeros(n, dtype=torch.long)

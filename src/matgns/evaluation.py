@@ -137,8 +137,11 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
         for traj, record in zip(predictions, pickles):
             with atomic_path(out / f"rollout_{traj.name}.pkl") as tmp, open(tmp, "wb") as f:
                 pickle.dump(record, f)
-    scalar_keys = [k for k, v in rows[0].items() if isinstance(v, int | float) and not isinstance(v, bool)]
-    table = [{"name": r["name"], **{k: r[k] for k in scalar_keys}, "failed": r["failure"] is not None} for r in rows]
+    scalar_keys = list(dict.fromkeys(k for r in rows for k, v in r.items()
+                                     if isinstance(v, int | float) and not isinstance(v, bool)))  # fmt: skip
+    # A rollout that stopped early has no value at the horizons it did not reach: NaN there.
+    table = [{"name": r["name"], **{k: r.get(k, float("nan")) for k in scalar_keys}, "failed": r["failure"] is not None}
+             for r in rows]  # fmt: skip
 
     def write_csv(tmp: Path) -> None:
         with open(tmp, "w", newline="") as f:
@@ -147,7 +150,8 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
             writer.writerows(table)
 
     atomic_write(out / "metrics.csv", write_csv)
-    summary = {k: float(np.nanmean([r[k] for r in rows])) for k in scalar_keys if k not in ("L0", "H0")}
+    summary = {k: float(np.nanmean([t[k] for t in table])) for k in scalar_keys if k not in ("L0", "H0")}
+    summary["failed_rollouts"] = sum(t["failed"] for t in table)
     report = {"summary": summary, "trajectories": [dict(t, failure=r["failure"]) for t, r in zip(table, rows)]}
     atomic_write(out / "metrics.json", lambda tmp: tmp.write_text(json.dumps(report, indent=1)))
     plot_runout_height(rows, out / "runout_height.png")
