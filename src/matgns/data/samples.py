@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 import math
 import os
+from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -201,42 +202,51 @@ def fit_material_normalization(values: Mapping[str, Iterable[float]]) -> dict[st
 # ------------------------------------------------------------------------------------------------ sources
 
 
-class TrajectorySource:
+class TrajectorySource(ABC):
     """What the datasets read from: per-trajectory frame counts, positions, types, material and scene."""
 
     description: str = "trajectories"
 
     @property
+    @abstractmethod
     def names(self) -> list[str]:
-        raise NotImplementedError
+        ...
 
     @property
+    @abstractmethod
     def metadata(self) -> dict[str, Any]:
-        raise NotImplementedError
+        ...
 
     def __len__(self) -> int:
         return len(self.names)
 
+    @abstractmethod
     def num_frames(self, i: int) -> int:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def num_particles(self, i: int) -> int:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def dim(self, i: int) -> int:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def read_positions(self, i: int, frames: slice = slice(None)) -> np.ndarray:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def particle_type(self, i: int) -> np.ndarray:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def material(self, i: int) -> dict[str, Any]:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def scene(self, i: int) -> dict[str, Any]:
-        raise NotImplementedError
+        ...
 
 
 class MemorySource(TrajectorySource):

@@ -26,6 +26,7 @@ from torch_geometric.nn import MessagePassing
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.graph import radius_graph
 from matgns.models.mlp import MLP
+from matgns.validation import check_ranges
 
 INPUT_SEQUENCE_LENGTH = 6
 
@@ -62,9 +63,7 @@ class GNSConfig:
             ("max_neighbors", self.max_neighbors >= 1, ">= 1"),
             ("input_sequence_length", self.input_sequence_length >= 2, ">= 2 frames"),
         )
-        for key, ok, allowed in checks:
-            if not ok:
-                raise ValueError(f"model.{key}={getattr(self, key)!r} is outside the allowed range {allowed}")
+        check_ranges("model", self, checks)
 
     @property
     def num_velocities(self) -> int:

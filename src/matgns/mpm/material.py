@@ -6,6 +6,7 @@ import math
 from dataclasses import asdict, dataclass
 
 from matgns.data.trajectory import MATERIAL_KEYS
+from matgns.validation import check_ranges
 
 
 @dataclass(frozen=True)
@@ -34,10 +35,7 @@ class MohrCoulomb:
             ("tension_cutoff", self.tension_cutoff >= 0.0, ">= 0 Pa"),
             ("dilatancy_angle", 0.0 <= self.dilatancy_angle <= self.friction_angle, "[0, friction_angle]"),
         )
-        for key, ok, allowed in checks:
-            value = getattr(self, key)
-            if not (ok and math.isfinite(value)):
-                raise ValueError(f"material.{key}={value!r} is outside the allowed range {allowed}")
+        check_ranges("material", self, checks, finite=True)
 
     @property
     def shear_modulus(self) -> float:

@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from matgns.validation import check_ranges
+
 
 @dataclass(frozen=True)
 class ColumnScene:
@@ -35,9 +37,7 @@ class ColumnScene:
             ("x0", 0.0 <= self.x0 and self.x0 + self.width <= lx, f"[0, {lx} - width] m (inside the box)"),
             ("jitter", 0.0 <= self.jitter < 0.5, "[0, 0.5) of the point spacing"),
         )
-        for key, ok, allowed in checks:
-            if not ok:
-                raise ValueError(f"scene.{key}={getattr(self, key)!r} is outside the allowed range {allowed}")
+        check_ranges("scene", self, checks)
         if self.width < self.spacing or self.height < self.spacing:
             raise ValueError(
                 f"scene {self.width} x {self.height} m holds no material point at spacing {self.spacing:.4g} m"

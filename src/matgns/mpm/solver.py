@@ -15,6 +15,7 @@ from matgns.mpm import kernels as K
 from matgns.mpm.material import MohrCoulomb, cfl_time_step
 from matgns.mpm.scene import ColumnScene
 from matgns.mpm.warp_setup import init_warp, resolve_device
+from matgns.validation import check_ranges
 
 SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
 TRANSFERS = ("flip", "apic")
@@ -80,9 +81,7 @@ class SolverConfig:
             ("empty_node_mass_fraction", 0.0 <= self.empty_node_mass_fraction < 1.0, "[0, 1)"),
             ("max_cfl_velocity", 0.0 < self.max_cfl_velocity <= 1.0, "(0, 1] cells per step"),
         )
-        for key, ok, allowed in checks:
-            if not ok:
-                raise ValueError(f"mpm.{key}={getattr(self, key)!r} is outside the allowed range {allowed}")
+        check_ranges("mpm", self, checks)
         lx, ly = self.domain
         for name, length in (("domain[0]", lx), ("domain[1]", ly)):
             cells = length / self.cell_size
