@@ -94,14 +94,22 @@ class InteractionBlock(MessagePassing):
         self.edge_mlp = MLP(3 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
         self.node_mlp = MLP(2 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
 
-    def forward(self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        e_new = self.edge_updater(edge_index, x=x, e=e)
+    def forward(
+        self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor, film=None, cond: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """``film`` (a FiLM conditioner) with ``cond`` [N, width] (per-node conditioning rows) modulates Linear
+        layers 2 and 3 of both MLPs; edges take their receiver's row."""
+        edge_cond = None if film is None else cond[edge_index[1]]
+        e_new = self.edge_updater(edge_index, x=x, e=e, film=film, edge_cond=edge_cond)
         aggregated = self.propagate(edge_index, e=e_new, size=(x.shape[0], x.shape[0]))
-        x_new = self.node_mlp(torch.cat([x, aggregated], dim=-1))
+        node_in = torch.cat([x, aggregated], dim=-1)
+        x_new = self.node_mlp(node_in, modulate=None if film is None else film.modulator(cond))
         return x + x_new, e + e_new
 
-    def edge_update(self, x_i: torch.Tensor, x_j: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
-        return self.edge_mlp(torch.cat([x_i, x_j, e], dim=-1))
+    def edge_update(self, x_i: torch.Tensor, x_j: torch.Tensor, e: torch.Tensor, film=None,
+                    edge_cond: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+        modulate = None if film is None else film.modulator(edge_cond)
+        return self.edge_mlp(torch.cat([x_i, x_j, e], dim=-1), modulate=modulate)
 
     def message(self, e: torch.Tensor) -> torch.Tensor:
         return e
@@ -186,9 +194,14 @@ class GNS(nn.Module):
             edge_index = self.build_graph(last, batch)
         x = self.node_encoder(self.node_features(position_seq, particle_type, batch, material))
         e = self.edge_encoder(self.edge_features(last, edge_index))
+        return self.decoder(self.process(x, edge_index, e, batch, material))
+
+    def process(self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor, batch: torch.Tensor,
+                material: torch.Tensor | None) -> torch.Tensor:  # fmt: skip
+        """The message-passing blocks (subclasses condition some of them, e.g. FiLM)."""
         for block in self.processor:
             x, e = block(x, edge_index, e)
-        return self.decoder(x)
+        return x
 
     def next_positions(self, position_seq: torch.Tensor, normalised_acceleration: torch.Tensor) -> torch.Tensor:
         """Semi-implicit Euler in per-frame units: x' = x + v + a."""
