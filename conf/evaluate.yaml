@@ -11,8 +11,10 @@ defaults:
   - optional experiment: null
 
 task_name: evaluate
-# A checkpoint path, or `last` / `best` for the newest last.ckpt / best-*.ckpt of the train task.
+# A checkpoint path, or `last` / `best` for the newest last.ckpt / best-*.ckpt of `ckpt_task`.
 ckpt_path: last
+# Where `last` / `best` look: the runs of this method (pretrain | finetune | film).
+ckpt_task: pretrain
 dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
 split: test
 max_frames: null        # truncate trajectories (null: whole trajectories)

@@ -15,7 +15,8 @@ defaults:
   - debug: null            # fdr (fast_dev_run) | overfit | limit
   - optional experiment: null
 
-task_name: train
+# Run folders per method: outputs/pretrain/..., outputs/finetune/..., outputs/film/...
+task_name: ${model.method}
 seed: 42
 # Resume: a path, or `last` for the newest last.ckpt of this task.
 ckpt_path: null
@@ -31,7 +32,13 @@ loader:
   num_workers: ${scale.train.num_workers}
   n_per_material: null
   rollout_max_frames: null
-# Material features the model sees (the multi-task baseline); () for pretraining on one material.
-material_keys: []
+# Material parameters the model sees: kappa for FiLM (normalised tan phi or c), from the data preset.
+material_keys: ${data.material_keys}
+# Layer-restricted fine-tuning (model=finetune): train the first `layers` blocks, or exactly `blocks` (0-based).
+ablation:
+  layers: null
+  blocks: null
+  encoder: false
+  decoder: false
 # After training: a rollout of the first validation trajectory must stay finite and inside the box.
 final_check_steps: 100

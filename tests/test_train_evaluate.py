@@ -98,3 +98,30 @@ def test_evaluate_script_writes_metrics_rollouts_plots_and_gifs(trained, tmp_pat
 def test_debug_fast_dev_run(tmp_path):
     result = run_train(compose_train(tmp_path, "debug=fdr"))
     assert "final_rollout" not in result
+
+
+def backbone(state: dict) -> dict:
+    return {k: v for k, v in state.items() if k.startswith("gns.") and not k.startswith("gns.film.")}
+
+
+@pytest.mark.parametrize("method", ["finetune", "film"])
+def test_adaptation_methods_train_only_their_parameters(trained, tmp_path, method):
+    """model=finetune (first block) and model=film (conditioner) from the pretrained checkpoint on friction data."""
+    _, pre = trained
+    extra = ["ablation.layers=1"] if method == "finetune" else []
+    cfg = compose_train(tmp_path, f"model={method}", "data=friction", f"model.pretrained={pre['last_checkpoint']}",
+                        "logger=csv", *extra)  # fmt: skip
+    result = run_train(cfg)
+    pretrained = torch.load(pre["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    adapted = torch.load(result["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    module = GNSModule.load_from_checkpoint(result["last_checkpoint"], map_location="cpu")
+    if method == "finetune":
+        block = sum(p.numel() for p in module.gns.processor[0].parameters())
+        assert result["trainable_parameters"] == block
+        changed = {k for k in backbone(adapted) if not torch.equal(adapted[k], pretrained[k])}
+        assert changed and all(k.startswith("gns.processor.0.") for k in changed)
+    else:
+        assert result["trainable_parameters"] == sum(p.numel() for p in module.gns.film.parameters())
+        assert all(torch.equal(v, pretrained[k]) for k, v in backbone(adapted).items())
+        assert module.hparams["material"]["keys"] == ["tan_phi"]
+        assert module.gns.film_config.blocks == 1

@@ -22,3 +22,6 @@ splits:
     values: ${data.source}
     per_value: 2
   test: {values: [375.0, 500.0, 625.0, 750.0, 1000.0, 1125.0, 1250.0, 1375.0], per_value: 15}
+# What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
+material_keys: [cohesion]
+film_blocks: 5

@@ -22,3 +22,6 @@ splits:
     values: ${data.source}
     per_value: 2
   test: {values: [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5], per_value: 15}
+# What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
+material_keys: [tan_phi]
+film_blocks: 1

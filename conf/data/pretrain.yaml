@@ -15,3 +15,6 @@ splits:
   train: {values: null, per_value: 26}
   valid: {values: null, per_value: 2}
   test: {values: null, per_value: 2}
+# What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
+material_keys: []
+film_blocks: 1

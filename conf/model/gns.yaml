@@ -1,4 +1,7 @@
 # The GNS (matgns.models.GNSConfig) and its optimiser. Sizes come from `scale` (cpu: latent 64; paper: 128).
+# method pretrain: a plain GNS trained from scratch on one material.
+method: pretrain
+pretrained: null
 net:
   dim: 2
   latent_dim: ${scale.model.latent_dim}

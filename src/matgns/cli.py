@@ -101,6 +101,16 @@ def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=
     return GNSDataModule(dataset_dir, material_normalization=material_normalization, **(kwargs | overrides))
 
 
+def _adaptation(cfg: DictConfig) -> dict:
+    method = str(cfg.model.get("method", "pretrain"))
+    out: dict = {"method": method}
+    if method == "finetune":
+        out["ablation"] = OmegaConf.to_container(cfg.ablation, resolve=True)
+    if method == "film":
+        out["film"] = OmegaConf.to_container(cfg.model.film, resolve=True) | {"kappa_dim": len(cfg.material_keys)}
+    return out
+
+
 def run_train(cfg: DictConfig) -> dict:
     """Generate the dataset if missing, pretrain the GNS, check a rollout; returns checkpoint and log paths."""
     import lightning as L
@@ -127,14 +137,24 @@ def run_train(cfg: DictConfig) -> dict:
     net = OmegaConf.to_container(cfg.model.net, resolve=True) | {
         "dim": int(meta["dim"]),
         "connectivity_radius": float(meta["default_connectivity_radius"]),
-        "material_dim": len(cfg.material_keys),
+        # Material as a node input is the multi-task baseline's; FiLM takes kappa through its conditioner instead.
+        "material_dim": len(cfg.material_keys) if cfg.model.method == "baseline" else 0,
     }
     norm = datamodule.material_normalization
     module = GNSModule(
         model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
         validation=OmegaConf.to_container(cfg.model.validation, resolve=True),
         material={"keys": list(cfg.material_keys), "normalization": {k: list(v) for k, v in (norm or {}).items()}},
+        adaptation=_adaptation(cfg),
     )  # fmt: skip
+    if cfg.model.method != "pretrain":
+        from matgns.lit import load_pretrained
+
+        pretrained = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
+        if pretrained is None:
+            raise ValueError(f"model={cfg.model.method} needs model.pretrained (a checkpoint, `best` or `last`)")
+        load_pretrained(module, pretrained)
+        log.info("%s from %s", cfg.model.method, pretrained)
     n_params = sum(p.numel() for p in module.parameters())
     trainable = sum(p.numel() for p in module.parameters() if p.requires_grad)
     log.info("GNS: %d parameters (%d trainable)", n_params, trainable)
@@ -149,14 +169,16 @@ def run_train(cfg: DictConfig) -> dict:
     ckpt = trainer.checkpoint_callback
     best = getattr(ckpt, "best_model_path", "") or ""
     last = getattr(ckpt, "last_model_path", "") or ""
-    result = {"best_checkpoint": best, "last_checkpoint": last, "output_dir": str(cfg.paths.output_dir)}
+    result = {"best_checkpoint": best, "last_checkpoint": last, "output_dir": str(cfg.paths.output_dir),
+              "trainable_parameters": trainable}  # fmt: skip
     if int(cfg.final_check_steps) > 0 and not trainer.fast_dev_run:
         traj = datamodule.val_dataset[0]
         model = module.gns.eval()
         n = traj["positions"].shape[1]
         steps = min(int(cfg.final_check_steps), traj["positions"].shape[0] - model.config.input_sequence_length)
-        out = rollout(model, traj["positions"], traj["particle_type"], torch.zeros(n, dtype=torch.long),
-                      traj["material"][None], num_steps=steps)  # fmt: skip
+        material = traj["material"][None] if traj["material"].numel() else None
+        out = rollout(model, traj["positions"], traj["particle_type"], torch.zeros(n, dtype=torch.long), material,
+                      num_steps=steps)  # fmt: skip
         result["final_rollout"] = {"steps": out.num_frames - model.config.input_sequence_length,
                                    "failure": out.failure}  # fmt: skip
         if out.failure is not None:
@@ -176,7 +198,7 @@ def run_evaluate(cfg: DictConfig) -> dict:
     from matgns.evaluation import evaluate_split
     from matgns.lit import GNSModule
 
-    ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, "train")
+    ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
     module = GNSModule.load_from_checkpoint(ckpt, map_location="cpu")

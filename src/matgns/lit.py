@@ -10,8 +10,49 @@ import torch
 
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.metrics import MaskedMSE, RolloutMSE
+from matgns.models.adaptation import restrict_training, trainable_block_ids
+from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
 from matgns.rollout import RolloutResult, rollout
+
+METHODS = ("pretrain", "finetune", "film")
+
+
+def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Mapping[str, Any]) -> GNS:
+    """The network of an adaptation method, with its frozen parameters already frozen.
+
+    ``pretrain``: a plain GNS, all trainable. ``finetune``: a GNS training only the blocks chosen by
+    ``ablation`` (``layers`` = first N, or ``blocks`` = a list; encoder / decoder if asked). ``film``: a FiLM GNS
+    training only its conditioner. Pretrained weights are loaded by the caller (``load_pretrained``), so a
+    checkpoint of any method reloads without the pretraining run.
+    """
+    method = adaptation.get("method", "pretrain")
+    if method not in METHODS:
+        raise ValueError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
+    if method == "film":
+        film = FiLMConfig(**dict(adaptation.get("film") or {}))
+        net = FiLMGNS(config, metadata, film)
+        net.freeze_backbone()
+        return net
+    net = GNS(config, metadata)
+    if method == "finetune":
+        ablation = dict(adaptation.get("ablation") or {})
+        ids = trainable_block_ids(config.num_message_passing, ablation.get("layers"), ablation.get("blocks"))
+        restrict_training(net, ids, bool(ablation.get("encoder", False)), bool(ablation.get("decoder", False)))
+    return net
+
+
+def load_pretrained(module: GNSModule, checkpoint: str) -> None:
+    """Copy a pretraining checkpoint's network into ``module`` (FiLM's conditioner keeps its identity init)."""
+    state = torch.load(checkpoint, map_location="cpu", weights_only=True)["state_dict"]
+    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
+    try:
+        missing, unexpected = module.gns.load_state_dict(weights, strict=False)
+    except RuntimeError as err:  # shape mismatches
+        raise ValueError(f"pretrained={checkpoint} does not match this architecture: {err}") from err
+    if unexpected or any(not k.startswith("film.") for k in missing):
+        raise ValueError(f"pretrained={checkpoint} does not match this architecture: missing {missing[:5]}, "
+                         f"unexpected {unexpected[:5]} (same model sizes and dataset dimensions are required)")
 
 
 def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -> float:
@@ -33,10 +74,11 @@ class GNSModule(L.LightningModule):
         optimizer: Mapping[str, Any] | None = None,
         validation: Mapping[str, Any] | None = None,
         material: Mapping[str, Any] | None = None,
+        adaptation: Mapping[str, Any] | None = None,
     ):
         super().__init__()
         self.save_hyperparameters()
-        self.gns = GNS(GNSConfig.from_dict(model), metadata)
+        self.gns = build_network(GNSConfig.from_dict(model), metadata, adaptation or {"method": "pretrain"})
         self.opt = {"lr": 1e-4, "decay_steps": 5e6, "lr_min": 1e-6} | dict(optimizer or {})
         self.val = {"rollout_steps": 100, "one_step_frames": 16} | dict(validation or {})
         self.val_acc_mse = MaskedMSE()
@@ -64,7 +106,7 @@ class GNSModule(L.LightningModule):
 
     def configure_optimizers(self):
         lr = float(self.opt["lr"])
-        optimizer = torch.optim.Adam(self.parameters(), lr=lr)
+        optimizer = torch.optim.Adam([p for p in self.parameters() if p.requires_grad], lr=lr)
         decay, floor = float(self.opt["decay_steps"]), float(self.opt["lr_min"])
         schedule = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda step: exponential_decay(step, lr, decay, floor))
         return {"optimizer": optimizer, "lr_scheduler": {"scheduler": schedule, "interval": "step"}}

@@ -1,0 +1,9 @@
+# Layer-restricted fine-tuning of a pretrained GNS: only the blocks chosen by `ablation` train
+# (`python train.py -m model=finetune data=friction ablation.layers=1,2,10`).
+defaults:
+  - gns
+method: finetune
+# A checkpoint path, or best / last of the newest pretraining run (outputs/pretrain).
+pretrained: best
+optimizer:
+  lr: 1.0e-4
