@@ -125,3 +125,20 @@ def test_adaptation_methods_train_only_their_parameters(trained, tmp_path, metho
         assert all(torch.equal(v, pretrained[k]) for k, v in backbone(adapted).items())
         assert module.hparams["material"]["keys"] == ["tan_phi"]
         assert module.gns.film_config.blocks == 1
+
+
+def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
+    from matgns.cli import run_analyze
+
+    _, pre = trained
+    full = ["ablation.layers=2", "ablation.encoder=true", "ablation.decoder=true"]
+    cfg = compose_train(tmp_path, "model=finetune", *full, f"model.pretrained={pre['last_checkpoint']}", "logger=csv")
+    tuned = run_train(cfg)
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        acfg = compose("analyze", overrides=[f"analysis.pretrained={pre['last_checkpoint']}",
+                                             f"analysis.finetuned={tuned['last_checkpoint']}",
+                                             f"paths.output_dir={tmp_path / 'analysis'}"])  # fmt: skip
+    result = run_analyze(acfg)
+    assert 0 < result["fraction_for_share"] <= 0.85
+    assert set(result["components"]) >= {"encoder.node", "block0.edge", "block1.node", "decoder"}
+    assert (tmp_path / "analysis" / "sensitivity_cdf.png").exists()

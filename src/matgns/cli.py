@@ -161,6 +161,8 @@ def run_train(cfg: DictConfig) -> dict:
     _offline_wandb(cfg)
     loggers = [instantiate(c) for c in (cfg.get("logger") or {}).values() if c]
     callbacks = [instantiate(c) for c in (cfg.get("callbacks") or {}).values() if c]
+    if not loggers:  # Lightning refuses a learning-rate monitor without a logger
+        callbacks = [c for c in callbacks if type(c).__name__ != "LearningRateMonitor"]
     trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks)
     for logger in loggers:
         logger.log_hyperparams(OmegaConf.to_container(cfg, resolve=True) | {"n_parameters": n_params})
@@ -221,3 +223,19 @@ def run_evaluate(cfg: DictConfig) -> dict:
           f"acceleration MSE {s['one_step_acc_mse']:.3g}\n"
           f"wrote {out}/metrics.json, metrics.csv, rollouts.h5, runout_height.png and GIFs")  # fmt: skip
     return report
+
+
+def run_analyze(cfg: DictConfig) -> dict:
+    """Dispatch ``cfg.analysis.name``; each analysis writes its tables and plots into the run folder."""
+    name = cfg.analysis.name
+    if name == "sensitivity":
+        from matgns.sensitivity import analyse, load_state, write_report
+
+        pre = _resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain")
+        tuned = _resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune")
+        result = analyse(load_state(pre), load_state(tuned), float(cfg.analysis.share))
+        paths = write_report(result, Path(cfg.paths.output_dir))
+        print(f"{100 * result['fraction_for_share']:.2f} % of {result['parameters']} parameters carry "
+              f"{100 * result['share']:.0f} % of the update (the paper: ~6.28 %); wrote {paths['json'].parent}")
+        return result
+    raise ValueError(f"analysis.name={name!r}; allowed: sensitivity")
