@@ -394,21 +394,16 @@ class _SplitDataset(Dataset):
 
     @classmethod
     def from_npz(
-        cls,
-        npz_path: str | os.PathLike[str],
-        metadata: Mapping[str, Any] | str | os.PathLike[str] | None = None,
-        allow_pickle: bool = False,
-        *,
-        material_feature: str = "tan_phi",
-        scene_defaults: Mapping[str, Any] | None = None,
+        cls, npz_path: str | os.PathLike[str], metadata: Mapping[str, Any] | str | os.PathLike[str] | None = None,
         **kwargs: Any,
-    ) -> _SplitDataset:
-        """The same dataset over a reference/plain ``.npz`` split, loaded into memory (see ``iter_npz``)."""
-        source = MemorySource.from_npz(
-            npz_path, metadata, allow_pickle=allow_pickle, material_feature=material_feature,
-            scene_defaults=scene_defaults,
-        )  # fmt: skip
-        return cls(source, **kwargs)
+    ) -> _SplitDataset:  # fmt: skip
+        """The same dataset over a reference/plain ``.npz`` split, loaded into memory.
+
+        ``allow_pickle``, ``material_feature`` and ``scene_defaults`` go to ``MemorySource.from_npz``; every other
+        keyword to the dataset.
+        """
+        options = {k: kwargs.pop(k) for k in ("allow_pickle", "material_feature", "scene_defaults") if k in kwargs}
+        return cls(MemorySource.from_npz(npz_path, metadata, **options), **kwargs)
 
     def __init__(
         self,
