@@ -262,8 +262,3 @@ def generate_dataset(
     write_metadata_json(out / "metadata.json", metadata)
     shutil.rmtree(parts, ignore_errors=True)
     return files
-
-
-def default_workers() -> int:
-    return max(1, min(2, os.cpu_count() or 1))
-

@@ -16,7 +16,7 @@ December 2024 edge-update fix) so their datasets, metadata and checkpoints make 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 from typing import Any
 
 import torch
@@ -247,7 +247,3 @@ def noisy_training_pair(
     noise = random_walk_noise(position_seq, particle_type, model.config.noise_std, generator)
     noisy = position_seq + noise
     return noisy, model.target_acceleration(noisy, target_position + noise[:, -1])
-
-
-def config_dict(config: GNSConfig) -> dict[str, Any]:
-    return asdict(config)
