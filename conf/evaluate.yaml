@@ -17,6 +17,7 @@ ckpt_path: last
 ckpt_task: pretrain
 dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
 split: test
+material: null          # only these values of the varied material key (e.g. material=40); null: all
 max_frames: null        # truncate trajectories (null: whole trajectories)
 render_count: 2         # side-by-side GIFs (ground truth vs GNS) for the first trajectories
 save_pkl: false         # also the reference rollout pickles (initial_positions, predicted_rollout, ...)

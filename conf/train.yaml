@@ -30,8 +30,11 @@ loader:
   batch_size: ${scale.train.batch_size}
   rollout_batch_size: 1
   num_workers: ${scale.train.num_workers}
-  n_per_material: null
+  n_per_material: ${data.n_per_material}
   rollout_max_frames: null
+# Train / validate on these values of the data preset's varied key only (`material=35`, `material=[20,40]`;
+# friction_cohesion: `material=[[25,500]]`); null: all materials of the preset.
+material: null
 # Material parameters the model sees: kappa for FiLM (normalised tan phi or c), from the data preset.
 material_keys: ${data.material_keys}
 # Layer-restricted fine-tuning (model=finetune): train the first `layers` blocks, or exactly `blocks` (0-based).
@@ -42,3 +45,5 @@ ablation:
   decoder: false
 # After training: a rollout of the first validation trajectory must stay finite and inside the box.
 final_check_steps: 100
+# The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default.
+optimized_metric: val/rollout_mse

@@ -142,3 +142,29 @@ def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
     assert 0 < result["fraction_for_share"] <= 0.85
     assert set(result["components"]) >= {"encoder.node", "block0.edge", "block1.node", "decoder"}
     assert (tmp_path / "analysis" / "sensitivity_cdf.png").exists()
+
+
+SMALL_STAGE1 = ["model.stage1.data.splits.train.per_value=2", "model.stage1.data.splits.valid.per_value=1",
+                "model.stage1.data.splits.test.per_value=1"]  # fmt: skip
+
+
+def test_baseline_trains_two_stages_and_resumes_without_redoing_them(tmp_path):
+    """model=baseline: stage 1 on phi = 30 (pretraining data), stage 2 on the friction sources, material as a node
+    input normalised on the sources; a rerun in the same folder skips stage 1 and resumes stage 2."""
+    cfg = compose_train(tmp_path, "model=baseline", "data=friction", "logger=csv", "model.stage1.max_steps=3",
+                        *SMALL_STAGE1)  # fmt: skip
+    result = run_train(cfg)
+    run = Path(result["output_dir"])
+    stage1 = json.loads((run / "stage1" / "train_summary.json").read_text())
+    assert stage1["global_step"] == 3 and "pretrain_cpu" in stage1["data"] and stage1["converged"] is False
+    assert result["stage"] == "stage2" and result["global_step"] == 6 and "smoke_cpu" in result["data"]
+    assert result["initialized_from"] == stage1["best_checkpoint"] and Path(result["last_checkpoint"]).exists()
+    module = GNSModule.load_from_checkpoint(result["last_checkpoint"], map_location="cpu")
+    assert module.gns.config.material_dim == 1
+    mean, std = module.hparams["material"]["normalization"]["tan_phi"]
+    tans = np.tan(np.radians([20.0, 25.0, 35.0, 40.0]))
+    assert mean == pytest.approx(tans.mean()) and std == pytest.approx(tans.std(), rel=0.2)
+    again = run_train(compose_train(tmp_path, "model=baseline", "data=friction", "logger=csv",
+                                    "model.stage1.max_steps=3", *SMALL_STAGE1))  # fmt: skip
+    assert json.loads((run / "stage1" / "train_summary.json").read_text()) == stage1  # not rerun
+    assert again["resumed_from"] == str(run / "stage2" / "checkpoints" / "last.ckpt") and again["global_step"] == 6

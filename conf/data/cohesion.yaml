@@ -25,3 +25,5 @@ splits:
 # What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
 material_keys: [cohesion]
 film_blocks: 5
+# Train trajectories kept per material (data-budget studies: 3 | 6 | 12); null: all.
+n_per_material: null

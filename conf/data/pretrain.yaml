@@ -18,3 +18,5 @@ splits:
 # What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
 material_keys: []
 film_blocks: 1
+# Train trajectories kept per material (data-budget studies: 3 | 6 | 12); null: all.
+n_per_material: null

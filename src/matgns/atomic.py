@@ -7,11 +7,13 @@ only a hidden ``.<name>.*.tmp`` file, never a half-written result.
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 TMP_SUFFIX = ".tmp"
 
@@ -65,3 +67,15 @@ def atomic_write(path: str | os.PathLike[str], writer: Callable[[Path], None]) -
     with atomic_path(path) as tmp:
         writer(tmp)
     return Path(path)
+
+
+def _json_default(obj: Any) -> Any:
+    if hasattr(obj, "tolist"):  # numpy / torch scalars and arrays
+        return obj.tolist()
+    return str(obj)
+
+
+def write_json(path: str | os.PathLike[str], obj: Any) -> Path:
+    """Write ``obj`` as indented JSON atomically (arrays become lists, anything else unknown its ``str``)."""
+    text = json.dumps(obj, indent=2, default=_json_default) + "\n"
+    return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))

@@ -8,27 +8,30 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.atomic import write_json
+
 log = logging.getLogger("matgns")
 
 
-def _generate(cfg: DictConfig, workers: int, batch_size: int) -> dict[str, Path]:
+def generate_from_config(cfg: DictConfig, data: DictConfig, out: Path, workers: int, batch_size: int) -> dict:
+    """Generate the dataset of preset ``data`` with the solver ``cfg.mpm`` into ``out`` (resumable)."""
     from matgns.generation import generate_dataset
     from matgns.mpm.warp_setup import init_warp
 
-    data = OmegaConf.to_container(cfg.data, resolve=True)
+    data_dict = OmegaConf.to_container(data, resolve=True)
     mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
     cache = Path(cfg.paths.cache_dir) / "warp"
     init_warp(cache)
-    files = generate_dataset(data, mpm, Path(cfg.dataset_dir), workers=workers, batch_size=batch_size,
-                             cache_dir=cache, progress=bool(cfg.progress))  # fmt: skip
-    log.info("dataset %s: %s", data["name"], {k: str(v) for k, v in files.items()})
+    files = generate_dataset(data_dict, mpm, out, workers=workers, batch_size=batch_size, cache_dir=cache,
+                             progress=bool(cfg.progress))  # fmt: skip
+    log.info("dataset %s: %s", data_dict["name"], {k: str(v) for k, v in files.items()})
     return files
 
 
 def run_generate(cfg: DictConfig) -> dict[str, Path]:
     """Generate the dataset of ``cfg.data`` with the solver ``cfg.mpm``; optionally export and render it."""
     out = Path(cfg.dataset_dir)
-    files = _generate(cfg, int(cfg.workers), int(cfg.batch_size))
+    files = generate_from_config(cfg, cfg.data, out, int(cfg.workers), int(cfg.batch_size))
     if cfg.export_npz:
         export_reference(out)
     if cfg.render:
@@ -62,7 +65,7 @@ def render_examples(dataset_dir: Path, files: dict[str, Path], count: int) -> li
     return written
 
 
-def _offline_wandb(cfg: DictConfig) -> None:
+def offline_wandb(cfg: DictConfig) -> None:
     """wandb must never hang or fail without network: offline unless a key exists and offline=false."""
     os.environ.setdefault("WANDB_SILENT", "true")
     if "wandb" in (cfg.get("logger") or {}):
@@ -96,107 +99,81 @@ def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=
         "window_kind": cfg.window.kind if "window" in cfg else "full",
         "window_bound": cfg.window.bound if "window" in cfg else None,
         "material_keys": list(cfg.get("material_keys", [])),
+        "materials": OmegaConf.to_container(cfg.material) if OmegaConf.is_config(cfg.get("material")) else
+        cfg.get("material"),
         "seed": int(cfg.get("seed", 0)),
     }
     return GNSDataModule(dataset_dir, material_normalization=material_normalization, **(kwargs | overrides))
 
 
-def _adaptation(cfg: DictConfig) -> dict:
-    method = str(cfg.model.get("method", "pretrain"))
-    out: dict = {"method": method}
-    if method == "finetune":
-        out["ablation"] = OmegaConf.to_container(cfg.ablation, resolve=True)
-    if method == "film":
-        out["film"] = OmegaConf.to_container(cfg.model.film, resolve=True) | {"kappa_dim": len(cfg.material_keys)}
-    return out
-
-
 def run_train(cfg: DictConfig) -> dict:
-    """Generate the dataset if missing, pretrain the GNS, check a rollout; returns checkpoint and log paths."""
+    """Generate the dataset if missing, train ``cfg.model.method``, check a rollout; returns the run summary
+    (checkpoints, metrics, parameter counts), also written as ``train_summary.json`` in the run folder."""
     import lightning as L
-    import torch
-    from hydra.utils import instantiate
 
-    from matgns.lit import GNSModule
-    from matgns.rollout import rollout
+    from matgns import training
 
     L.seed_everything(int(cfg.seed), workers=True)
-    from matgns.generation import dataset_is_current
+    method = str(cfg.model.method)
+    if method == "baseline":
+        run_dir = _baseline_run_dir(cfg)
+        stages = training.train_baseline(cfg, run_dir, build_datamodule)
+        module, datamodule, summary = stages["module"], stages["datamodule"], dict(stages["stage2"])
+        summary["stage1"] = stages["stage1"]
+    else:
+        dataset_dir = Path(cfg.dataset_dir)
+        training.ensure_dataset(cfg, cfg.data, dataset_dir)
+        keys = training.material_keys(cfg)
+        datamodule = build_datamodule(cfg, dataset_dir, material_keys=keys)
+        datamodule.setup("fit")
+        module = training.build_module(cfg, datamodule, keys)
+        if method != "pretrain":
+            from matgns.lit import load_pretrained
 
-    dataset_dir = Path(cfg.dataset_dir)
-    data = OmegaConf.to_container(cfg.data, resolve=True)
-    mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
-    if not dataset_is_current(data, mpm, dataset_dir):
-        if not cfg.generate_if_missing:
-            raise FileNotFoundError(f"dataset_dir={dataset_dir} is missing or outdated (generate_if_missing=false)")
-        log.info("dataset %s is missing or outdated: generating it first", dataset_dir)
-        _generate(cfg, int(cfg.generation.workers), int(cfg.generation.batch_size))
-    datamodule = build_datamodule(cfg, dataset_dir)
-    datamodule.setup("fit")
-    meta = datamodule.metadata
-    net = OmegaConf.to_container(cfg.model.net, resolve=True) | {
-        "dim": int(meta["dim"]),
-        "connectivity_radius": float(meta["default_connectivity_radius"]),
-        # Material as a node input is the multi-task baseline's; FiLM takes kappa through its conditioner instead.
-        "material_dim": len(cfg.material_keys) if cfg.model.method == "baseline" else 0,
-    }
-    norm = datamodule.material_normalization
-    module = GNSModule(
-        model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
-        validation=OmegaConf.to_container(cfg.model.validation, resolve=True),
-        material={"keys": list(cfg.material_keys), "normalization": {k: list(v) for k, v in (norm or {}).items()}},
-        adaptation=_adaptation(cfg),
-    )  # fmt: skip
-    if cfg.model.method != "pretrain":
-        from matgns.lit import load_pretrained
+            pretrained = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
+            if pretrained is None:
+                raise ValueError(f"model={method} needs model.pretrained (a checkpoint, `best` or `last`)")
+            load_pretrained(module, pretrained)
+            log.info("%s from %s", method, pretrained)
+        run_dir = Path(cfg.paths.output_dir)
+        summary = training.fit_stage(cfg, module, datamodule, run_dir,
+                                     resume=_resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name))  # fmt: skip
+    if int(cfg.final_check_steps) > 0 and not summary["fast_dev_run"]:
+        summary["final_rollout"] = training.final_check(module, datamodule, int(cfg.final_check_steps))
+    summary["output_dir"] = str(run_dir)
+    write_json(run_dir / training.SUMMARY_FILE, summary)
+    print(f"checkpoints: best {summary['best_checkpoint'] or '-'} | last {summary['last_checkpoint'] or '-'}\n"
+          f"logs: {run_dir}")  # fmt: skip
+    return summary
 
-        pretrained = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
-        if pretrained is None:
-            raise ValueError(f"model={cfg.model.method} needs model.pretrained (a checkpoint, `best` or `last`)")
-        load_pretrained(module, pretrained)
-        log.info("%s from %s", cfg.model.method, pretrained)
-    n_params = sum(p.numel() for p in module.parameters())
-    trainable = sum(p.numel() for p in module.parameters() if p.requires_grad)
-    log.info("GNS: %d parameters (%d trainable)", n_params, trainable)
-    _offline_wandb(cfg)
-    loggers = [instantiate(c) for c in (cfg.get("logger") or {}).values() if c]
-    callbacks = [instantiate(c) for c in (cfg.get("callbacks") or {}).values() if c]
-    if not loggers:  # Lightning refuses a learning-rate monitor without a logger
-        callbacks = [c for c in callbacks if type(c).__name__ != "LearningRateMonitor"]
-    trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks)
-    for logger in loggers:
-        logger.log_hyperparams(OmegaConf.to_container(cfg, resolve=True) | {"n_parameters": n_params})
-    trainer.fit(module, datamodule=datamodule, ckpt_path=_resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name))
 
-    ckpt = trainer.checkpoint_callback
-    best = getattr(ckpt, "best_model_path", "") or ""
-    last = getattr(ckpt, "last_model_path", "") or ""
-    result = {"best_checkpoint": best, "last_checkpoint": last, "output_dir": str(cfg.paths.output_dir),
-              "trainable_parameters": trainable}  # fmt: skip
-    if int(cfg.final_check_steps) > 0 and not trainer.fast_dev_run:
-        traj = datamodule.val_dataset[0]
-        model = module.gns.eval()
-        n = traj["positions"].shape[1]
-        steps = min(int(cfg.final_check_steps), traj["positions"].shape[0] - model.config.input_sequence_length)
-        material = traj["material"][None] if traj["material"].numel() else None
-        out = rollout(model, traj["positions"], traj["particle_type"], torch.zeros(n, dtype=torch.long), material,
-                      num_steps=steps)  # fmt: skip
-        result["final_rollout"] = {"steps": out.num_frames - model.config.input_sequence_length,
-                                   "failure": out.failure}  # fmt: skip
-        if out.failure is not None:
-            log.warning("final check: the %d-step rollout stopped: %s", steps, out.failure)
-        else:
-            mse = float(((out.positions - traj["positions"][: out.num_frames]) ** 2).mean())
-            result["final_rollout"]["position_mse"] = mse
-            log.info("final check: %d-step rollout of %s stays finite and inside the box (MSE %.3g)",
-                     steps, traj["name"], mse)  # fmt: skip
-    print(f"checkpoints: best {best or '-'} | last {last or '-'}\nlogs: {cfg.paths.output_dir}")
-    return result
+def _baseline_run_dir(cfg: DictConfig) -> Path:
+    """This run's folder, or with ``ckpt_path=last`` the newest baseline run's (to resume its stages)."""
+    if cfg.ckpt_path in (None, "", "null"):
+        return Path(cfg.paths.output_dir)
+    if cfg.ckpt_path == "last":
+        runs = sorted(Path(cfg.paths.log_dir, cfg.task_name).glob("**/stage*/checkpoints/last.ckpt"),
+                      key=lambda p: p.stat().st_mtime)  # fmt: skip
+        if not runs:
+            raise FileNotFoundError(f"ckpt_path=last: no baseline run under {Path(cfg.paths.log_dir, cfg.task_name)}")
+        return runs[-1].parents[2]
+    raise ValueError(f"model=baseline resumes a whole run: ckpt_path=last (or the same hydra.run.dir), "
+                     f"not ckpt_path={cfg.ckpt_path}")
+
+
+def optimized_metric(summary: dict, name: str | None) -> float | None:
+    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value."""
+    if not name:
+        return None
+    if summary.get("monitor") == name and summary.get("best_score") is not None:
+        return float(summary["best_score"])
+    if name not in summary.get("metrics", {}):
+        raise KeyError(f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}")
+    return float(summary["metrics"][name])
 
 
 def run_evaluate(cfg: DictConfig) -> dict:
     """Roll out a checkpoint on ``cfg.split`` of the dataset and write metrics, rollouts, GIFs and plots."""
-    from matgns.data.samples import TrajectoryDataset
     from matgns.evaluation import evaluate_split
     from matgns.lit import GNSModule
 
@@ -209,11 +186,7 @@ def run_evaluate(cfg: DictConfig) -> dict:
     datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
                                   material_keys=keys, rollout_max_frames=cfg.max_frames,
                                   allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
-    if cfg.split not in datamodule.split_paths:
-        raise ValueError(f"split={cfg.split!r} not in {cfg.dataset_dir}; available: {sorted(datamodule.split_paths)}")
-    dataset = TrajectoryDataset(datamodule._source(cfg.split), material_keys=keys,
-                                material_normalization=datamodule.material_normalization or None,
-                                max_frames=cfg.max_frames)  # fmt: skip
+    dataset = datamodule.trajectory_dataset(str(cfg.split))
     out = Path(cfg.paths.output_dir)
     report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count), save_pkl=bool(cfg.save_pkl),
                             one_step_frames=int(cfg.one_step_frames))  # fmt: skip

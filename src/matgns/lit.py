@@ -15,13 +15,14 @@ from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
 from matgns.rollout import RolloutResult, rollout
 
-METHODS = ("pretrain", "finetune", "film")
+METHODS = ("pretrain", "finetune", "film", "baseline")
 
 
 def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Mapping[str, Any]) -> GNS:
     """The network of an adaptation method, with its frozen parameters already frozen.
 
-    ``pretrain``: a plain GNS, all trainable. ``finetune``: a GNS training only the blocks chosen by
+    ``pretrain`` / ``baseline``: a plain GNS, all trainable (the baseline's material is a node input,
+    ``config.material_dim``). ``finetune``: a GNS training only the blocks chosen by
     ``ablation`` (``layers`` = first N, or ``blocks`` = a list; encoder / decoder if asked). ``film``: a FiLM GNS
     training only its conditioner. Pretrained weights are loaded by the caller (``load_pretrained``), so a
     checkpoint of any method reloads without the pretraining run.

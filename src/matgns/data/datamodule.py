@@ -35,7 +35,7 @@ from matgns.data.samples import (
 from matgns.data.stats import REFERENCE_METADATA_KEYS, STATS_KEYS
 from matgns.data.store import DatasetError
 
-__all__ = ["GNSDataModule", "select_per_material"]
+__all__ = ["GNSDataModule", "material_id", "select_trajectories", "vary_keys"]
 
 log = logging.getLogger(__name__)
 
@@ -47,31 +47,65 @@ def _default_num_workers() -> int:
     return min(2, os.cpu_count() or 1)
 
 
-def select_per_material(source: TrajectorySource, n: int | None, vary: str | None = None) -> list[int]:
-    """Indices of the first ``n`` trajectories (split order) of each distinct material (all if ``n`` is None).
+def vary_keys(vary: str | Sequence[str] | None) -> tuple[str, ...]:
+    """The material keys a dataset varies (metadata ``vary``: null, one key, or a list of keys)."""
+    if vary is None:
+        return ()
+    return (vary,) if isinstance(vary, str) else tuple(vary)
 
-    The material of a trajectory is ``material[vary]`` when the dataset names its varied key (metadata
-    ``vary``), otherwise its whole material dict.
-    """
-    if n is None:
-        return list(range(len(source)))
-    if int(n) < 1:
-        raise ValueError(f"n_per_material={n} must be >= 1 (or None for all trajectories)")
+
+def material_id(material: Mapping[str, Any], vary: str | Sequence[str] | None = None) -> tuple:
+    """What tells two trajectories' materials apart: the varied values, else the whole material dict."""
+    keys = vary_keys(vary)
+    if keys and all(k in material for k in keys):
+        return tuple(round(float(material[k]), 9) for k in keys)
+    return tuple(sorted((k, round(float(v), 9) if isinstance(v, (int, float)) else v) for k, v in material.items()))
+
+
+def _as_material_ids(materials: Any, vary: str | Sequence[str] | None) -> set[tuple]:
+    """``material=35`` / ``[35, 40]`` (one varied key) or ``[[25, 500], ...]`` (several) as material ids."""
+    keys = vary_keys(vary)
+    if not keys:
+        raise ValueError(f"material={materials} selects by the varied material value, but the dataset varies none")
+    items = list(materials) if isinstance(materials, (list, tuple)) else [materials]
+    if len(keys) > 1 and items and not isinstance(items[0], (list, tuple)):
+        items = [items]  # a single point [phi, c]
+    ids = set()
+    for item in items:
+        values = tuple(item) if isinstance(item, (list, tuple)) else (item,)
+        if len(values) != len(keys):
+            raise ValueError(f"material={materials}: each entry needs {len(keys)} value(s) for {list(keys)}")
+        ids.add(tuple(round(float(v), 9) for v in values))
+    return ids
+
+
+def select_trajectories(
+    source: TrajectorySource,
+    vary: str | Sequence[str] | None = None,
+    materials: Any = None,
+    n_per_material: int | None = None,
+    split: str = "train",
+) -> list[int]:
+    """Indices of the trajectories (split order) whose material is one of ``materials`` (all if None), keeping
+    the first ``n_per_material`` of each material (all if None). An unmatched material is an error."""
+    if n_per_material is not None and int(n_per_material) < 1:
+        raise ValueError(f"n_per_material={n_per_material} must be >= 1 (or None for all trajectories)")
+    wanted = None if materials is None else _as_material_ids(materials, vary)
     kept: list[int] = []
-    seen: dict[Any, int] = {}
+    seen: dict[tuple, int] = {}
     for i in range(len(source)):
-        material = source.material(i)
-        if vary is not None and vary in material:
-            key: Any = round(float(material[vary]), 9)
-        else:
-            key = tuple(sorted((k, round(float(v), 9) if isinstance(v, (int, float)) else v)
-                               for k, v in material.items()))  # fmt: skip
-        if seen.get(key, 0) < int(n):
+        key = material_id(source.material(i), vary)
+        if wanted is not None and key not in wanted:
+            continue
+        if n_per_material is None or seen.get(key, 0) < int(n_per_material):
             seen[key] = seen.get(key, 0) + 1
             kept.append(i)
-    short = {k: c for k, c in seen.items() if c < int(n)}
-    if short:
-        log.warning("n_per_material=%d: some materials have fewer trajectories in train: %s", int(n), short)
+    if wanted is not None and (missing := wanted - set(seen)):
+        found = sorted({material_id(source.material(i), vary) for i in range(len(source))})
+        raise ValueError(f"material={materials}: {sorted(missing)} not in the {split} split; it holds {found}")
+    if n_per_material is not None and (short := {k: c for k, c in seen.items() if c < int(n_per_material)}):
+        log.warning("n_per_material=%d: some materials have fewer trajectories in %s: %s", int(n_per_material),
+                    split, short)  # fmt: skip
     return kept
 
 
@@ -81,8 +115,10 @@ class GNSDataModule(L.LightningDataModule):
     ``window_kind`` / ``window_bound``: one-step sample window (``bound`` in units of tau_c, for
     ``early``). ``material_keys``: material features fed to the model (``()``: none, pretraining);
     normalised with ``material_normalization`` if given (e.g. restored from a checkpoint), otherwise with
-    mean/std fitted on the distinct values of the (selected) train trajectories. ``n_per_material``: keep
-    only the first n train trajectories of each material (data-budget studies). ``rollout_max_frames``:
+    mean/std fitted on the distinct values of the (selected) train trajectories. ``materials``: keep only
+    these values of the varied material key(s) in every split (one material per fine-tuning run;
+    ``None``: all). ``n_per_material``: keep only the first n train trajectories of each material
+    (data-budget studies). ``rollout_max_frames``:
     truncate validation/test trajectories. ``allow_pickle`` / ``material_feature`` apply to ``.npz``.
     """
 
@@ -98,6 +134,7 @@ class GNSDataModule(L.LightningDataModule):
         window_bound: float | None = None,
         material_keys: Sequence[str] = (),
         material_normalization: Mapping[str, Sequence[float]] | None = None,
+        materials: Any = None,
         n_per_material: int | None = None,
         rollout_max_frames: int | None = None,
         seed: int = 0,
@@ -128,6 +165,7 @@ class GNSDataModule(L.LightningDataModule):
         if n_per_material is not None and int(n_per_material) < 1:
             raise ValueError(f"n_per_material={n_per_material} must be >= 1 (or None for all trajectories)")
         self.n_per_material = None if n_per_material is None else int(n_per_material)
+        self.materials = materials
         self.rollout_max_frames = rollout_max_frames
         self.seed = int(seed)
         self.allow_pickle = bool(allow_pickle)
@@ -205,8 +243,7 @@ class GNSDataModule(L.LightningDataModule):
     def setup(self, stage: str | None = None) -> None:
         if self.train_dataset is None:
             train = self._source("train")
-            vary = self._metadata.get("vary")
-            selected = select_per_material(train, self.n_per_material, vary)
+            selected = self._select(train, "train", self.n_per_material)
             if self.material_normalization is None and self.material_keys:
                 feats = [material_features(train.material(i), self.material_keys, dtype=np.float64) for i in selected]
                 self.material_normalization = fit_material_normalization(
@@ -221,25 +258,33 @@ class GNSDataModule(L.LightningDataModule):
                 train, window_kind=self.window_kind, window_bound=self.window_bound, material_keys=self.material_keys,
                 material_normalization=self.material_normalization, trajectories=selected,
             )  # fmt: skip
-            if self.n_per_material is not None:
-                log.info("n_per_material=%d: %d of %d train trajectories kept", self.n_per_material,
-                         len(selected), len(train))  # fmt: skip
+            if len(selected) < len(train):
+                log.info("material=%s, n_per_material=%s: %d of %d train trajectories kept", self.materials,
+                         self.n_per_material, len(selected), len(train))  # fmt: skip
             log.info("train %s", self.train_dataset.summary())
-        rollout_kwargs = {
-            "material_keys": self.material_keys,
-            "material_normalization": self.material_normalization,
-            "max_frames": self.rollout_max_frames,
-        }
         if self.val_dataset is None:
             split = "valid" if "valid" in self.split_paths else "test"
             if split == "test":
                 log.warning("%s has no valid split: validating on the test split", self.dataset_dir)
-            self.val_dataset = TrajectoryDataset(self._source(split), **rollout_kwargs)
+            self.val_dataset = self.trajectory_dataset(split)
             log.info("val: %d trajectories from %s", len(self.val_dataset), self.split_paths[split])
         if self.test_dataset is None and stage in (None, "test", "predict"):
             split = "test" if "test" in self.split_paths else "valid"
-            self.test_dataset = TrajectoryDataset(self._source(split), **rollout_kwargs)
+            self.test_dataset = self.trajectory_dataset(split)
             log.info("test: %d trajectories from %s", len(self.test_dataset), self.split_paths[split])
+
+    def _select(self, source: TrajectorySource, split: str, n_per_material: int | None = None) -> list[int]:
+        return select_trajectories(source, self._metadata.get("vary"), self.materials, n_per_material, split)
+
+    def trajectory_dataset(self, split: str) -> TrajectoryDataset:
+        """Whole trajectories of ``split`` (only the selected ``materials``), for rollouts; call after the
+        material normalization is known (``setup``, or given to the constructor)."""
+        if split not in self.split_paths:
+            raise ValueError(f"split={split!r} not in {self.dataset_dir}; available: {sorted(self.split_paths)}")
+        source = self._source(split)
+        return TrajectoryDataset(source, material_keys=self.material_keys, trajectories=self._select(source, split),
+                                 material_normalization=self.material_normalization,
+                                 max_frames=self.rollout_max_frames)  # fmt: skip
 
     # ------------------------------------------------------------------------------------ dataloaders
 
@@ -276,6 +321,7 @@ class GNSDataModule(L.LightningDataModule):
             "window_kind": self.window_kind,
             "window_bound": self.window_bound,
             "n_per_material": self.n_per_material,
+            "materials": self.materials,
         }
 
     def load_state_dict(self, state_dict: dict[str, Any]) -> None:
