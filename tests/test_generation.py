@@ -66,6 +66,18 @@ def test_friction_and_cohesion_plans_match_the_paper():
     assert sorted(c for _, c in counts(specs, "test")) == [375.0, 500.0, 625.0, 750.0, 1000.0, 1125.0, 1250.0, 1375.0]
 
 
+def test_friction_cohesion_plan_varies_both_keys_on_a_grid():
+    data, mpm, specs = planned("data=friction_cohesion")
+    sources = {(20.0, 0.0), (20.0, 1000.0), (40.0, 0.0), (40.0, 1000.0), (30.0, 500.0)}
+    assert counts(specs, "train") == {point: 6 for point in sources}
+    assert (25.0, 250.0) in counts(specs, "test") and (45.0, 1250.0) in counts(specs, "test")
+    bad = data | {"splits": {"train": {"values": [[20.0]], "per_value": 1}}}
+    with pytest.raises(ValueError, match=r"needs one value per data.vary key \['friction_angle', 'cohesion'\]"):
+        generation.plan_dataset(bad, mpm)
+    with pytest.raises(ValueError, match="'angle' is not a material key"):
+        generation.plan_dataset(data | {"vary": ["angle", "cohesion"]}, mpm)
+
+
 def test_plan_is_reproducible_and_scenes_differ():
     _, _, a = planned("data=friction")
     _, _, b = planned("data=friction")

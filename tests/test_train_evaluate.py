@@ -127,6 +127,24 @@ def test_adaptation_methods_train_only_their_parameters(trained, tmp_path, metho
         assert module.gns.film_config.blocks == 1
 
 
+def test_film_conditions_on_a_vector_kappa(trained, tmp_path):
+    """data=friction_cohesion: kappa = (norm tan phi, norm c), one conditioner for both; the backbone is frozen."""
+    _, pre = trained
+    cfg = compose_train(tmp_path, "model=film", "data=friction_cohesion", f"model.pretrained={pre['last_checkpoint']}",
+                        "logger=csv", "model.film.blocks=2")  # fmt: skip
+    result = run_train(cfg)
+    module = GNSModule.load_from_checkpoint(result["last_checkpoint"], map_location="cpu")
+    assert module.hparams["material"]["keys"] == ["tan_phi", "cohesion"]
+    assert module.gns.film_config.kappa_dim == 2
+    mean_c, _ = module.hparams["material"]["normalization"]["cohesion"]
+    assert mean_c == pytest.approx(0.5)  # kPa: distinct source values 0, 1 and 0.5
+    pretrained = torch.load(pre["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    adapted = torch.load(result["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    assert all(torch.equal(v, pretrained[k]) for k, v in backbone(adapted).items())
+    last = [k for k in adapted if k.startswith("gns.film.film_mlp.linears.") and k.endswith(".weight")][-1]
+    assert adapted[last].abs().max() > 0  # the conditioner trained away from its identity (zero) start
+
+
 def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
     from matgns.cli import run_analyze
 

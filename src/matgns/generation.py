@@ -1,7 +1,8 @@
 """Dataset generation: sample column scenes from a data preset, simulate them in parallel, store them safely.
 
-A preset names splits; each split lists material values (of the one ``vary`` key, or none) and how many
-trajectories each gets; a ``geometry`` block gives the ranges column sizes and positions are drawn from.
+A preset names splits; each split lists material values (of the ``vary`` key, points of several ``vary`` keys,
+or none) and how many trajectories each gets; a ``geometry`` block gives the ranges column sizes and positions
+are drawn from.
 Every trajectory's scene and material are fixed up front from the seed, so a rerun after a crash rebuilds
 the same plan, skips the parts already on disk and only simulates what is missing.
 """
@@ -86,8 +87,11 @@ def sample_scene(geometry: Mapping[str, Any], mpm: Mapping[str, Any], seed: int)
 def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[TrajectorySpec]:
     """All trajectories of a preset, in split order; every value is validated here, before any simulation."""
     vary = data.get("vary")
-    if vary is not None and vary not in MATERIAL_KEYS:
-        raise ValueError(f"data.vary={vary!r} is not a material key; allowed: {list(MATERIAL_KEYS)} or null")
+    keys = () if vary is None else ((vary,) if isinstance(vary, str) else tuple(vary))
+    for key in keys:
+        if key not in MATERIAL_KEYS:
+            raise ValueError(f"data.vary={vary!r}: {key!r} is not a material key; allowed: {list(MATERIAL_KEYS)}, "
+                             f"a list of them, or null")  # fmt: skip
     base = dict(mpm.get("material", {})) | dict(data.get("material", {}))
     unknown = sorted(set(base) - set(MATERIAL_KEYS))
     if unknown:
@@ -110,7 +114,10 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
             raise ValueError(f"data.splits.{split}.values={values} given but data.vary is null")
         index = 0
         for value in values:
-            props = dict(base) if value is None else base | {vary: float(value)}
+            point = () if value is None else (tuple(value) if isinstance(value, (list, tuple)) else (value,))
+            if value is not None and len(point) != len(keys):
+                raise ValueError(f"data.splits.{split}.values: {value} needs one value per data.vary key {list(keys)}")
+            props = base | {k: float(v) for k, v in zip(keys, point)}
             try:
                 material = MohrCoulomb(**props)
             except ValueError as err:

@@ -118,6 +118,37 @@ def test_n_per_material_keeps_the_first_n_of_each_material(dataset):
         GNSDataModule(folder, n_per_material=0)
 
 
+def test_material_selects_one_material_in_every_split(dataset):
+    """material=40: train and valid keep only the 40 deg trajectories; the normalisation sees only 40 deg."""
+    folder, _ = dataset
+    dm = GNSDataModule(folder, num_workers=0, materials=40, n_per_material=2, material_keys=("tan_phi",))
+    dm.setup("fit")
+    assert dm.train_dataset.names == ["traj_00003", "traj_00004"]
+    assert [dm.val_dataset[i]["name"] for i in range(len(dm.val_dataset))] == ["traj_00001"]
+    assert dm.material_normalization["tan_phi"][0] == pytest.approx(math.tan(math.radians(40.0)))
+    both = GNSDataModule(folder, num_workers=0, materials=[20.0, 40.0])
+    both.setup("fit")
+    assert len(both.train_dataset.names) == 7
+    with pytest.raises(ValueError, match=r"material=35: \[\(35.0,\)\] not in the train split; it holds"):
+        GNSDataModule(folder, num_workers=0, materials=35).setup("fit")
+    with pytest.raises(ValueError, match="not in the test split"):  # test holds only 30 deg
+        dm.trajectory_dataset("test")
+
+
+def test_material_ids_of_several_varied_keys():
+    from matgns.data.datamodule import _as_material_ids, material_id
+
+    m = {"friction_angle": 25.0, "cohesion": 500.0, "density": 1800.0}
+    assert material_id(m, ["friction_angle", "cohesion"]) == (25.0, 500.0)
+    assert material_id(m, "cohesion") == (500.0,)
+    assert _as_material_ids([25, 500], ["friction_angle", "cohesion"]) == {(25.0, 500.0)}
+    assert _as_material_ids([[25, 500], [30, 0]], ["friction_angle", "cohesion"]) == {(25.0, 500.0), (30.0, 0.0)}
+    with pytest.raises(ValueError, match="needs 2 value"):
+        _as_material_ids([[25]], ["friction_angle", "cohesion"])
+    with pytest.raises(ValueError, match="varies none"):
+        _as_material_ids(30, None)
+
+
 def test_early_window_through_the_data_module(dataset):
     folder, _ = dataset
     # tau_c = sqrt(0.4 / 10) = 0.2 s; bound 0.5 -> t * 0.01 <= 0.1 -> t in 6..10: 5 samples per trajectory
