@@ -186,3 +186,21 @@ def test_baseline_trains_two_stages_and_resumes_without_redoing_them(tmp_path):
                                     "model.stage1.max_steps=3", *SMALL_STAGE1))  # fmt: skip
     assert json.loads((run / "stage1" / "train_summary.json").read_text()) == stage1  # not rerun
     assert again["resumed_from"] == str(run / "stage2" / "checkpoints" / "last.ckpt") and again["global_step"] == 6
+
+
+def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_path):
+    """ablation.layers=1: all of the update is in block 0, and it grows from zero."""
+    import csv
+
+    _, pre = trained
+    cfg = compose_train(tmp_path, "model=finetune", "ablation.layers=1", f"model.pretrained={pre['last_checkpoint']}",
+                        "logger=csv", "callbacks.update_magnitude.every_n_steps=2")  # fmt: skip
+    run_train(cfg)
+    with open(tmp_path / "logs" / "train" / "run" / "csv" / "metrics.csv") as f:
+        rows = [r for r in csv.DictReader(f) if r.get("update/total")]
+    assert [int(r["step"]) for r in rows] == [2, 4, 6]
+    totals = [float(r["update/total"]) for r in rows]
+    assert 0 < totals[0] < totals[-1]
+    assert all(float(r["update/share/block0"]) == pytest.approx(1.0) for r in rows)
+    assert all(float(r["update/share/block1"]) == 0.0 and float(r["update/share/decoder"]) == 0.0 for r in rows)
+    assert all(0 < float(r["update/fraction_85"]) < 1 for r in rows)

@@ -14,3 +14,9 @@ rollout_media:
   _target_: matgns.callbacks.RolloutMedia
   every_n_validations: 2
   dirpath: ${paths.output_dir}/media
+# Parameter-update magnitudes from the start of the fit (pretrained weights for fine-tuning), logged every n
+# steps: `callbacks.update_magnitude.every_n_steps=100` (0: off).
+update_magnitude:
+  _target_: matgns.callbacks.UpdateMagnitude
+  every_n_steps: 0
+  share: 0.85

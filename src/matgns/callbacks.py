@@ -1,4 +1,5 @@
-"""Lightning callbacks: validation rollouts as pictures (PNG snapshots, optional GIF), also sent to wandb."""
+"""Lightning callbacks: validation rollouts as pictures (PNG snapshots, optional GIF), also sent to wandb;
+parameter-update magnitudes during training (where a fine-tuning moves the network)."""
 
 from __future__ import annotations
 
@@ -66,3 +67,51 @@ class RolloutMedia(L.Callback):
         graph = rollout["batch"].numpy() == 0
         y = rollout["truth"].numpy()[0, graph, 1]
         return float(max(y.max() - y.min(), 1e-3))
+
+
+class UpdateMagnitude(L.Callback):
+    """Every ``every_n_steps`` training steps (0: off), log how far the network moved from where this fit
+    started (the pretrained weights for fine-tuning): ``update/total`` (sum |delta theta|),
+    ``update/fraction_{share}`` (fraction of parameters carrying ``share`` of it, the paper's 85 % measure) and
+    ``update/share/<part>`` per MP block, encoder and decoder. The reference is kept in checkpoints, so a
+    resumed run keeps measuring from the original start."""
+
+    def __init__(self, every_n_steps: int = 0, share: float = 0.85):
+        super().__init__()
+        if every_n_steps < 0:
+            raise ValueError(f"callbacks.update_magnitude.every_n_steps={every_n_steps} must be >= 0 (0: off)")
+        if not 0.0 < share <= 1.0:
+            raise ValueError(f"callbacks.update_magnitude.share={share} must be in (0, 1]")
+        self.every = int(every_n_steps)
+        self.share = float(share)
+        self.reference: dict | None = None
+        self.last: dict[str, float] = {}
+
+    def _state(self, pl_module: L.LightningModule) -> dict:
+        return {k: v.detach().cpu().clone() for k, v in pl_module.state_dict().items() if k.startswith("gns.")}
+
+    def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        if self.every and self.reference is None:
+            self.reference = self._state(pl_module)
+
+    def on_train_batch_end(self, trainer: L.Trainer, pl_module: L.LightningModule, *args) -> None:
+        if not self.every or self.reference is None or trainer.global_step % self.every:
+            return
+        from matgns.sensitivity import analyse
+
+        result = analyse(self.reference, self._state(pl_module), self.share)
+        parts: dict[str, float] = {}
+        for component, row in result["components"].items():
+            part = component.split(".")[0]
+            parts[part] = parts.get(part, 0.0) + row["update_share"]
+        self.last = {"update/total": result["total_update"],
+                     f"update/fraction_{round(100 * self.share)}": result["fraction_for_share"]}  # fmt: skip
+        self.last |= {f"update/share/{part}": value for part, value in parts.items()}
+        for logger in trainer.loggers:
+            logger.log_metrics(self.last, step=trainer.global_step)
+
+    def state_dict(self) -> dict:
+        return {"reference": self.reference}
+
+    def load_state_dict(self, state_dict: dict) -> None:
+        self.reference = state_dict.get("reference")
