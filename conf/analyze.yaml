@@ -7,3 +7,5 @@ defaults:
   - analysis: sensitivity
 
 task_name: analyze
+# analysis=collect: the multirun folder to tabulate (a path, or `last`).
+sweep_dir: last

@@ -14,6 +14,7 @@ defaults:
   - callbacks: default
   - debug: null            # fdr (fast_dev_run) | overfit | limit
   - optional experiment: null
+  - optional hparams_search: null   # Optuna studies: python train.py -m hparams_search=film_optuna
 
 # Run folders per method: outputs/pretrain/..., outputs/finetune/..., outputs/film/...
 task_name: ${model.method}

@@ -211,4 +211,14 @@ def run_analyze(cfg: DictConfig) -> dict:
         print(f"{100 * result['fraction_for_share']:.2f} % of {result['parameters']} parameters carry "
               f"{100 * result['share']:.0f} % of the update (the paper: ~6.28 %); wrote {paths['json'].parent}")
         return result
-    raise ValueError(f"analysis.name={name!r}; allowed: sensitivity")
+    if name == "collect":
+        from matgns.collect import collect, newest_sweep, write_table
+
+        sweep = newest_sweep(Path(cfg.paths.log_dir)) if cfg.sweep_dir == "last" else Path(cfg.sweep_dir)
+        rows = collect(sweep)
+        paths = write_table(rows, Path(cfg.paths.output_dir))
+        failed = sum(r["status"] != "ok" for r in rows)
+        print(f"{len(rows)} runs of {sweep} ({failed} without a summary): wrote {paths['csv']} and {paths['md']}\n"
+              + paths["md"].read_text())  # fmt: skip
+        return {"rows": rows, "paths": paths}
+    raise ValueError(f"analysis.name={name!r}; allowed: sensitivity, collect")

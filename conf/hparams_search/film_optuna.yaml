@@ -1,0 +1,19 @@
+# @package _global_
+# `python train.py -m hparams_search=film_optuna`: Optuna (TPE) over FiLM's learning rate and conditioner widths,
+# minimising the best validation rollout MSE; sqlite storage under outputs/optuna/, so rerunning resumes.
+defaults:
+  - override /hydra/sweeper: matgns_optuna
+  - override /model: film
+
+optimized_metric: val/rollout_mse
+
+hydra:
+  sweeper:
+    study_name: film_${data.name}_${scale.name}
+    n_trials: 20
+    sampler:
+      name: tpe
+    params:
+      model.optimizer.lr: tag(log, interval(1e-4, 1e-2))
+      model.film.cond_hidden: choice(32, 64, 128)
+      model.film.film_hidden: choice(32, 64, 128)

@@ -1,0 +1,72 @@
+"""Hydra sweeper plugin ``hydra/sweeper=matgns_optuna``: Optuna studies (ask-and-tell, sqlite, resumable).
+
+Hydra only instantiates plugins from the ``hydra_plugins`` namespace package, so this thin class lives here;
+the logic is ``matgns.sweeps``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.plugins.sweeper import Sweeper
+from omegaconf import DictConfig, OmegaConf
+
+
+def _as_dict(node: Any) -> dict:
+    return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else dict(node or {})
+
+
+class OptunaSweeper(Sweeper):
+    def __init__(self, study_name: str, storage: str | None, direction: str = "minimize", n_trials: int = 10,
+                 n_jobs: int = 1, sampler: Any = None, params: Any = None) -> None:  # fmt: skip
+        super().__init__()
+        self.study_name = str(study_name)
+        self.storage = storage or None
+        self.direction = str(direction)
+        self.n_trials = int(n_trials)
+        self.n_jobs = int(n_jobs)
+        sampler = _as_dict(sampler)
+        self.sampler_name = str(sampler.get("name", "tpe"))
+        self.seed = sampler.get("seed")
+        self.params = _as_dict(params)
+
+    def setup(self, *, hydra_context: Any, task_function: Any, config: DictConfig) -> None:
+        from hydra.core.plugins import Plugins
+
+        self.hydra_context = hydra_context
+        self.config = config
+        self.launcher = Plugins.instance().instantiate_launcher(hydra_context=hydra_context,
+                                                                task_function=task_function, config=config)  # fmt: skip
+
+    def sweep(self, arguments: list[str]) -> Any:
+        from matgns import sweeps
+
+        parser = OverridesParser.create(config_loader=self.hydra_context.config_loader)
+        swept = {}
+        fixed = []
+        for override in parser.parse_overrides(arguments):  # command-line sweeps join the search space
+            key = override.get_key_element()
+            if override.is_sweep_override():
+                swept[key] = override.get_value_element_as_str()
+            else:
+                fixed.append(f"{key}={override.get_value_element_as_str()}")
+        space = sweeps.parse_search_space(self.params | swept, parser.parse_override)
+        space.fixed = [*space.fixed, *fixed]
+        sampler = sweeps.make_sampler(self.sampler_name, self.seed, space)
+        study = sweeps.open_study(self.study_name, self.storage, sampler, self.direction)
+        sweep_dir = Path(self.config.hydra.sweep.dir)
+        sweep_dir.mkdir(parents=True, exist_ok=True)
+        OmegaConf.save(self.config, sweep_dir / "multirun.yaml")
+
+        def launch(batch: list[list[str]], first: int) -> Any:
+            self.validate_batch_is_legal(batch)
+            return self.launcher.launch(batch, initial_job_idx=first)
+
+        sweeps.run_study(study, space, self.n_trials, launch, n_jobs=self.n_jobs)
+        paths = sweeps.write_results(study, sweep_dir)
+        best = study.best_trial if any(t.state.name == "COMPLETE" for t in study.trials) else None
+        print(f"study {self.study_name}: {len(study.trials)} trials; best "
+              f"{best.value if best else '-'} at {best.params if best else '-'}; wrote {paths['json']}")  # fmt: skip
+        return study

@@ -1,0 +1,156 @@
+"""Sweeps: the Optuna sweeper's search space, ask-and-tell loop and resume; real multirun / Optuna runs of
+train.py and the collected table."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import optuna
+import pytest
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from optuna.distributions import CategoricalDistribution, FloatDistribution
+from optuna.trial import TrialState
+
+from matgns import sweeps
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
+        "scale.train.max_steps=4", "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
+        "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+PARSE = OverridesParser.create().parse_override
+
+
+class Job:
+    """What the launcher returns per job (Hydra's JobReturn): ``return_value`` raises if the job failed."""
+
+    def __init__(self, value):
+        self.value = value
+
+    @property
+    def return_value(self):
+        if isinstance(self.value, Exception):
+            raise self.value
+        return self.value
+
+
+def test_search_space_from_hydra_grammar():
+    space = sweeps.parse_search_space({"lr": "tag(log, interval(1e-4, 1e-2))", "width": "choice(32, 64)",
+                                       "layers": "range(1, 4)", "n": "interval(1, 5)", "model": "film",
+                                       "kind": "a,b"}, PARSE)  # fmt: skip
+    assert space.distributions["lr"] == FloatDistribution(1e-4, 1e-2, log=True)
+    assert space.distributions["width"] == CategoricalDistribution([32, 64])
+    assert space.distributions["layers"] == CategoricalDistribution([1, 2, 3])
+    assert space.distributions["n"] == FloatDistribution(1.0, 5.0)  # Hydra intervals are floats
+    assert space.distributions["kind"] == CategoricalDistribution(["a", "b"])
+    assert space.fixed == ["model=film"]
+    with pytest.raises(ValueError, match="sampler=grid needs choice"):
+        space.grid()
+    with pytest.raises(ValueError, match="a log interval needs low > 0"):
+        sweeps.parse_search_space({"lr": "tag(log, interval(0, 1))"}, PARSE)
+    with pytest.raises(ValueError, match="allowed: tpe, random, grid, gp"):
+        sweeps.make_sampler("cmaes", 0, space)
+
+
+def test_study_finds_a_planted_minimum_and_counts_failures(tmp_path):
+    space = sweeps.parse_search_space({"x": "interval(-3.0, 3.0)"}, PARSE)
+    study = sweeps.open_study("planted", f"sqlite:///{tmp_path / 'db' / 's.db'}", sweeps.make_sampler("tpe", 0, space),
+                              "minimize")  # fmt: skip
+    calls = []
+
+    def launch(batch, first):
+        calls.append(first)
+        out = []
+        for overrides in batch:
+            x = float(overrides[0].split("=")[1])
+            out.append(Job(RuntimeError("diverged") if len(calls) == 3 else (x - 1.25) ** 2))
+        return out
+
+    sweeps.run_study(study, space, 30, launch)
+    assert len(study.trials) == 30 and calls == list(range(30))
+    assert [t.state for t in study.trials].count(TrialState.FAIL) == 1
+    assert abs(study.best_params["x"] - 1.25) < 0.3
+    paths = sweeps.write_results(study, tmp_path)
+    result = json.loads(paths["json"].read_text())
+    assert result["n_complete"] == 29 and result["best_value"] == pytest.approx(study.best_value)
+    assert len(list(csv.reader(paths["csv"].open()))) == 31
+
+
+def test_grid_study_resumes_without_redoing_finished_points_and_reruns_an_interrupted_one(tmp_path):
+    storage = f"sqlite:///{tmp_path / 'grid.db'}"
+    space = sweeps.parse_search_space({"a": "choice(1, 2)", "b": "choice(10, 20, 30)"}, PARSE)
+    seen: list[tuple] = []
+
+    def launch(batch, first):
+        pairs = [tuple(int(o.split("=")[1]) for o in overrides) for overrides in batch]
+        seen.extend(pairs)
+        return [Job(float(a * b)) for a, b in pairs]
+
+    def study():
+        return sweeps.open_study("grid", storage, sweeps.make_sampler("grid", 0, space), "minimize")
+
+    sweeps.run_study(study(), space, 2, launch)  # a first, partial sweep
+    first = list(seen)
+    killed = study().ask(space.distributions)  # a trial a killed sweep left RUNNING
+    assert killed.params and len(first) == 2
+    sweeps.run_study(study(), space, 100, launch)  # resumed: the grid stops at its 6 points
+    assert sorted(set(seen)) == [(a, b) for a in (1, 2) for b in (10, 20, 30)]
+    assert len(seen) == 6, "every point runs exactly once (the interrupted one again)"
+    assert tuple(killed.params.values()) in seen[2:]
+    final = study()
+    assert sweeps.finished_trials(final) == 6 and final.best_value == 10.0
+    assert final.trials[killed.number].user_attrs[sweeps.INTERRUPTED] is True
+
+
+# ------------------------------------------------------------------------------------------ real runs
+
+
+def run(script: str, *args: str, cwd: Path) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, str(ROOT / script), *args]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900, cwd=cwd,
+                          env=os.environ | {"PROJECT_ROOT": str(ROOT)})  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    return proc
+
+
+@pytest.fixture(scope="module")
+def pretrained(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sweeps")
+    paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}"]
+    run("train.py", *TINY, *paths, f"hydra.run.dir={tmp / 'pre'}", cwd=tmp)
+    return tmp, paths, str(tmp / "pre" / "checkpoints" / "last.ckpt")
+
+
+def test_two_point_multirun_is_collected_into_one_table(pretrained):
+    tmp, paths, ckpt = pretrained
+    sweep = tmp / "multirun"
+    run("train.py", "-m", *TINY, *paths, "model=finetune", f"model.pretrained={ckpt}", "ablation.layers=1,2",
+        f"hydra.sweep.dir={sweep}", cwd=tmp)  # fmt: skip
+    proc = run("analyze.py", "analysis=collect", f"sweep_dir={sweep}", f"hydra.run.dir={tmp / 'collect'}", cwd=tmp)
+    rows = list(csv.DictReader((tmp / "collect" / "sweep.csv").open()))
+    assert [r["override.ablation.layers"] for r in rows] == ["1", "2"]
+    assert all(r["status"] == "ok" and r["method"] == "finetune" and r["global_step"] == "4" for r in rows)
+    assert int(rows[1]["trainable_parameters"]) == 2 * int(rows[0]["trainable_parameters"])
+    assert all(math.isfinite(float(r["metric.val/rollout_mse"])) for r in rows)
+    assert "| ablation.layers |" in (tmp / "collect" / "sweep.md").read_text() and "2 runs" in proc.stdout
+
+
+def test_optuna_sweep_of_film_runs_two_trials_and_resumes_from_sqlite(pretrained):
+    tmp, paths, ckpt = pretrained
+    db = tmp / "optuna" / "film.db"
+    common = ["-m", "hparams_search=film_optuna", *TINY, *paths, "data=friction", f"model.pretrained={ckpt}",
+              f"hydra.sweeper.storage=sqlite:///{db}", "hydra.sweeper.study_name=film_test"]  # fmt: skip
+    run("train.py", *common, "hydra.sweeper.n_trials=2", f"hydra.sweep.dir={tmp / 'optuna1'}", cwd=tmp)
+    first = json.loads((tmp / "optuna1" / "optimization_results.json").read_text())
+    assert first["n_complete"] == 2 and math.isfinite(first["best_value"])
+    assert set(first["best_params"]) == {"model.optimizer.lr", "model.film.cond_hidden", "model.film.film_hidden"}
+    proc = run("train.py", *common, "hydra.sweeper.n_trials=3", f"hydra.sweep.dir={tmp / 'optuna2'}", cwd=tmp)
+    study = optuna.load_study(study_name="film_test", storage=f"sqlite:///{db}")
+    assert [t.state for t in study.trials] == [TrialState.COMPLETE] * 3
+    assert "2 of 3 trials already finished" in proc.stderr + proc.stdout
+    assert sorted(p.name for p in (tmp / "optuna2").iterdir() if p.is_dir()) == ["2"]  # only the new trial ran
