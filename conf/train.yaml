@@ -44,6 +44,8 @@ ablation:
   blocks: null
   encoder: false
   decoder: false
+# The name of this run's point in a study (experiment=paper_*; set by the sweeper, names the job folder).
+study_point: null
 # After training: a rollout of the first validation trajectory must stay finite and inside the box.
 final_check_steps: 100
 # The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default.

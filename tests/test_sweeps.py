@@ -21,7 +21,7 @@ from matgns import sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=4", "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
+        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4", "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
         "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
 PARSE = OverridesParser.create().parse_override
 
@@ -154,3 +154,48 @@ def test_optuna_sweep_of_film_runs_two_trials_and_resumes_from_sqlite(pretrained
     assert [t.state for t in study.trials] == [TrialState.COMPLETE] * 3
     assert "2 of 3 trials already finished" in proc.stderr + proc.stdout
     assert sorted(p.name for p in (tmp / "optuna2").iterdir() if p.is_dir()) == ["2"]  # only the new trial ran
+
+
+@pytest.mark.parametrize("study", ["paper_friction", "paper_cohesion"])
+def test_paper_study_points_compose_to_the_paper_grid(study, tmp_path):
+    """Every point of experiment=paper_* composes; the grid holds the paper's methods, materials and depths."""
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        base = compose("train", overrides=[f"experiment={study}", f"paths.log_dir={tmp_path}"],
+                       return_hydra_config=True)  # fmt: skip
+        points = OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)  # as the sweeper does
+        assert base.hydra.sweeper.sampler.name == "grid" and list(points)[0] == "pretrain"
+        methods, materials = {}, set()
+        for name, overrides in points.items():
+            cfg = compose("train", overrides=[f"experiment={study}", *overrides])
+            methods[name] = cfg.model.method
+            if cfg.model.method == "finetune":
+                materials.add(float(cfg.material))
+                assert cfg.model.pretrained == str(tmp_path / "studies" / f"{study}_cpu" / "pretrain")
+            if cfg.model.method == "film":
+                assert cfg.model.film.blocks == (1 if study == "paper_friction" else 5)
+    sources = {20.0, 25.0, 35.0, 40.0} if study == "paper_friction" else {500.0, 750.0, 1000.0, 1250.0}
+    assert materials == sources
+    assert set(methods.values()) == {"pretrain", "finetune", "film", "baseline"}
+    assert {"film", "film_early", "baseline"} <= set(points)
+
+
+def test_paper_study_runs_as_a_resumable_grid(pretrained):
+    """The first points of experiment=paper_friction at tiny size, in named folders; a rerun adds only new points."""
+    tmp, paths, _ = pretrained
+    tiny = [a for a in TINY if not a.startswith("experiment=")] + [
+        "mpm.num_frames=20", "data.splits.train.per_value=1", "data.splits.valid.per_value=1",
+        "data.splits.test.per_value=1"]  # fmt: skip
+    common = ["-m", "experiment=paper_friction", *tiny, *paths]
+    run("train.py", *common, "hydra.sweeper.n_trials=2", cwd=tmp)
+    study_dir = tmp / "logs" / "studies" / "paper_friction_cpu"
+    assert sorted(p.name for p in study_dir.iterdir() if p.is_dir()) == ["finetune_l1_phi20", "pretrain"]
+    ft = json.loads((study_dir / "finetune_l1_phi20" / "train_summary.json").read_text())
+    assert ft["material"] == 20.0 and ft["method"] == "finetune"
+    proc = run("train.py", *common, "hydra.sweeper.n_trials=3", cwd=tmp)
+    assert "2 of 3 trials already finished" in proc.stderr + proc.stdout
+    assert (study_dir / "finetune_l2_phi20" / "train_summary.json").is_file()
+    rows = list(csv.DictReader((study_dir / "trials.csv").open()))
+    assert [r["study_point"] for r in rows] == ["pretrain", "finetune_l1_phi20", "finetune_l2_phi20"]

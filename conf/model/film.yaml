@@ -4,6 +4,7 @@ defaults:
   - gns
 method: film
 pretrained: best
+max_steps: ${scale.train.adapt_max_steps}
 film:
   blocks: ${data.film_blocks}
   cond_hidden: 64

@@ -5,5 +5,6 @@ defaults:
 method: finetune
 # A checkpoint path, or best / last of the newest pretraining run (outputs/pretrain).
 pretrained: best
+max_steps: ${scale.train.adapt_max_steps}
 optimizer:
   lr: 1.0e-4

@@ -2,6 +2,7 @@
 # method pretrain: a plain GNS trained from scratch on one material.
 method: pretrain
 pretrained: null
+max_steps: ${scale.train.max_steps}
 net:
   dim: 2
   latent_dim: ${scale.model.latent_dim}

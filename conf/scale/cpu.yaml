@@ -18,6 +18,7 @@ train:
   lr: 1.0e-3
   decay_steps: 5000
   max_steps: 5000
+  adapt_max_steps: 2000  # fine-tuning and FiLM start from a pretrained model (the paper: 25 vs 780 epochs)
   val_check_interval: 1000
   rollout_steps: 100
   num_workers: 0        # loading is light; on 2 cores worker processes only compete with torch's threads

@@ -3,7 +3,7 @@ _target_: lightning.pytorch.trainer.Trainer
 default_root_dir: ${paths.output_dir}
 accelerator: auto
 devices: 1
-max_steps: ${scale.train.max_steps}
+max_steps: ${model.max_steps}   # per method: scale.train.max_steps (from scratch) or adapt_max_steps
 max_epochs: -1
 val_check_interval: ${scale.train.val_check_interval}
 check_val_every_n_epoch: null

@@ -75,7 +75,8 @@ def offline_wandb(cfg: DictConfig) -> None:
 
 
 def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -> str | None:
-    """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task``."""
+    """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task``;
+    a run folder: its best checkpoint (else its last); a file: itself."""
     if ckpt_path in (None, "", "null"):
         return None
     if ckpt_path in ("last", "best"):
@@ -85,7 +86,14 @@ def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -
         if not runs:
             raise FileNotFoundError(f"ckpt_path={ckpt_path}: no {pattern} under {root}; train first or give a path")
         return str(runs[-1])
-    if not Path(ckpt_path).exists():
+    path = Path(ckpt_path)
+    if path.is_dir():  # a run folder: its best checkpoint, else its last
+        found = sorted(path.glob("**/best-*.ckpt"), key=os.path.getmtime) or sorted(path.glob("**/last.ckpt"),
+                                                                                  key=os.path.getmtime)  # fmt: skip
+        if not found:
+            raise FileNotFoundError(f"{ckpt_path} is a folder without best-*.ckpt or last.ckpt")
+        return str(found[-1])
+    if not path.exists():
         raise FileNotFoundError(f"ckpt_path={ckpt_path} does not exist")
     return str(ckpt_path)
 

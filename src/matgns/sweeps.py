@@ -14,6 +14,7 @@ are kept, a trial left RUNNING by a killed sweep is marked failed and its parame
 from __future__ import annotations
 
 import csv
+import itertools
 import logging
 import math
 from collections.abc import Callable, Mapping, Sequence
@@ -31,6 +32,7 @@ log = logging.getLogger("matgns")
 
 SAMPLERS = ("tpe", "random", "grid", "gp")
 INTERRUPTED = "interrupted"  # user attribute of a trial a killed sweep left RUNNING
+POINT_KEY = "study_point"  # the categorical parameter of a study given as named points (experiment=paper_*)
 
 
 @dataclass
@@ -39,6 +41,17 @@ class SearchSpace:
 
     distributions: dict[str, BaseDistribution] = field(default_factory=dict)
     fixed: list[str] = field(default_factory=list)
+    points: dict[str, list[str]] = field(default_factory=dict)
+
+    def overrides(self, params: Mapping[str, Any]) -> list[str]:
+        """A trial's overrides: the fixed ones, then each parameter (a study point expands to its overrides)."""
+        out = list(self.fixed)
+        for key, value in params.items():
+            if key == POINT_KEY:
+                out += [*self.points[value], f"{POINT_KEY}={value}"]
+            else:
+                out.append(f"{key}={value}")
+        return out
 
     def grid(self) -> dict[str, list]:
         """The search space of ``GridSampler``: only categorical parameters have a finite grid."""
@@ -87,6 +100,19 @@ def parse_search_space(params: Mapping[str, Any], parse_override: Callable[[str]
     return space
 
 
+def add_points(space: SearchSpace, points: Mapping[str, Sequence[str]]) -> SearchSpace:
+    """A heterogeneous grid (methods with different overrides) as one categorical ``study_point`` parameter
+    whose values name override lists; with ``sampler=grid`` every point runs once, in the order given."""
+    if not points:
+        return space
+    for name, overrides in points.items():
+        if not isinstance(overrides, (list, tuple)) or not all(isinstance(o, str) and "=" in o for o in overrides):
+            raise ValueError(f"hydra.sweeper.points.{name}={overrides!r} must be a list of key=value overrides")
+    space.points = {str(k): list(v) for k, v in points.items()}
+    space.distributions[POINT_KEY] = CategoricalDistribution(list(space.points))
+    return space
+
+
 def _plain(key: str, value: Any) -> Any:
     if value is None or isinstance(value, (str, int, float, bool)):
         return value
@@ -94,8 +120,13 @@ def _plain(key: str, value: Any) -> Any:
 
 
 class GridSampler(optuna.samplers.GridSampler):
-    """Optuna's grid sampler for ask-and-tell: its ``after_trial`` calls ``study.stop()``, which Optuna only
-    allows inside ``optimize``; ``run_study`` stops at the end of the grid itself."""
+    """Optuna's grid sampler for ask-and-tell, in the order given: Optuna shuffles the grid (a study's
+    pretraining point must run first) and its ``after_trial`` calls ``study.stop()``, which Optuna only allows
+    inside ``optimize``; ``run_study`` stops at the end of the grid itself."""
+
+    def __init__(self, search_space: Mapping[str, Sequence[Any]], seed: int | None = None) -> None:
+        super().__init__(search_space, seed=seed)
+        self._all_grids = list(itertools.product(*self._search_space.values()))
 
     def after_trial(self, study, trial, state, values) -> None:  # noqa: D102
         return None
@@ -162,7 +193,7 @@ def run_study(
         log.info("study %s: %d of %d trials already finished; resuming", study.study_name, done, target)
     while done < target:
         trials = [study.ask(space.distributions) for _ in range(min(n_jobs, target - done))]
-        batch = [[*space.fixed, *(f"{k}={v}" for k, v in t.params.items())] for t in trials]
+        batch = [space.overrides(t.params) for t in trials]
         returns = launch(batch, trials[0].number)
         for trial, ret in zip(trials, returns):
             try:

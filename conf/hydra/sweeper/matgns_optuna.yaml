@@ -11,3 +11,6 @@ sampler:
   name: tpe            # tpe | random | grid | gp
   seed: ${seed}
 params: {}
+# A heterogeneous grid as named points, each a list of overrides (experiment=paper_friction / paper_cohesion);
+# they become one categorical parameter `study_point`.
+points: {}

@@ -20,7 +20,7 @@ def _as_dict(node: Any) -> dict:
 
 class OptunaSweeper(Sweeper):
     def __init__(self, study_name: str, storage: str | None, direction: str = "minimize", n_trials: int = 10,
-                 n_jobs: int = 1, sampler: Any = None, params: Any = None) -> None:  # fmt: skip
+                 n_jobs: int = 1, sampler: Any = None, params: Any = None, points: Any = None) -> None:  # fmt: skip
         super().__init__()
         self.study_name = str(study_name)
         self.storage = storage or None
@@ -31,6 +31,7 @@ class OptunaSweeper(Sweeper):
         self.sampler_name = str(sampler.get("name", "tpe"))
         self.seed = sampler.get("seed")
         self.params = _as_dict(params)
+        self.points = _as_dict(points)
 
     def setup(self, *, hydra_context: Any, task_function: Any, config: DictConfig) -> None:
         from hydra.core.plugins import Plugins
@@ -54,6 +55,7 @@ class OptunaSweeper(Sweeper):
                 fixed.append(f"{key}={override.get_value_element_as_str()}")
         space = sweeps.parse_search_space(self.params | swept, parser.parse_override)
         space.fixed = [*space.fixed, *fixed]
+        sweeps.add_points(space, self.points)
         sampler = sweeps.make_sampler(self.sampler_name, self.seed, space)
         study = sweeps.open_study(self.study_name, self.storage, sampler, self.direction)
         sweep_dir = Path(self.config.hydra.sweep.dir)
