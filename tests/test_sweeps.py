@@ -21,7 +21,8 @@ from matgns import sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4", "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
+        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4",
+        "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
         "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
 PARSE = OverridesParser.create().parse_override
 
@@ -176,6 +177,8 @@ def test_paper_study_points_compose_to_the_paper_grid(study, tmp_path):
                 assert cfg.model.pretrained == str(tmp_path / "studies" / f"{study}_cpu" / "pretrain")
             if cfg.model.method == "film":
                 assert cfg.model.film.blocks == (1 if study == "paper_friction" else 5)
+            if name.endswith("_early_n3"):  # the data-efficiency point: 3 short trajectories
+                assert cfg.loader.n_per_material == 3 and cfg.window.kind == "early" and cfg.window.bound == 1.0
     sources = {20.0, 25.0, 35.0, 40.0} if study == "paper_friction" else {500.0, 750.0, 1000.0, 1250.0}
     assert materials == sources
     assert set(methods.values()) == {"pretrain", "finetune", "film", "baseline"}

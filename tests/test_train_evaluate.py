@@ -19,7 +19,8 @@ from matgns.lit import GNSModule
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6", "scale.train.val_check_interval=3", "scale.train.rollout_steps=8",
+        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6",
+        "scale.train.val_check_interval=3", "scale.train.rollout_steps=8",
         "progress=false", "final_check_steps=10", "trainer.log_every_n_steps=1"]  # fmt: skip
 
 
