@@ -4,8 +4,15 @@ defaults:
   - _self_
   - paths: default
   - hydra: default
+  - mpm: default
+  - scale: cpu
+  - data: friction
   - analysis: sensitivity
+  - optional experiment: null
 
 task_name: analyze
+dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
+seed: 0
+progress: true
 # analysis=collect: the multirun folder to tabulate (a path, or `last`).
 sweep_dir: last

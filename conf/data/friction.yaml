@@ -27,3 +27,5 @@ material_keys: [tan_phi]
 film_blocks: 1
 # Train trajectories kept per material (data-budget studies: 3 | 6 | 12); null: all.
 n_per_material: null
+# Point names of this preset's materials in the paper studies (finetune_l1_phi40 ...).
+point_prefix: phi

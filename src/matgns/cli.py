@@ -229,4 +229,8 @@ def run_analyze(cfg: DictConfig) -> dict:
         print(f"{len(rows)} runs of {sweep} ({failed} without a summary): wrote {paths['csv']} and {paths['md']}\n"
               + paths["md"].read_text())  # fmt: skip
         return {"rows": rows, "paths": paths}
-    raise ValueError(f"analysis.name={name!r}; allowed: sensitivity, collect")
+    if name in ("materials", "film_pca", "timing"):
+        from matgns import analyses
+
+        return getattr(analyses, f"run_{name}")(cfg)
+    raise ValueError(f"analysis.name={name!r}; allowed: sensitivity, collect, materials, film_pca, timing")

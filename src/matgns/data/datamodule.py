@@ -276,13 +276,14 @@ class GNSDataModule(L.LightningDataModule):
     def _select(self, source: TrajectorySource, split: str, n_per_material: int | None = None) -> list[int]:
         return select_trajectories(source, self._metadata.get("vary"), self.materials, n_per_material, split)
 
-    def trajectory_dataset(self, split: str) -> TrajectoryDataset:
-        """Whole trajectories of ``split`` (only the selected ``materials``), for rollouts; call after the
-        material normalization is known (``setup``, or given to the constructor)."""
+    def trajectory_dataset(self, split: str, n_per_material: int | None = None) -> TrajectoryDataset:
+        """Whole trajectories of ``split`` (only the selected ``materials``; the first ``n_per_material`` of each),
+        for rollouts; call after the material normalization is known (``setup``, or given to the constructor)."""
         if split not in self.split_paths:
             raise ValueError(f"split={split!r} not in {self.dataset_dir}; available: {sorted(self.split_paths)}")
         source = self._source(split)
-        return TrajectoryDataset(source, material_keys=self.material_keys, trajectories=self._select(source, split),
+        ids = self._select(source, split, n_per_material)
+        return TrajectoryDataset(source, material_keys=self.material_keys, trajectories=ids,
                                  material_normalization=self.material_normalization,
                                  max_frames=self.rollout_max_frames)  # fmt: skip
 

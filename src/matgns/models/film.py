@@ -10,7 +10,8 @@ batch can mix materials.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -52,18 +53,23 @@ class FiLMConditioner(nn.Module):
         last = self.film_mlp.linears[-1]
         nn.init.zeros_(last.weight)
         nn.init.zeros_(last.bias)
+        self.block = 0  # set by FiLMGNS.process before each conditioned block (names what ``recorder`` gets)
+        self.recorder: list[dict] | None = None  # when a list: every (gamma, beta) computed is appended
 
     def gates(self, kappa: torch.Tensor) -> torch.Tensor:
         """[B, kappa_dim] -> [B, width]."""
         return self.cond_mlp(kappa)
 
-    def modulator(self, cond_rows: torch.Tensor):
-        """The ``modulate`` hook of MLP.forward for rows (nodes or edges) with conditioning ``cond_rows``."""
+    def modulator(self, cond_rows: torch.Tensor, kind: str = ""):
+        """The ``modulate`` hook of MLP.forward for rows (``kind``: nodes or edges) conditioned by ``cond_rows``."""
 
         def modulate(layer: int, pre_activation: torch.Tensor, layer_input: torch.Tensor) -> torch.Tensor:
             if layer not in FILM_LAYERS:
                 return pre_activation
             delta_gamma, beta = self.film_mlp(cond_rows * layer_input).chunk(2, dim=-1)
+            if self.recorder is not None:
+                self.recorder.append({"block": self.block, "kind": kind, "layer": layer + 1,
+                                      "gamma": (1.0 + delta_gamma).detach(), "beta": beta.detach()})  # fmt: skip
             return (1.0 + delta_gamma) * pre_activation + beta
 
         return modulate
@@ -93,10 +99,22 @@ class FiLMGNS(GNS):
         cond = self.film.gates(material)[batch]
         for k, block in enumerate(self.processor):
             if k < self.film_config.blocks:
+                self.film.block = k
                 x, e = block(x, edge_index, e, film=self.film, cond=cond)
             else:
                 x, e = block(x, edge_index, e)
         return x
+
+    @contextmanager
+    def recording(self) -> Iterator[list[dict]]:
+        """Collect every (gamma, beta) the forward passes inside the block compute: dicts with ``block``,
+        ``kind`` (edge / node), ``layer`` (2 or 3), ``gamma`` and ``beta`` [rows, width] (the FiLM PCA)."""
+        records: list[dict] = []
+        self.film.recorder = records
+        try:
+            yield records
+        finally:
+            self.film.recorder = None
 
     def freeze_backbone(self) -> None:
         """Only the conditioner trains (the paper's setting)."""

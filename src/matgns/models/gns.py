@@ -103,12 +103,12 @@ class InteractionBlock(MessagePassing):
         e_new = self.edge_updater(edge_index, x=x, e=e, film=film, edge_cond=edge_cond)
         aggregated = self.propagate(edge_index, e=e_new, size=(x.shape[0], x.shape[0]))
         node_in = torch.cat([x, aggregated], dim=-1)
-        x_new = self.node_mlp(node_in, modulate=None if film is None else film.modulator(cond))
+        x_new = self.node_mlp(node_in, modulate=None if film is None else film.modulator(cond, "node"))
         return x + x_new, e + e_new
 
     def edge_update(self, x_i: torch.Tensor, x_j: torch.Tensor, e: torch.Tensor, film=None,
                     edge_cond: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
-        modulate = None if film is None else film.modulator(edge_cond)
+        modulate = None if film is None else film.modulator(edge_cond, "edge")
         return self.edge_mlp(torch.cat([x_i, x_j, e], dim=-1), modulate=modulate)
 
     def message(self, e: torch.Tensor) -> torch.Tensor:

@@ -1,0 +1,20 @@
+# Per-material comparison of methods on the test trajectories of the data preset (the paper's friction and
+# cohesion figures): python analyze.py analysis=materials data=friction analysis.study_dir=outputs/studies/paper_friction_cpu
+# or with explicit checkpoints: analysis.methods='{pretrained: pretrain:best, FiLM: film:best,
+#   fine-tuned: {40: outputs/finetune/runs/<time>}}'  (task:best | task:last | a run folder | a .ckpt;
+#   a {material: checkpoint} map for per-material models).
+name: materials
+methods: null
+study_dir: null
+# In a study folder, the point that gives each method ({prefix}: the preset's point_prefix, {m}: the material).
+study_methods:
+  pretrained: pretrain
+  fine-tuned: finetune_l1_{prefix}{m}
+  FiLM: film
+  baseline: baseline
+split: test
+per_material: 3          # test trajectories per material (null: all 15; 3 keeps a cpu-scale run to minutes)
+max_frames: null         # truncate rollouts (null: whole trajectories)
+one_step_frames: 16
+qualitative_material: null   # the trajectory of the qualitative figure (null: the first extrapolated one)
+times: [0.5, 1.0, 2.0, 3.0]  # t / tau_c of its panels

@@ -1,0 +1,51 @@
+# @package _global_
+# Primary config of `python invert.py ckpt_path=... data=cohesion material=1125`: infer the material parameter of a
+# target trajectory with a material-conditioned GNS (FiLM or baseline): Bayesian optimisation (the paper) and
+# gradient descent through the differentiable rollout; writes inverse.json, inverse.md and plots into the run folder.
+defaults:
+  - _self_
+  - paths: default
+  - hydra: default
+  - mpm: default
+  - scale: cpu
+  - data: cohesion
+  - optional experiment: null
+
+task_name: invert
+# A checkpoint path, a run folder, or `last` / `best` for the newest last.ckpt / best-*.ckpt of `ckpt_task`.
+ckpt_path: best
+ckpt_task: film          # film | baseline (the methods with a material input)
+# The target: trajectory `target_index` of `split` among the trajectories with `material=` (e.g. material=1125,
+# the preset's units), or a file (`target_file`: a matgns .h5 split or a reference / plain .npz).
+dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
+split: test
+material: null
+target_index: 0
+target_file: null
+allow_pickle: false      # reference .npz files store pickled tuples (see the README)
+# Which of the checkpoint's material keys to invert (null: its only one; with several, the others are held at the
+# target's true values).
+parameter: null
+# The search range in the preset's units: cohesion in Pa, friction angle in degrees. null: priors[<material key>].
+prior: null
+priors:
+  cohesion: [500.0, 1375.0]       # the paper's prior (source 500..1250 Pa, extrapolated 1375 Pa)
+  friction_angle: [17.5, 42.5]    # the friction study's test range
+# mped (the paper's max pairwise distance, ill-posed: see inverse.md) | mean_distance | chamfer | runout_height
+objective: mped
+# Rollout steps after the 6 input frames; the objective compares frame 5 + horizon. null: the whole target.
+horizon: null
+methods: [bo, gradient]
+seed: 0
+bo:
+  n_trials: 9              # the paper's budget
+  startup_trials: 3        # random points before the GP (Optuna's default of 10 would be all random here)
+gradient:
+  optimizer: adam          # adam | lbfgs
+  lr: null                 # null: adam 0.05 (a step in prior widths), lbfgs 1.0 (strong-Wolfe line search)
+  steps: 20                # evaluations (forward + backward rollouts)
+  init: null               # starting value (preset's units); null: the prior's midpoint
+  checkpoint: true         # torch.utils.checkpoint per rollout step: memory of one step instead of the horizon's
+landscape_points: 15       # the objectives on an even grid of the prior (0: none)
+device: cpu                # cpu | cuda | auto
+progress: true

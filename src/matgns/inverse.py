@@ -1,0 +1,715 @@
+"""The inverse problem: which material parameter makes a material-conditioned GNS reproduce a target trajectory?
+
+The conditioned GNS (FiLM, or the baseline's material node input) is a surrogate that runs over a continuous
+material space. From the target's first 6 frames it rolls out at a trial value of the physical parameter (e.g.
+cohesion in Pa), the objective compares the final frame with the target's (``matgns.objectives``), and two
+searches look for the minimum inside a prior range:
+
+* Bayesian optimisation (the paper): Optuna's Gaussian-process sampler, a few rollouts, no gradients;
+* gradient descent (beyond the paper): the rollout is differentiable in kappa, so Adam or L-BFGS follow
+  d loss / d parameter through every step (``differentiable_rollout``).
+
+Both work in the parameter's physical units; kappa = (feature(value) - mean) / std with the checkpoint's
+normalisation, exactly what training fed the model.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from omegaconf import DictConfig, OmegaConf
+from torch.utils.checkpoint import checkpoint as activation_checkpoint
+from tqdm.auto import tqdm
+
+from matgns.atomic import atomic_path, atomic_write, write_json
+from matgns.data.samples import MATERIAL_FEATURES, material_features
+from matgns.data.trajectory import KINEMATIC_TYPE
+from matgns.models.film import FiLMGNS
+from matgns.objectives import OBJECTIVES, make_objective
+
+log = logging.getLogger("matgns")
+
+METHODS = ("bo", "gradient")
+OPTIMIZERS = ("adam", "lbfgs")
+DEFAULT_LR = {"adam": 0.05, "lbfgs": 1.0}
+
+# Model feature -> the same conversion as MATERIAL_FEATURES, written with torch ops so gradients flow.
+TORCH_FEATURES: dict[str, Callable[[torch.Tensor], torch.Tensor]] = {
+    "tan_phi": lambda deg: torch.tan(torch.deg2rad(deg)),
+    "friction_angle": lambda deg: deg,
+    "cohesion": lambda pa: pa / 1000.0,
+    "tension_cutoff": lambda pa: pa / 1000.0,
+    "tan_psi": lambda deg: torch.tan(torch.deg2rad(deg)),
+    "dilatancy_angle": lambda deg: deg,
+    "density": lambda rho: rho / 1000.0,
+    "youngs_modulus": lambda e: e / 1e6,
+    "poisson_ratio": lambda nu: nu,
+}
+# Material-dict key -> (unit, allowed [low, high), the physical range a prior must lie in).
+PHYSICAL = {
+    "friction_angle": ("deg", 0.0, 90.0),
+    "dilatancy_angle": ("deg", 0.0, 90.0),
+    "cohesion": ("Pa", 0.0, math.inf),
+    "tension_cutoff": ("Pa", 0.0, math.inf),
+    "density": ("kg/m^3", 0.0, math.inf),
+    "youngs_modulus": ("Pa", 0.0, math.inf),
+    "poisson_ratio": ("-", 0.0, 0.5),
+}
+
+
+# ------------------------------------------------------------------------------------------- parameter
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """The physical parameter being inverted and its way into kappa (one component; the others held fixed)."""
+
+    feature: str  # the model's material key, e.g. "tan_phi"
+    material_key: str  # the material dict's key, e.g. "friction_angle"
+    unit: str
+    mean: float
+    std: float
+    index: int = 0
+    base_kappa: tuple[float, ...] = (0.0,)
+
+    def kappa(self, value: torch.Tensor | float, dtype: torch.dtype = torch.float32) -> torch.Tensor:
+        """[1, M] normalised material vector at ``value`` (physical units), differentiable in ``value``."""
+        value = torch.as_tensor(value, dtype=torch.float64)
+        k = ((TORCH_FEATURES[self.feature](value) - self.mean) / self.std).reshape(1)
+        base = torch.tensor(self.base_kappa, dtype=torch.float64)
+        return torch.cat([base[: self.index], k, base[self.index + 1 :]])[None].to(dtype)
+
+
+def make_parameter(material: Mapping[str, Any], feature: str | None = None,
+                   target_material: Mapping[str, Any] | None = None) -> Parameter:  # fmt: skip
+    """The inverted parameter of a checkpoint's ``material`` hyperparameters ({keys, normalization}).
+
+    ``feature`` picks one of several keys (null: the only key); the other components of kappa are held at the
+    target's true values (``target_material``), since a 1-D search cannot recover them.
+    """
+    keys = list(material.get("keys") or [])
+    norm = dict(material.get("normalization") or {})
+    if not keys:
+        raise ValueError("the checkpoint has no material keys: it was not trained with a material input")
+    if feature is None:
+        if len(keys) > 1:
+            raise ValueError(f"the checkpoint conditions on {keys}; set parameter= one of them (the others are held "
+                             f"at the target's true values)")  # fmt: skip
+        feature = keys[0]
+    if feature not in keys:
+        raise ValueError(f"parameter={feature!r} is not a material key of the checkpoint; it has {keys}")
+    if feature not in TORCH_FEATURES:
+        raise ValueError(f"parameter={feature!r} cannot be inverted; allowed: {', '.join(TORCH_FEATURES)}")
+    missing = [k for k in keys if k not in norm]
+    if missing:
+        raise ValueError(f"the checkpoint's material normalization lacks {missing}; it has {sorted(norm)}")
+    index = keys.index(feature)
+    base = [0.0] * len(keys)
+    if len(keys) > 1:
+        if target_material is None:
+            raise ValueError(f"the checkpoint conditions on {keys}: the target's material is needed to hold the "
+                             f"other keys fixed")  # fmt: skip
+        base = [float(v) for v in material_features(target_material, keys, norm, dtype=np.float64)]
+    mean, std = (float(v) for v in norm[feature])
+    material_key = MATERIAL_FEATURES[feature][0]
+    return Parameter(feature, material_key, PHYSICAL.get(material_key, ("", 0, 0))[0], mean, std, index, tuple(base))
+
+
+def check_prior(prior: Sequence[float], parameter: Parameter) -> tuple[float, float]:
+    """``[low, high]`` as floats, finite, ordered and inside the parameter's physical range."""
+    try:
+        low, high = (float(v) for v in prior)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"prior={prior!r} must be two numbers [low, high] in {parameter.unit}") from err
+    unit, lo, hi = PHYSICAL.get(parameter.material_key, ("", -math.inf, math.inf))
+    if not (math.isfinite(low) and math.isfinite(high) and low < high):
+        raise ValueError(f"prior=[{low}, {high}] must be finite with low < high ({parameter.material_key}, {unit})")
+    if low < lo or high >= hi:
+        raise ValueError(f"prior=[{low}, {high}] {unit} is outside the allowed range [{lo}, {hi}) of "
+                         f"{parameter.material_key}")  # fmt: skip
+    return low, high
+
+
+# --------------------------------------------------------------------------------------------- checks
+
+
+def check_model(model: torch.nn.Module) -> str:
+    """``film`` or ``baseline``: the conditioned models the inversion can drive; otherwise a clear error."""
+    if isinstance(model, FiLMGNS):
+        return "film"
+    if int(getattr(getattr(model, "config", None), "material_dim", 0) or 0) > 0:
+        return "baseline"
+    raise ValueError(f"the checkpoint's network ({type(model).__name__}, material_dim 0) has no material input; the "
+                     f"inverse problem needs a material-conditioned model (model=film or model=baseline)")  # fmt: skip
+
+
+def check_target(model, positions: torch.Tensor, particle_type: torch.Tensor, horizon: int | None = None) -> int:
+    """Validate a target trajectory [T, N, D] against the model; return the rollout steps (``horizon``, or
+    every frame after the input sequence)."""
+    length = model.config.input_sequence_length
+    if positions.ndim != 3:
+        raise ValueError(f"target positions must be [frames, particles, dim]; got shape {tuple(positions.shape)}")
+    frames, n, dim = positions.shape
+    if dim != model.config.dim:
+        raise ValueError(f"target positions have dim {dim}; the model simulates dim {model.config.dim}")
+    if particle_type.shape != (n,):
+        raise ValueError(f"particle_type has shape {tuple(particle_type.shape)}; the target has {n} particles")
+    if not bool((particle_type != KINEMATIC_TYPE).any()):
+        raise ValueError(f"the target has no non-kinematic particle (all {n} have type {KINEMATIC_TYPE}): "
+                         f"nothing to compare")  # fmt: skip
+    if frames < length + 1:
+        raise ValueError(f"the target has {frames} frames; an inversion needs the {length} input frames + at least 1")
+    if not bool(torch.isfinite(positions).all()):
+        frame = int(torch.nonzero(~torch.isfinite(positions).all(dim=(1, 2)))[0])
+        raise ValueError(f"the target has non-finite positions at frame {frame}")
+    margin = model.config.connectivity_radius
+    bounds = model.bounds.to(positions.device)
+    outside = (positions < bounds[:, 0] - margin) | (positions > bounds[:, 1] + margin)
+    if bool(outside.any()):
+        frame, particle, axis = (int(v) for v in torch.nonzero(outside)[0])
+        raise ValueError(f"target particle {particle} at frame {frame} is at {positions[frame, particle].tolist()}, "
+                         f"outside the model's bounds {bounds.tolist()} (axis {axis}, margin {margin}): the model "
+                         f"was trained on another domain")  # fmt: skip
+    steps = frames - length if horizon is None else int(horizon)
+    if not 1 <= steps <= frames - length:
+        raise ValueError(f"horizon={horizon} must be 1..{frames - length} rollout steps (the target has {frames} "
+                         f"frames, {length} of them inputs)")  # fmt: skip
+    return steps
+
+
+# -------------------------------------------------------------------------------------------- rollout
+
+
+def differentiable_rollout(
+    model,
+    ground_truth: torch.Tensor,
+    particle_type: torch.Tensor,
+    batch: torch.Tensor,
+    material: torch.Tensor,
+    num_steps: int,
+    checkpoint: bool = True,
+) -> torch.Tensor:
+    """``matgns.rollout.rollout`` without inference mode: [length + num_steps, N, D], differentiable in
+    ``material`` (kappa), kinematic particles following the ground truth.
+
+    Memory: backpropagating through a plain rollout keeps every step's activations (all blocks, all edges),
+    which grows linearly with the horizon (measured at cpu scale, 576 particles, latent 64 x 10 blocks: ~25 MB
+    per step, so ~10 GB for a whole 395-step trajectory). With ``checkpoint`` each step is wrapped in
+    ``torch.utils.checkpoint``: only its input window is kept and the step is recomputed during the backward
+    pass, so memory is one step's activations plus N x 6 x D per step, for ~1.3x the time of a plain
+    backward. A truncated horizon (``horizon=``) is the other lever; it changes the question (the objective
+    compares an earlier frame), so it is a config choice, not a hidden default. No graph edges are
+    differentiated: the neighbour search runs on values, as in training.
+    """
+    length = model.config.input_sequence_length
+    total = ground_truth.shape[0]
+    kinematic = (particle_type == KINEMATIC_TYPE)[:, None]
+    has_kinematic = bool(kinematic.any())
+    if has_kinematic and length + num_steps > total:
+        raise ValueError(f"num_steps={num_steps} runs past the {total} ground-truth frames the kinematic particles "
+                         f"need")  # fmt: skip
+    window = ground_truth[:length].transpose(0, 1)  # [N, length, D]
+    frames = [ground_truth[k] for k in range(length)]
+    wrap = checkpoint and torch.is_grad_enabled()
+    for step in range(num_steps):
+        if wrap:
+            nxt = activation_checkpoint(model.predict_positions, window, particle_type, batch, material,
+                                        use_reentrant=False)  # fmt: skip
+        else:
+            nxt = model.predict_positions(window, particle_type, batch, material)
+        if has_kinematic:
+            nxt = torch.where(kinematic, ground_truth[length + step], nxt)
+        frames.append(nxt)
+        window = torch.cat([window[:, 1:], nxt[:, None]], dim=1)
+    return torch.stack(frames)
+
+
+class InverseProblem:
+    """A model, a target trajectory and an objective: the loss as a function of the physical parameter.
+
+    The model is put in eval mode and its weights are frozen (only the parameter is differentiated).
+    """
+
+    def __init__(self, model, positions: torch.Tensor, particle_type: torch.Tensor, parameter: Parameter,
+                 objective: str = "mean_distance", horizon: int | None = None, checkpoint: bool = True):  # fmt: skip
+        if objective not in OBJECTIVES:
+            raise ValueError(f"objective={objective!r}; allowed: {', '.join(OBJECTIVES)}")
+        self.kind = check_model(model)
+        device = model.bounds.device
+        self.positions = torch.as_tensor(positions, dtype=torch.float32).to(device)
+        self.particle_type = torch.as_tensor(particle_type, dtype=torch.long).to(device)
+        self.steps = check_target(model, self.positions, self.particle_type, horizon)
+        self.model = model.eval().requires_grad_(False)
+        self.parameter = parameter
+        self.objective = objective
+        self.checkpoint = bool(checkpoint)
+        self.batch = torch.zeros(self.positions.shape[1], dtype=torch.long, device=device)
+        self.mask = self.particle_type != KINEMATIC_TYPE
+        self.final_frame = model.config.input_sequence_length + self.steps - 1
+        self.target = self.positions[self.final_frame][self.mask]
+        initial = self.positions[0][self.mask]
+        self.objectives = {name: make_objective(name, initial) for name in OBJECTIVES}
+
+    def rollout(self, value: torch.Tensor | float) -> torch.Tensor:
+        """[frames, N, D] rolled out at ``value`` (physical units) up to the objective's frame."""
+        kappa = self.parameter.kappa(value, self.positions.dtype).to(self.positions.device)
+        return differentiable_rollout(self.model, self.positions, self.particle_type, self.batch, kappa, self.steps,
+                                      self.checkpoint)  # fmt: skip
+
+    def loss(self, value: torch.Tensor | float) -> torch.Tensor:
+        """The objective at the final frame (differentiable in a tensor ``value``)."""
+        final = self.rollout(value)[-1][self.mask]
+        return self.objectives[self.objective](final, self.target)
+
+    @torch.no_grad()
+    def evaluate(self, value: float) -> float:
+        """The objective at ``value`` without a graph (Bayesian optimisation)."""
+        return float(self.loss(float(value)))
+
+    @torch.no_grad()
+    def evaluate_all(self, value: float) -> dict[str, Any]:
+        """Every objective from one rollout at ``value``, plus its final frame (landscape, overlay)."""
+        final = self.rollout(float(value))[-1]
+        losses = {name: float(fn(final[self.mask], self.target)) for name, fn in self.objectives.items()}
+        return {"losses": losses, "final": final.cpu().numpy()}
+
+
+# ------------------------------------------------------------------------------------------ optimisers
+
+
+def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, n_trials: int = 9, seed: int = 0,
+                      startup_trials: int = 3, progress: bool = False) -> dict[str, Any]:  # fmt: skip
+    """Minimise a 1-D ``fn`` on [low, high] with Optuna's seeded GP sampler (ask and tell).
+
+    ``startup_trials`` random points first (Optuna's default, 10, would spend the paper's whole budget of 9
+    on random search). A non-finite loss is told as a failed trial (the GP ignores it) and counted.
+    """
+    import optuna
+
+    if n_trials < 1 or startup_trials < 0:
+        raise ValueError(f"bo.n_trials={n_trials} must be >= 1 and bo.startup_trials={startup_trials} >= 0")
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    with warnings.catch_warnings():  # deterministic_objective is flagged experimental
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        sampler = optuna.samplers.GPSampler(seed=seed, n_startup_trials=startup_trials, deterministic_objective=True)
+    study = optuna.create_study(direction="minimize", sampler=sampler)
+    trace: list[dict[str, Any]] = []
+    start = time.perf_counter()
+    bar = tqdm(range(n_trials), desc="Bayesian optimisation", disable=not progress)
+    for k in bar:
+        trial = study.ask()
+        value = trial.suggest_float("value", low, high)
+        loss = float(fn(value))
+        finite = math.isfinite(loss)
+        if finite:
+            study.tell(trial, loss)
+        else:
+            study.tell(trial, state=optuna.trial.TrialState.FAIL)
+        best = min((t for t in trace if t["finite"]), key=lambda t: t["loss"], default=None)
+        if finite and (best is None or loss < best["loss"]):
+            best = {"value": value, "loss": loss}
+        trace.append({"evaluation": k + 1, "value": value, "loss": loss, "finite": finite,
+                      "best_value": None if best is None else best["value"],
+                      "best_loss": None if best is None else best["loss"]})  # fmt: skip
+        bar.set_postfix(value=f"{value:.4g}", loss=f"{loss:.3g}")
+    wall = time.perf_counter() - start
+    good = [t for t in trace if t["finite"]]
+    if not good:
+        raise RuntimeError(f"every one of the {n_trials} Bayesian-optimisation rollouts gave a non-finite loss")
+    best = min(good, key=lambda t: t["loss"])
+    return {"estimate": best["value"], "loss": best["loss"], "evaluations": n_trials,
+            "failed_evaluations": n_trials - len(good), "wall_time_s": wall, "trace": trace}  # fmt: skip
+
+
+def gradient_optimize(loss_fn: Callable[[torch.Tensor], torch.Tensor], low: float, high: float, *,
+                      init: float | None = None, optimizer: str = "adam", lr: float | None = None, steps: int = 20,
+                      progress: bool = False) -> dict[str, Any]:  # fmt: skip
+    """Minimise a differentiable 1-D ``loss_fn`` (physical units) inside [low, high].
+
+    The optimiser works on s = (value - low) / (high - low) so that one learning rate fits every parameter
+    (Adam's ``lr`` is a step in prior widths). Adam: ``steps`` evaluations, projected back into the prior
+    after each update. L-BFGS (strong-Wolfe line search): at most ``steps`` evaluations; the value is clamped
+    into the prior, so the gradient vanishes outside it and the search stops at the bound. The estimate is the
+    evaluated value with the lowest loss, as for Bayesian optimisation.
+    """
+    if optimizer not in OPTIMIZERS:
+        raise ValueError(f"gradient.optimizer={optimizer!r}; allowed: {', '.join(OPTIMIZERS)}")
+    lr = DEFAULT_LR[optimizer] if lr is None else float(lr)
+    if not (lr > 0 and steps >= 1):
+        raise ValueError(f"gradient.lr={lr} must be > 0 and gradient.steps={steps} >= 1")
+    width = high - low
+    start_value = 0.5 * (low + high) if init is None else float(init)
+    if not low <= start_value <= high:
+        raise ValueError(f"gradient.init={init} must lie inside the prior [{low}, {high}]")
+    s = torch.tensor((start_value - low) / width, dtype=torch.float64, requires_grad=True)
+    trace: list[dict[str, Any]] = []
+    note = None
+    bar = tqdm(total=steps, desc=f"gradient ({optimizer})", disable=not progress)
+
+    def evaluate() -> torch.Tensor:
+        value = low + width * s.clamp(0.0, 1.0)
+        loss = loss_fn(value)
+        if not bool(torch.isfinite(loss)):
+            raise FloatingPointError(f"non-finite loss {float(loss)} at value {float(value):.6g}")
+        loss.backward()
+        grad = float(s.grad) / width if s.grad is not None else float("nan")
+        trace.append({"evaluation": len(trace) + 1, "value": float(value), "loss": float(loss), "grad": grad})
+        bar.update(1)
+        bar.set_postfix(value=f"{float(value):.4g}", loss=f"{float(loss):.3g}")
+        return loss
+
+    begin = time.perf_counter()
+    try:
+        if optimizer == "adam":
+            opt = torch.optim.Adam([s], lr=lr)
+            for k in range(steps):
+                opt.zero_grad()
+                evaluate()
+                if k < steps - 1:
+                    opt.step()
+                    with torch.no_grad():
+                        s.clamp_(0.0, 1.0)
+        else:
+            opt = torch.optim.LBFGS([s], lr=lr, max_iter=steps, max_eval=steps, line_search_fn="strong_wolfe",
+                                    tolerance_grad=1e-12, tolerance_change=1e-12)  # fmt: skip
+
+            def closure() -> torch.Tensor:
+                opt.zero_grad()
+                return evaluate()
+
+            opt.step(closure)
+    except FloatingPointError as err:
+        note = f"stopped after {len(trace)} evaluations: {err}"
+        log.warning("gradient inversion %s", note)
+    finally:
+        bar.close()
+    wall = time.perf_counter() - begin
+    if not trace:
+        raise RuntimeError(f"gradient inversion produced no finite loss ({note})")
+    best = min(trace, key=lambda t: t["loss"])
+    at_bound = best["value"] in (low, high)
+    return {"estimate": best["value"], "loss": best["loss"], "evaluations": len(trace), "wall_time_s": wall,
+            "optimizer": optimizer, "lr": lr, "init": start_value, "at_prior_bound": at_bound, "note": note,
+            "trace": trace}  # fmt: skip
+
+
+def landscape(problem: InverseProblem, low: float, high: float, points: int, progress: bool = False) -> dict:
+    """Every objective on an even grid of the prior: what the optimisers are up against."""
+    values = np.linspace(low, high, points).tolist() if points > 0 else []
+    losses: dict[str, list[float]] = {name: [] for name in OBJECTIVES}
+    for value in tqdm(values, desc="loss landscape", disable=not progress):
+        for name, loss in problem.evaluate_all(value)["losses"].items():
+            losses[name].append(loss)
+    return {"values": values, "losses": losses}
+
+
+def with_errors(result: dict[str, Any], true_value: float | None) -> dict[str, Any]:
+    """Adds the absolute and relative error of ``result["estimate"]`` against the true value (if known)."""
+    if true_value is None:
+        return result | {"abs_error": None, "rel_error": None}
+    err = abs(float(result["estimate"]) - float(true_value))
+    return result | {"abs_error": err, "rel_error": err / abs(true_value) if true_value else None}
+
+
+# -------------------------------------------------------------------------------------------- report
+
+
+def _fmt(value: Any, spec: str = ".4g") -> str:
+    return "–" if value is None else format(value, spec)
+
+
+def report_markdown(report: Mapping[str, Any]) -> str:
+    """The comparison table of ``inverse.md`` with the notes a reader needs to trust (or not) the numbers."""
+    p, t = report["parameter"], report["target"]
+    unit = p["unit"]
+    lines = [f"# Inverse problem: {p['material_key']} of `{t['name']}`", "",
+             f"- checkpoint: `{report['checkpoint']}` ({report['model']})",
+             f"- target: `{t['name']}` from {t['source']}; true value {_fmt(t['true_value'])} {unit}",
+             f"- objective: `{report['objective']}` at frame {t['final_frame']} ({t['horizon']} rollout steps)",
+             f"- prior: [{p['prior'][0]:g}, {p['prior'][1]:g}] {unit}", "",
+             f"| method | estimate ({unit}) | abs. error ({unit}) | rel. error | loss | evaluations | wall time (s) |",
+             "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    labels = {"bo": "Bayesian optimisation (GP)", "gradient": "gradient"}
+    for method in METHODS:
+        r = report.get(method)
+        if r is None:
+            continue
+        label = labels[method] + (f" ({r['optimizer']}, lr {r['lr']:g})" if method == "gradient" else "")
+        rel = None if r["rel_error"] is None else 100 * r["rel_error"]
+        lines.append(f"| {label} | {_fmt(r['estimate'])} | {_fmt(r['abs_error'])} | {_fmt(rel, '.2f')} % | "
+                     f"{_fmt(r['loss'], '.4g')} | {r['evaluations']} | {r['wall_time_s']:.1f} |")  # fmt: skip
+    grid = report.get("landscape") or {}
+    if grid.get("values"):
+        losses = grid["losses"][report["objective"]]
+        k = int(np.argmin(losses))
+        err = None if t["true_value"] is None else abs(grid["values"][k] - t["true_value"])
+        rel = None if err is None or not t["true_value"] else 100 * err / abs(t["true_value"])
+        lines.append(f"| grid minimum ({len(losses)} points) | {_fmt(grid['values'][k])} | {_fmt(err)} | "
+                     f"{_fmt(rel, '.2f')} % | {_fmt(losses[k])} | {len(losses)} | – |")  # fmt: skip
+    truth = report.get("at_truth")
+    if truth is not None:
+        lines.append(f"| true value | {_fmt(t['true_value'])} | 0 | 0 % | {_fmt(truth[report['objective']])} | – | – |")
+    lines += ["", *[f"- {note}" for note in report.get("notes", [])]]
+    return "\n".join(lines) + "\n"
+
+
+def report_notes(report: Mapping[str, Any]) -> list[str]:
+    """Plain-language warnings: an objective that prefers a wrong value, MPED, a stopped or clamped search."""
+    notes = []
+    objective, truth = report["objective"], report.get("at_truth")
+    if objective == "mped":
+        notes.append("MPED (max over all pairs) measures how spread out the two clouds are together, not whether "
+                     "they agree: identical clouds score their diameter, not 0. Read its estimates with the "
+                     "landscape plot; mean_distance or chamfer are well-posed alternatives.")  # fmt: skip
+    for method in METHODS:
+        r = report.get(method)
+        if r is None:
+            continue
+        if truth is not None and r["loss"] < truth[objective] and r["abs_error"]:
+            notes.append(f"{method}: the loss at the estimate ({r['loss']:.4g}) is below the loss at the true value "
+                         f"({truth[objective]:.4g}): the surrogate and this objective prefer a wrong value, so no "
+                         f"optimiser can recover the truth from them.")  # fmt: skip
+        if r.get("at_prior_bound"):
+            notes.append(f"{method}: the estimate sits on the prior's bound (the search was clamped there).")
+        if r.get("note"):
+            notes.append(f"{method}: {r['note']}")
+        if r.get("failed_evaluations"):
+            notes.append(f"{method}: {r['failed_evaluations']} rollouts gave a non-finite loss (failed trials).")
+    if truth is not None and not report["parameter"]["prior"][0] <= report["target"]["true_value"] <= \
+            report["parameter"]["prior"][1]:  # fmt: skip
+        notes.append("the true value lies outside the prior: no search inside it can reach it.")
+    return notes
+
+
+def _save(fig, path: Path) -> Path:
+    with atomic_path(path, keep_suffix=True) as tmp:
+        fig.savefig(tmp, dpi=120)
+    return path
+
+
+def _figure(figsize: tuple[float, float], ncols: int, nrows: int = 1):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=figsize, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, np.atleast_1d(fig.subplots(nrows, ncols)).ravel()
+
+
+def plot_landscape(report: Mapping[str, Any], path: Path) -> Path:
+    """Each objective against the parameter on the grid; the true value, estimates and evaluated points."""
+    grid, unit, objective = report["landscape"], report["parameter"]["unit"], report["objective"]
+    fig, axes = _figure((10, 7), 2, 2)
+    true_value = report["target"]["true_value"]
+    for ax, name in zip(axes, OBJECTIVES):
+        ax.plot(grid["values"], grid["losses"][name], "o-", color="C7" if name != objective else "C0", ms=3)
+        if true_value is not None:
+            ax.axvline(true_value, color="k", ls="--", lw=1, label="true value")
+        for k, method in enumerate(METHODS):
+            r = report.get(method)
+            if r is None:
+                continue
+            ax.axvline(r["estimate"], color=f"C{k + 1}", lw=1, label=f"{method} estimate")
+            if name == objective:
+                ax.scatter([t["value"] for t in r["trace"]], [t["loss"] for t in r["trace"]], s=14,
+                           color=f"C{k + 1}", zorder=3)  # fmt: skip
+        ax.set(xlabel=f"{report['parameter']['material_key']} ({unit})", ylabel=name,
+               title=name + (" (optimised)" if name == objective else ""))  # fmt: skip
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    return _save(fig, path)
+
+
+def plot_traces(report: Mapping[str, Any], path: Path) -> Path:
+    """Parameter and loss per evaluation for each optimiser."""
+    fig, (ax_v, ax_l) = _figure((10, 4), 2)
+    for k, method in enumerate(METHODS):
+        r = report.get(method)
+        if r is None:
+            continue
+        ev = [t["evaluation"] for t in r["trace"]]
+        ax_v.plot(ev, [t["value"] for t in r["trace"]], "o-", color=f"C{k + 1}", ms=3, label=method)
+        ax_l.plot(ev, [t["loss"] for t in r["trace"]], "o-", color=f"C{k + 1}", ms=3, label=method)
+    if report["target"]["true_value"] is not None:
+        ax_v.axhline(report["target"]["true_value"], color="k", ls="--", lw=1, label="true value")
+    ax_v.set(xlabel="evaluation", ylabel=f"{report['parameter']['material_key']} ({report['parameter']['unit']})")
+    ax_l.set(xlabel="evaluation", ylabel=report["objective"])
+    if all(t["loss"] > 0 for m in METHODS if report.get(m) for t in report[m]["trace"]):
+        ax_l.set_yscale("log")
+    for ax in (ax_v, ax_l):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return _save(fig, path)
+
+
+def plot_overlay(target: np.ndarray, finals: Mapping[str, np.ndarray], labels: Mapping[str, str], path: Path) -> Path:
+    """The target's final frame (grey) against the rollout at each estimate."""
+    fig, axes = _figure((5 * len(finals), 4.5), len(finals))
+    for k, (ax, (method, final)) in enumerate(zip(axes, finals.items())):
+        ax.scatter(target[:, 0], target[:, 1], s=4, color="0.6", label="target")
+        ax.scatter(final[:, 0], final[:, 1], s=4, color=f"C{k + 1}", alpha=0.7, label=labels[method])
+        ax.set(aspect="equal", xlabel="x (m)", ylabel="y (m)", title=labels[method])
+        ax.legend(fontsize=7, loc="upper right")
+    return _save(fig, path)
+
+
+def write_outputs(report: dict[str, Any], target_final: np.ndarray, finals: Mapping[str, np.ndarray],
+                  out: Path) -> dict[str, Path]:  # fmt: skip
+    """``inverse.json``, ``inverse.md`` and the plots (landscape, traces, final-frame overlay) into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"json": write_json(out / "inverse.json", report)}
+    text = report_markdown(report)
+    paths["md"] = atomic_write(out / "inverse.md", lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    if report.get("landscape", {}).get("values"):
+        paths["landscape"] = plot_landscape(report, out / "landscape.png")
+    paths["traces"] = plot_traces(report, out / "traces.png")
+    unit = report["parameter"]["unit"]
+    labels = {m: f"{m} estimate {report[m]['estimate']:.4g} {unit}" for m in finals if m in METHODS}
+    labels |= {m: f"true value {report['target']['true_value']:.4g} {unit}" for m in finals if m == "truth"}
+    paths["overlay"] = plot_overlay(target_final, finals, labels, out / "overlay.png")
+    return paths
+
+
+# ------------------------------------------------------------------------------------------------ entry
+
+
+def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | None) -> dict[str, Any]:
+    """The target trajectory: ``target_file`` (a matgns .h5 split or a reference / plain .npz) or trajectory
+    ``target_index`` of ``split`` of the dataset, restricted to ``material=`` values."""
+    index = int(cfg.target_index)
+    if index < 0:
+        raise ValueError(f"target_index={index} must be >= 0")
+    keys = list(material.get("keys") or [])
+    if cfg.get("target_file"):
+        path = Path(cfg.target_file)
+        if not path.is_file():
+            raise FileNotFoundError(f"target_file={path} does not exist")
+        if path.suffix == ".h5":
+            from matgns.data.store import TrajectoryStore
+
+            with TrajectoryStore(path) as store:
+                if index >= len(store):
+                    raise ValueError(f"target_index={index}: {path} holds {len(store)} trajectories")
+                traj = store.read(index)
+        elif path.suffix == ".npz":
+            from matgns.data.npz_format import load_npz
+
+            trajs = load_npz(path, allow_pickle=bool(cfg.allow_pickle), material_feature=feature or keys[0],
+                             min_frames=1)  # fmt: skip
+            if index >= len(trajs):
+                raise ValueError(f"target_index={index}: {path} holds {len(trajs)} trajectories")
+            traj = trajs[index]
+        else:
+            raise ValueError(f"target_file={path}: allowed suffixes .h5 (matgns split) or .npz (reference format)")
+        return {"positions": torch.from_numpy(traj.positions), "particle_type": torch.from_numpy(traj.particle_type),
+                "material": dict(traj.material), "name": traj.name, "source": str(path)}  # fmt: skip
+    from matgns.cli import build_datamodule
+
+    datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
+                                  material_keys=keys, allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
+    dataset = datamodule.trajectory_dataset(str(cfg.split))
+    if index >= len(dataset):
+        raise ValueError(f"target_index={index}: split {cfg.split} holds {len(dataset)} trajectories with "
+                         f"material={cfg.material}")  # fmt: skip
+    item = dataset[index]
+    return {"positions": item["positions"], "particle_type": item["particle_type"],
+            "material": dataset.source.material(dataset.trajectory_ids[index]), "name": item["name"],
+            "source": f"{cfg.dataset_dir} ({cfg.split})"}  # fmt: skip
+
+
+def check_settings(cfg: DictConfig) -> None:
+    """Every inversion setting before any work, with the key, the value and what is allowed."""
+    if cfg.objective not in OBJECTIVES:
+        raise ValueError(f"objective={cfg.objective!r}; allowed: {', '.join(OBJECTIVES)}")
+    methods = list(cfg.methods)
+    if not methods or any(m not in METHODS for m in methods):
+        raise ValueError(f"methods={methods}; allowed: a non-empty list of {', '.join(METHODS)}")
+    if cfg.horizon is not None and int(cfg.horizon) < 1:
+        raise ValueError(f"horizon={cfg.horizon} must be >= 1 rollout steps (or null: the whole target)")
+    if int(cfg.bo.n_trials) < 1 or int(cfg.bo.startup_trials) < 0:
+        raise ValueError(f"bo.n_trials={cfg.bo.n_trials} must be >= 1, bo.startup_trials={cfg.bo.startup_trials} >= 0")
+    if cfg.gradient.optimizer not in OPTIMIZERS:
+        raise ValueError(f"gradient.optimizer={cfg.gradient.optimizer!r}; allowed: {', '.join(OPTIMIZERS)}")
+    if int(cfg.gradient.steps) < 1 or (cfg.gradient.lr is not None and not float(cfg.gradient.lr) > 0):
+        raise ValueError(f"gradient.steps={cfg.gradient.steps} must be >= 1 and gradient.lr={cfg.gradient.lr} > 0")
+    if int(cfg.landscape_points) < 0:
+        raise ValueError(f"landscape_points={cfg.landscape_points} must be >= 0 (0: no landscape)")
+    if cfg.device not in ("cpu", "cuda", "auto"):
+        raise ValueError(f"device={cfg.device!r}; allowed: cpu, cuda, auto")
+
+
+def run_invert(cfg: DictConfig) -> dict[str, Any]:
+    """Infer the material parameter of a target trajectory with a conditioned checkpoint (Bayesian optimisation
+    and / or gradient descent); writes ``inverse.json``, ``inverse.md`` and plots into the run folder."""
+    from matgns.cli import _resolve_ckpt
+    from matgns.lit import GNSModule
+
+    check_settings(cfg)
+    ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
+    if ckpt is None:
+        raise ValueError("ckpt_path is required (a path, `last` or `best`)")
+    module = GNSModule.load_from_checkpoint(ckpt, map_location="cpu")
+    kind = check_model(module.gns)
+    material = dict(module.hparams.get("material") or {})
+    feature = cfg.get("parameter")
+    target = load_target(cfg, material, feature)
+    parameter = make_parameter(material, feature, target["material"])
+    prior = cfg.prior if cfg.prior is not None else (cfg.priors or {}).get(parameter.material_key)
+    if prior is None:
+        raise ValueError(f"no prior for {parameter.material_key}: set prior=[low,high] ({parameter.unit})")
+    low, high = check_prior(OmegaConf.to_container(prior) if OmegaConf.is_config(prior) else prior, parameter)
+    true_value = target["material"].get(parameter.material_key)
+    true_value = None if true_value is None else float(true_value)
+    if true_value is not None and not low <= true_value <= high:
+        log.warning("the target's true %s %g %s lies outside the prior [%g, %g]", parameter.material_key, true_value,
+                    parameter.unit, low, high)  # fmt: skip
+    device = "cuda" if cfg.device == "auto" and torch.cuda.is_available() else ("cpu" if cfg.device == "auto" else
+                                                                                 str(cfg.device))  # fmt: skip
+    model = module.gns.to(device)
+    horizon = None if cfg.horizon is None else int(cfg.horizon)
+    problem = InverseProblem(model, target["positions"], target["particle_type"], parameter, str(cfg.objective),
+                             horizon, bool(cfg.gradient.checkpoint))  # fmt: skip
+    progress = bool(cfg.progress)
+    report: dict[str, Any] = {
+        "checkpoint": str(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
+        "parameter": {"feature": parameter.feature, "material_key": parameter.material_key, "unit": parameter.unit,
+                      "normalization": [parameter.mean, parameter.std], "prior": [low, high]},
+        "target": {"name": target["name"], "source": target["source"], "true_value": true_value,
+                   "true_kappa": None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index]),
+                   "frames": int(problem.positions.shape[0]), "particles": int(problem.positions.shape[1]),
+                   "horizon": problem.steps, "final_frame": problem.final_frame},
+    }  # fmt: skip
+    log.info("inverting %s (%s) of %s in [%g, %g] with objective %s over %d steps", parameter.material_key,
+             parameter.unit, target["name"], low, high, cfg.objective, problem.steps)  # fmt: skip
+    if "bo" in cfg.methods:
+        bo = bayesian_optimize(problem.evaluate, low, high, n_trials=int(cfg.bo.n_trials), seed=int(cfg.seed),
+                               startup_trials=int(cfg.bo.startup_trials), progress=progress)  # fmt: skip
+        report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["evaluations"]}, true_value)
+    if "gradient" in cfg.methods:
+        g = cfg.gradient
+        grad = gradient_optimize(problem.loss, low, high, init=None if g.init is None else float(g.init),
+                                 optimizer=str(g.optimizer), lr=None if g.lr is None else float(g.lr),
+                                 steps=int(g.steps), progress=progress)  # fmt: skip
+        grad |= {"checkpointed": problem.checkpoint,
+                 "seconds_per_evaluation": grad["wall_time_s"] / grad["evaluations"]}  # fmt: skip
+        report["gradient"] = with_errors(grad, true_value)
+    report["landscape"] = landscape(problem, low, high, int(cfg.landscape_points), progress)
+    finals = {m: problem.evaluate_all(report[m]["estimate"])["final"] for m in METHODS if m in report}
+    if true_value is not None:
+        at_truth = problem.evaluate_all(true_value)
+        report["at_truth"] = at_truth["losses"]
+        finals["truth"] = at_truth["final"]
+    report["notes"] = report_notes(report)
+    out = Path(cfg.paths.output_dir)
+    write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
+    print(report_markdown(report) + f"\nwrote {out}/inverse.json, inverse.md, landscape.png, traces.png, overlay.png")
+    return report

@@ -1,0 +1,219 @@
+"""Per-material comparison of methods (the paper's friction and cohesion figures): ``analysis=materials``.
+
+Every method (a checkpoint, or one checkpoint per material for per-material fine-tuning) rolls out the test
+trajectories of every material of the data preset; per trajectory: rollout position MSE averaged over the whole
+rollout, one-step acceleration MSE, normalised kinetic / potential energy error and final runout error. Box plots
+per material (median, quartiles), materials grouped and coloured as source / interpolated / extrapolated, methods
+side by side; a table as CSV and Markdown; the energy error over t / tau_c per method; and a qualitative figure
+(ground truth and every method at chosen times, particles coloured by speed).
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from matgns.atomic import atomic_path, atomic_write, write_json
+from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
+from matgns.evaluation import one_step_errors, runout_and_height, trajectory_metrics
+from matgns.physics import energy_errors
+from matgns.rollout import rollout
+
+log = logging.getLogger("matgns")
+
+CATEGORY_COLORS = {"source": "#d9ead3", "interpolated": "#fce5cd", "extrapolated": "#f4cccc", "pretraining": "#cfe2f3"}
+
+
+def categorise(value: Any, source: Sequence, interpolated: Sequence, extrapolated: Sequence,
+               pretraining: Any = None) -> str:  # fmt: skip
+    """source / interpolated / extrapolated (the data preset's lists) or pretraining / other."""
+
+    def has(values: Sequence) -> bool:
+        return any(np.allclose(np.atleast_1d(value), np.atleast_1d(v)) for v in values)
+
+    if has(source):
+        return "source"
+    if has(interpolated):
+        return "interpolated"
+    if has(extrapolated):
+        return "extrapolated"
+    if pretraining is not None and has([pretraining]):
+        return "pretraining"
+    return "other"
+
+
+def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int) -> dict[str, Any]:
+    """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures."""
+    positions, types = traj["positions"], traj["particle_type"]
+    material = traj["material"][None] if traj["material"].numel() else None
+    length = model.config.input_sequence_length
+    result = rollout(model, positions, types, torch.zeros(positions.shape[1], dtype=torch.long), material)
+    pred, truth, types_np = result.positions.numpy(), positions.numpy(), types.numpy()
+    row: dict[str, Any] = trajectory_metrics(pred, truth, length, types_np)
+    row |= one_step_errors(model, positions, types, material, one_step_frames)
+    mask = types_np != KINEMATIC_TYPE
+    energy = energy_errors(pred, truth[: len(pred)], float(traj["frame_dt"]), mask=mask)
+    row |= {"kinetic_energy_error": energy["kinetic_mean"], "potential_energy_error": energy["potential_mean"]}
+    runout_t, _ = runout_and_height(truth, types_np)
+    runout_p, _ = runout_and_height(pred, types_np)
+    row["final_runout_error"] = float(abs(runout_p[-1] - runout_t[len(runout_p) - 1]) / runout_t[0])
+    row["failed_at_step"] = None if result.failure is None else int(result.failure["step"])
+    return row | {"_prediction": pred, "_energy": energy}
+
+
+METRICS = ("rollout_mse", "one_step_acc_mse", "kinetic_energy_error", "potential_energy_error", "final_runout_error")
+
+
+def _label(value: Any) -> str:
+    return "/".join(f"{v:g}" for v in np.atleast_1d(value))
+
+
+def summarise(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """Median and quartiles of every metric per (method, material)."""
+    groups: dict[tuple, list[Mapping[str, Any]]] = {}
+    for r in rows:
+        groups.setdefault((r["method"], _label(r["material"]), r["category"]), []).append(r)
+    out = []
+    for (method, material, category), rs in groups.items():
+        entry: dict[str, Any] = {"method": method, "material": material, "category": category, "n": len(rs),
+                                 "failed": sum(r["failed_at_step"] is not None for r in rs)}  # fmt: skip
+        for m in METRICS:
+            q25, q50, q75 = np.nanpercentile([r[m] for r in rs], [25, 50, 75])
+            entry |= {f"{m}_median": float(q50), f"{m}_q25": float(q25), f"{m}_q75": float(q75)}
+        out.append(entry)
+    return out
+
+
+def _write_csv(path: Path, rows: Sequence[Mapping[str, Any]]) -> Path:
+    public = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
+    fields = list(dict.fromkeys(k for r in public for k in r))
+
+    def write(tmp: Path) -> None:
+        with open(tmp, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=fields)
+            writer.writeheader()
+            writer.writerows(public)
+
+    return atomic_write(path, write)
+
+
+def markdown_table(summary: Sequence[Mapping[str, Any]], metric: str = "rollout_mse") -> str:
+    """Materials as rows, methods as columns: median [q25, q75] of ``metric``."""
+    methods = list(dict.fromkeys(s["method"] for s in summary))
+    materials = list(dict.fromkeys((s["material"], s["category"]) for s in summary))
+    cell = {(s["method"], s["material"]): s for s in summary}
+    lines = [f"| material | category | {' | '.join(methods)} |", "|---|---|" + "---:|" * len(methods)]
+    for material, category in materials:
+        vals = []
+        for m in methods:
+            s = cell.get((m, material))
+            vals.append("-" if s is None else f"{s[f'{metric}_median']:.3g} [{s[f'{metric}_q25']:.2g}, "
+                        f"{s[f'{metric}_q75']:.2g}]" + (f" ({s['failed']} failed)" if s["failed"] else ""))  # fmt: skip
+        lines.append(f"| {material} | {category} | {' | '.join(vals)} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_boxes(rows: Sequence[Mapping[str, Any]], path: Path, metric: str = "rollout_mse", unit: str = "m^2") -> Path:
+    """Box plots per material (x, shaded by category), methods side by side (colours)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    materials = sorted(dict.fromkeys((tuple(np.atleast_1d(r["material"])), r["category"]) for r in rows))
+    width = 0.8 / max(1, len(methods))
+    fig = Figure(figsize=(max(6.0, 1.1 * len(materials) * max(1, len(methods)) ** 0.5), 4.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    for i, (material, category) in enumerate(materials):
+        ax.axvspan(i - 0.45, i + 0.45, color=CATEGORY_COLORS.get(category, "#eeeeee"), zorder=0)
+        for j, method in enumerate(methods):
+            vals = [r[metric] for r in rows if r["method"] == method and tuple(np.atleast_1d(r["material"])) == material
+                    and np.isfinite(r[metric])]  # fmt: skip
+            if not vals:
+                continue
+            box = ax.boxplot(vals, positions=[i - 0.4 + width * (j + 0.5)], widths=width * 0.85, patch_artist=True,
+                             showfliers=True, flierprops={"markersize": 2})  # fmt: skip
+            for patch in box["boxes"]:
+                patch.set_facecolor(f"C{j % 10}")
+    ax.set_xticks(range(len(materials)), [_label(m) for m, _ in materials])
+    ax.set(yscale="log", ylabel=f"{metric} ({unit})", xlabel="material")
+    handles = [Patch(color=f"C{j % 10}", label=m) for j, m in enumerate(methods)]
+    handles += [Patch(color=CATEGORY_COLORS[c], label=c) for c in CATEGORY_COLORS if any(c == m[1] for m in materials)]
+    ax.legend(handles=handles, fontsize=7, ncols=2)
+    with atomic_path(path, keep_suffix=True) as tmp:
+        fig.savefig(tmp, dpi=130)
+    return path
+
+
+def plot_energy(rows: Sequence[Mapping[str, Any]], trajectories: Mapping[str, Mapping[str, Any]], path: Path) -> Path:
+    """Mean normalised |E_pred - E_true| / E_p(0) over t / tau_c per method and category (the energy figure)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 4), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_p, ax_k = fig.subplots(1, 2)
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    styles = {"source": "-", "interpolated": "--", "extrapolated": ":", "pretraining": "-.", "other": "-"}
+    for j, method in enumerate(methods):
+        for category in dict.fromkeys(r["category"] for r in rows):
+            sel = [r for r in rows if r["method"] == method and r["category"] == category]
+            if not sel:
+                continue
+            n = min(len(r["_energy"]["potential"]) for r in sel)
+            item = trajectories[sel[0]["trajectory"]]
+            t = (np.arange(n) + 1) * float(item["frame_dt"]) / float(item["tau_c"])
+            for ax, key in ((ax_p, "potential"), (ax_k, "kinetic")):
+                ax.plot(t, np.mean([r["_energy"][key][:n] for r in sel], axis=0), color=f"C{j % 10}",
+                        ls=styles.get(category, "-"), label=f"{method} ({category})")  # fmt: skip
+    for ax, key in ((ax_p, "potential"), (ax_k, "kinetic")):
+        ax.set(xlabel="t / tau_c", ylabel=f"|E_{key[0]},pred - E_{key[0]},true| / E_p(0)", title=f"{key} energy")
+        ax.grid(alpha=0.3)
+    ax_p.legend(fontsize=6)
+    with atomic_path(path, keep_suffix=True) as tmp:
+        fig.savefig(tmp, dpi=130)
+    return path
+
+
+def plot_qualitative(rows: Sequence[Mapping[str, Any]], item: Mapping[str, Any], path: Path,
+                     times: Sequence[float]) -> Path:  # fmt: skip
+    """Ground truth and every method's rollout of one trajectory at ``times`` (t / tau_c), coloured by speed."""
+    from matgns.viz import snapshot_grid
+
+    name = item["name"]
+    types = item["particle_type"].numpy()
+    scene = {"H0": float(item["tau_c"]) ** 2 * 9.81, "g": 9.81, "frame_dt": float(item["frame_dt"])}
+    truth = item["positions"].numpy()
+    trajs = [Trajectory("MPM", truth, types, scene=scene)]
+    trajs += [Trajectory(r["method"], r["_prediction"], types, scene=scene) for r in rows if r["trajectory"] == name]
+    reach = min(t.num_frames for t in trajs) * float(item["frame_dt"]) / float(item["tau_c"])
+    return snapshot_grid(trajs, path, times=[t for t in times if t <= reach] or [0.0],
+                         labels=[t.name for t in trajs])  # fmt: skip
+
+
+def write_report(rows: Sequence[Mapping[str, Any]], trajectories: Mapping[str, Mapping[str, Any]], out_dir: Path,
+                 qualitative: str | None, times: Sequence[float]) -> dict[str, Path]:  # fmt: skip
+    """materials.csv (per trajectory), materials_summary.csv / .json, materials.md, and the figures."""
+    summary = summarise(rows)
+    paths = {"csv": _write_csv(out_dir / "materials.csv", rows),
+             "summary_csv": _write_csv(out_dir / "materials_summary.csv", summary),
+             "json": write_json(out_dir / "materials_summary.json", summary)}  # fmt: skip
+    text = "# Rollout MSE per material (m^2): median [25th, 75th percentile]\n\n" + markdown_table(summary)
+    text += "\n# One-step acceleration MSE (normalised)\n\n" + markdown_table(summary, "one_step_acc_mse")
+    text += "\n# Normalised potential-energy error (mean over the rollout)\n\n" + markdown_table(
+        summary, "potential_energy_error")
+    paths["md"] = atomic_write(out_dir / "materials.md", lambda tmp: tmp.write_text(text))
+    paths["boxes"] = plot_boxes(rows, out_dir / "materials_rollout_mse.png")
+    paths["one_step"] = plot_boxes(rows, out_dir / "materials_one_step_acc_mse.png", "one_step_acc_mse", "normalised")
+    paths["energy"] = plot_energy(rows, trajectories, out_dir / "materials_energy.png")
+    if qualitative is not None:
+        paths["qualitative"] = plot_qualitative(rows, trajectories[qualitative], out_dir / "materials_qualitative.png",
+                                                times)  # fmt: skip
+    return paths

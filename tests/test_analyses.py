@@ -1,0 +1,141 @@
+"""The paper's analyses from checkpoints: FiLM PCA (unit + end to end), per-material comparison, timing table."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from matgns.cli import run_analyze, run_train
+from matgns.data.trajectory import SAND_TYPE
+from matgns.film_pca import analyse, collect_modulations, pca
+from matgns.models.film import FiLMConfig, FiLMGNS
+from matgns.models.gns import GNSConfig
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
+        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4", "scale.train.val_check_interval=2",
+        "scale.train.rollout_steps=6", "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+META = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [3e-4, 3e-4],
+        "acc_mean": [0.0, 0.0], "acc_std": [2e-5, 2e-5]}  # fmt: skip
+
+
+def scene(n: int, seed: int):
+    g = torch.Generator().manual_seed(seed)
+    last = torch.rand(n, 2, generator=g) * 0.3 + 0.2
+    seq = torch.stack([last - (5 - k) * 1e-3 * torch.randn(n, 2, generator=g) for k in range(6)], dim=1)
+    return seq, torch.full((n,), SAND_TYPE)
+
+
+def test_pca_orders_components_and_finds_the_dominant_direction():
+    rng = np.random.default_rng(0)
+    t = rng.normal(size=200)
+    x = np.outer(t, [3.0, 4.0, 0.0]) + 0.01 * rng.normal(size=(200, 3))  # one direction dominates
+    proj, ratio = pca(x)
+    assert proj.shape == (200, 2) and ratio.shape == (3,)
+    assert np.all(np.diff(ratio) <= 0) and ratio.sum() == pytest.approx(1.0) and ratio[0] > 0.999
+    assert abs(np.corrcoef(proj[:, 0], t)[0, 1]) > 0.999
+    assert np.allclose(proj.mean(axis=0), 0.0, atol=1e-12)
+    with pytest.raises(ValueError, match="rows >= 2"):
+        pca(np.ones((1, 3)))
+
+
+def test_film_modulations_follow_kappa_for_a_trained_conditioner():
+    config = GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=3, connectivity_radius=0.05)
+    torch.manual_seed(0)
+    model = FiLMGNS(config, META, FiLMConfig(blocks=2, kappa_dim=1, cond_hidden=8, film_hidden=8))
+    torch.nn.init.normal_(model.film.film_mlp.linears[-1].weight, std=0.3)  # a non-identity conditioner
+    seq, types = scene(30, 1)
+    states = [{"position_seq": seq, "particle_type": types}]
+    kappas = torch.linspace(-2, 2, 9)[:, None]
+    mods = collect_modulations(model, states, kappas, rows_per_state=10)
+    assert sorted(mods) == ["block0.edge", "block0.node", "block1.edge", "block1.node"]
+    for entry in mods.values():
+        assert entry["features"].shape == (9 * 10, 4 * 16)  # gamma and beta of layers 2 and 3
+        assert sorted(set(entry["kappa_index"])) == list(range(9))
+    result = analyse(mods, np.linspace(10, 50, 9))
+    node = result["block0.node"]
+    assert node["explained_variance"][0] >= node["explained_variance"][1] > 0
+    assert node["pc1_material_rank_correlation"] > 0.5  # PC1 orders the sweep
+    # The identity (untrained) conditioner: gamma = 1, beta = 0 everywhere -> no variance, no crash.
+    model.film.film_mlp.linears[-1].weight.data.zero_()
+    flat = analyse(collect_modulations(model, states, kappas, rows_per_state=5), np.linspace(10, 50, 9))
+    assert flat["block0.edge"]["explained_variance"] == [0.0, 0.0]
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """Tiny pretraining, one per-material fine-tuning and a FiLM model on the smoke friction data."""
+    tmp = tmp_path_factory.mktemp("analyses")
+    out = {}
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        def train(name, *overrides):
+            cfg = compose("train", overrides=[*TINY, f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+                                              f"paths.output_dir={tmp / 'logs' / name}", *overrides])  # fmt: skip
+            out[name] = run_train(cfg)["last_checkpoint"]
+
+        train("pretrain")
+        train("finetune40", "model=finetune", "data=friction", "material=40", "ablation.layers=1",
+              f"model.pretrained={out['pretrain']}")  # fmt: skip
+        train("film", "model=film", "data=friction", f"model.pretrained={out['pretrain']}")
+    return tmp, out
+
+
+def analyze(tmp: Path, *overrides: str):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose("analyze", overrides=["experiment=smoke", "data=friction", f"paths.data_dir={tmp / 'data'}",
+                                            f"paths.log_dir={tmp / 'logs'}", "progress=false", *overrides])  # fmt: skip
+    return run_analyze(cfg)
+
+
+def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(runs, tmp_path):
+    tmp, ckpt = runs
+    methods = (f"analysis.methods={{pretrained: {ckpt['pretrain']}, FiLM: {ckpt['film']}, "
+               f"fine-tuned: {{40: {ckpt['finetune40']}}}}}")
+    result = analyze(tmp, "analysis=materials", methods, f"paths.output_dir={tmp_path}", "analysis.per_material=1",
+                     "analysis.one_step_frames=4")  # fmt: skip
+    rows = result["rows"]
+    values = sorted({r["material"] for r in rows})
+    assert values == [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5]  # the friction test split
+    by = {(r["method"], r["material"]): r for r in rows}
+    assert ("fine-tuned", 40.0) in by and ("fine-tuned", 35.0) not in by  # a fine-tuned model only for its own
+    assert by[("FiLM", 42.5)]["category"] == "extrapolated" and by[("FiLM", 22.5)]["category"] == "interpolated"
+    assert by[("FiLM", 30.0)]["category"] == "pretraining" and by[("FiLM", 20.0)]["category"] == "source"
+    assert all(np.isfinite(r["rollout_mse"]) and r["potential_energy_error"] >= 0 for r in rows)
+    summary = list(csv.DictReader((tmp_path / "materials_summary.csv").open()))
+    assert len(summary) == 2 * 9 + 1
+    text = (tmp_path / "materials.md").read_text()
+    assert "| 42.5 | extrapolated |" in text and "| material | category | pretrained | FiLM | fine-tuned |" in text
+    for png in ("materials_rollout_mse.png", "materials_one_step_acc_mse.png", "materials_energy.png",
+                "materials_qualitative.png"):  # fmt: skip
+        assert (tmp_path / png).stat().st_size > 10_000
+
+
+def test_film_pca_analysis_end_to_end(runs, tmp_path):
+    tmp, ckpt = runs
+    result = analyze(tmp, "analysis=film_pca", f"analysis.checkpoint={ckpt['film']}", f"paths.output_dir={tmp_path}",
+                     "analysis.count=5", "analysis.trajectories=1", "analysis.frames=2")  # fmt: skip
+    assert sorted(result["result"]) == ["block0.edge", "block0.node"]  # data=friction: FiLM on block 1
+    report = json.loads((tmp_path / "film_pca.json").read_text())
+    assert report["block0.node"]["points"] == 5 * 2 * 32
+    assert (tmp_path / "film_pca.png").stat().st_size > 10_000
+    with pytest.raises(ValueError, match="is not a FiLM model"):
+        analyze(tmp, "analysis=film_pca", f"analysis.checkpoint={ckpt['pretrain']}", f"paths.output_dir={tmp_path}")
+
+
+def test_timing_table_reads_the_runs_and_times_mpm_against_gns(runs, tmp_path):
+    tmp, ckpt = runs
+    result = analyze(tmp, "analysis=timing", f"analysis.checkpoint={ckpt['film']}", f"paths.output_dir={tmp_path}",
+                     f"analysis.study_dir={tmp / 'logs'}")  # fmt: skip
+    methods = {r["method"] for r in result["runs"]}
+    assert methods == {"pretrain", "finetune", "film"}
+    assert all(r["steps"] == 4 and r["wall_time_s"] > 0 for r in result["runs"])
+    t = result["trajectory"]
+    assert t["frames"] == 15 and t["mpm_s"] > 0 and t["gns_s"] > 0
+    text = (tmp_path / "timing.md").read_text()
+    assert "Device:" in text and "| MPM (ground truth) | 15 |" in text
