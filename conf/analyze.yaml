@@ -12,6 +12,7 @@ defaults:
 
 task_name: analyze
 dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
+material: null          # analysis=materials / film_pca: only these values of the varied material key
 seed: 0
 progress: true
 # analysis=collect: the multirun folder to tabulate (a path, or `last`).

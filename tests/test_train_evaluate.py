@@ -44,7 +44,8 @@ def test_train_generates_the_missing_dataset_trains_and_checks_a_rollout(trained
     assert Path(result["last_checkpoint"]).exists() and Path(result["best_checkpoint"]).exists()
     assert result["final_rollout"]["failure"] is None and result["final_rollout"]["steps"] == 10
     metrics = (tmp / "logs" / "train" / "run" / "csv" / "metrics.csv").read_text()
-    for key in ("train/loss", "val/rollout_mse", "val/one_step_acc_mse", "val/one_step_pos_mse", "val/rollout_mse_h5"):
+    for key in ("train/loss", "val/rollout_mse", "val/one_step_acc_mse", "val/one_step_pos_mse", "val/rollout_mse_h5",
+                "val/energy_error_kinetic", "val/energy_error_potential"):
         assert key in metrics
     assert list((tmp / "logs" / "train" / "run" / "media").glob("rollout_step*.png"))
 

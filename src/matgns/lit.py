@@ -13,6 +13,7 @@ from matgns.metrics import MaskedMSE, RolloutMSE
 from matgns.models.adaptation import restrict_training, trainable_block_ids
 from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
+from matgns.physics import EnergyError
 from matgns.rollout import RolloutResult, rollout
 
 METHODS = ("pretrain", "finetune", "film", "baseline")
@@ -85,6 +86,7 @@ class GNSModule(L.LightningModule):
         self.val_acc_mse = MaskedMSE()
         self.val_pos_mse = MaskedMSE()
         self.val_rollout = RolloutMSE(max_steps=max(1, int(self.val["rollout_steps"])))
+        self.val_energy = EnergyError()
         self.last_rollout: dict[str, torch.Tensor] | None = None
         self.rollout_failures: list[dict] = []
 
@@ -130,6 +132,11 @@ class GNSModule(L.LightningModule):
         if result.failure is not None:
             self.rollout_failures.append(result.failure | {"batch_idx": batch_idx})
         self.val_rollout.update(result.positions, positions, length, mask)
+        truth = positions[: result.num_frames]
+        for g in torch.unique(graph).tolist():  # per trajectory: normalised by its own initial potential energy
+            rows = graph == g
+            self.val_energy.update(result.positions[:, rows], truth[:, rows], float(self.hparams["metadata"]["dt"]),
+                                   mask[rows])  # fmt: skip
         if batch_idx == 0:
             self.last_rollout = {"predicted": result.positions.detach().cpu(), "truth": positions.detach().cpu(),
                                  "batch": graph.detach().cpu(), "particle_type": types.detach().cpu()}  # fmt: skip
@@ -140,6 +147,9 @@ class GNSModule(L.LightningModule):
         for key, value in self.val_rollout.compute().items():
             self.log(f"val/rollout_mse_{key}" if key != "mean" else "val/rollout_mse", value, prog_bar=key == "mean")
         self.log("val/rollout_failures", float(len(self.rollout_failures)))
+        for key, value in self.val_energy.compute().items():
+            self.log(f"val/energy_error_{key}", value)
+        self.val_energy.reset()
         self.val_acc_mse.reset()
         self.val_pos_mse.reset()
         self.val_rollout.reset()
