@@ -10,6 +10,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+import torch
 from hydra import compose, initialize_config_dir
 from nbclient import NotebookClient
 
@@ -25,28 +26,36 @@ TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_messag
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory) -> dict[str, str]:
     """The notebooks' environment variables, pointing at tiny runs. The adapted models and the evaluation use
-    the smoke friction data (several materials); the pretraining regenerates the folder with its own plan first."""
+    the smoke friction data (several materials); the pretraining regenerates the folder with its own plan first.
+    One torch thread throughout: on a busy 2-core machine two threads make these tiny models ~50x slower."""
     tmp = tmp_path_factory.mktemp("notebooks")
     ckpt = {}
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        def train(name: str, *overrides: str) -> None:
-            cfg = compose("train", overrides=[*TINY, f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
-                                              f"paths.output_dir={tmp / 'logs' / name}", *overrides])  # fmt: skip
-            ckpt[name] = run_train(cfg)["last_checkpoint"]
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
 
-        train("pretrain")
-        train("film", "model=film", "data=friction", f"model.pretrained={ckpt['pretrain']}")
-        train("finetune", "model=finetune", "data=friction", "ablation.layers=2", "ablation.encoder=true",
-              "ablation.decoder=true", f"model.pretrained={ckpt['pretrain']}")  # fmt: skip
+            def train(name: str, *overrides: str) -> None:
+                paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+                         f"paths.output_dir={tmp / 'logs' / name}"]  # fmt: skip
+                ckpt[name] = run_train(compose("train", overrides=[*TINY, *paths, *overrides]))["last_checkpoint"]
+
+            train("pretrain")
+            train("film", "model=film", "data=friction", f"model.pretrained={ckpt['pretrain']}")
+            train("finetune", "model=finetune", "data=friction", "ablation.layers=2", "ablation.encoder=true",
+                  "ablation.decoder=true", f"model.pretrained={ckpt['pretrain']}")  # fmt: skip
+    finally:
+        torch.set_num_threads(threads)
     cmd = [sys.executable, str(ROOT / "evaluate.py"), "experiment=smoke", "data=friction",
            f"paths.data_dir={tmp / 'data'}", f"ckpt_path={ckpt['film']}", f"hydra.run.dir={tmp / 'eval'}",
            "split=test", "render_count=0", "one_step_frames=4"]  # fmt: skip
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=os.environ | {"PROJECT_ROOT": str(ROOT)})
+    env = os.environ | {"PROJECT_ROOT": str(ROOT), "OMP_NUM_THREADS": "1"}
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
     assert run.returncode == 0, run.stderr[-3000:]
     return {"MATGNS_DATASET": str(tmp / "data" / "smoke_cpu"), "MATGNS_PRETRAINED": ckpt["pretrain"],
             "MATGNS_FINETUNED": ckpt["finetune"], "MATGNS_FILM": ckpt["film"], "MATGNS_EVAL_DIR": str(tmp / "eval"),
             "MATGNS_NOTEBOOK_OUT": str(tmp / "figures"), "IPYTHONDIR": str(tmp / "ipython"),
-            "JUPYTER_RUNTIME_DIR": str(tmp / "jupyter")}  # fmt: skip
+            "JUPYTER_RUNTIME_DIR": str(tmp / "jupyter"), "OMP_NUM_THREADS": "1"}  # fmt: skip
 
 
 def test_the_four_notebooks_are_there():
