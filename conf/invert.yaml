@@ -42,7 +42,7 @@ bo:
   startup_trials: 3        # random points before the GP (Optuna's default of 10 would be all random here)
 gradient:
   optimizer: adam          # adam | lbfgs
-  lr: null                 # null: adam 0.05 (a step in prior widths), lbfgs 1.0 (strong-Wolfe line search)
+  lr: null                 # null: adam 0.05, lbfgs 0.1 (steps in prior widths; L-BFGS: the first trial step)
   steps: 20                # evaluations (forward + backward rollouts)
   init: null               # starting value (preset's units); null: the prior's midpoint
   checkpoint: true         # torch.utils.checkpoint per rollout step: memory of one step instead of the horizon's

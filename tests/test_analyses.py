@@ -98,7 +98,7 @@ def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(r
     methods = (f"analysis.methods={{pretrained: {ckpt['pretrain']}, FiLM: {ckpt['film']}, "
                f"fine-tuned: {{40: {ckpt['finetune40']}}}}}")
     result = analyze(tmp, "analysis=materials", methods, f"paths.output_dir={tmp_path}", "analysis.per_material=1",
-                     "analysis.one_step_frames=4")  # fmt: skip
+                     "analysis.one_step_frames=4", "analysis.horizon=5")  # fmt: skip
     rows = result["rows"]
     values = sorted({r["material"] for r in rows})
     assert values == [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5]  # the friction test split
@@ -107,11 +107,14 @@ def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(r
     assert by[("FiLM", 42.5)]["category"] == "extrapolated" and by[("FiLM", 22.5)]["category"] == "interpolated"
     assert by[("FiLM", 30.0)]["category"] == "pretraining" and by[("FiLM", 20.0)]["category"] == "source"
     assert all(np.isfinite(r["rollout_mse"]) and r["potential_energy_error"] >= 0 for r in rows)
+    survived = [r for r in rows if r["survived_steps"] >= 5]
+    assert survived and all(np.isfinite(r["rollout_mse_first"]) for r in survived)
     summary = list(csv.DictReader((tmp_path / "materials_summary.csv").open()))
     assert len(summary) == 2 * 9 + 1
     text = (tmp_path / "materials.md").read_text()
     assert "| 42.5 | extrapolated |" in text and "| material | category | pretrained | FiLM | fine-tuned |" in text
-    for png in ("materials_rollout_mse.png", "materials_one_step_acc_mse.png", "materials_energy.png",
+    for png in ("materials_rollout_mse.png", "materials_rollout_mse_first.png", "materials_one_step_acc_mse.png",
+                "materials_energy.png",
                 "materials_qualitative.png"):  # fmt: skip
         assert (tmp_path / png).stat().st_size > 10_000
 

@@ -2,7 +2,7 @@
 # analysis.checkpoint=film:best (or a run folder / .ckpt). Values in the preset's units (deg, Pa).
 name: film_pca
 checkpoint: film:best
-values: null         # explicit sweep values; null: `count` values over the source range widened by `extend`
+sweep_values: null   # explicit sweep values; null: `count` values over the source range widened by `extend`
 count: 21
 extend: 0.25         # fraction of the source range added on each side (the sweep goes beyond the sources)
 split: valid

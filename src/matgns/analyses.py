@@ -131,11 +131,12 @@ def run_materials(cfg: DictConfig) -> dict:
         module = loader.module(path)
         item = loader.dataset(module, split, n)[t["index"]]
         row = {"method": label, "trajectory": t["name"], "material": t["value"], "category": t["category"]}
-        rows.append(row | evaluate_trajectory(module.gns, item, int(cfg.analysis.one_step_frames)))
+        rows.append(row | evaluate_trajectory(module.gns, item, int(cfg.analysis.one_step_frames),
+                                              int(cfg.analysis.horizon)))  # fmt: skip
     items = {t["name"]: reference[t["index"]] for t in trajectories}
     qualitative = _qualitative_trajectory(cfg, trajectories)
     out = Path(cfg.paths.output_dir)
-    paths = write_report(rows, items, out, qualitative, list(cfg.analysis.times))
+    paths = write_report(rows, items, out, qualitative, list(cfg.analysis.times), int(cfg.analysis.horizon))
     print(f"{len(rows)} rollouts ({len(resolved)} methods x {len(trajectories)} trajectories); wrote "
           f"{paths['md']}\n" + paths["md"].read_text().split("\n# One-step")[0])  # fmt: skip
     return {"rows": rows, "paths": paths}
@@ -169,8 +170,8 @@ def run_film_pca(cfg: DictConfig) -> dict:
     vary = vary_keys(cfg.data.get("vary"))
     if len(vary) != 1:
         raise ValueError(f"analysis=film_pca sweeps one material key; data.vary={list(vary)}")
-    if a.values:
-        values = np.asarray(list(a.values), dtype=float)
+    if a.sweep_values:
+        values = np.asarray(list(a.sweep_values), dtype=float)
     else:
         lo, hi = float(min(cfg.data.source)), float(max(cfg.data.source))
         pad = float(a.extend) * (hi - lo)

@@ -40,7 +40,7 @@ log = logging.getLogger("matgns")
 
 METHODS = ("bo", "gradient")
 OPTIMIZERS = ("adam", "lbfgs")
-DEFAULT_LR = {"adam": 0.05, "lbfgs": 1.0}
+DEFAULT_LR = {"adam": 0.05, "lbfgs": 0.1}
 
 # Model feature -> the same conversion as MATERIAL_FEATURES, written with torch ops so gradients flow.
 TORCH_FEATURES: dict[str, Callable[[torch.Tensor], torch.Tensor]] = {
@@ -202,13 +202,14 @@ def differentiable_rollout(
     ``material`` (kappa), kinematic particles following the ground truth.
 
     Memory: backpropagating through a plain rollout keeps every step's activations (all blocks, all edges),
-    which grows linearly with the horizon (measured at cpu scale, 576 particles, latent 64 x 10 blocks: ~25 MB
-    per step, so ~10 GB for a whole 395-step trajectory). With ``checkpoint`` each step is wrapped in
-    ``torch.utils.checkpoint``: only its input window is kept and the step is recomputed during the backward
-    pass, so memory is one step's activations plus N x 6 x D per step, for ~1.3x the time of a plain
-    backward. A truncated horizon (``horizon=``) is the other lever; it changes the question (the objective
-    compares an earlier frame), so it is a config choice, not a hidden default. No graph edges are
-    differentiated: the neighbour search runs on values, as in training.
+    linear in the horizon: measured at cpu scale (576 particles, ~9 edges each, latent 64 x 10 blocks, FiLM on
+    5) ~185 MB per step, 3.4 GB for 20 steps and 10.9 GB for 60, so ~70 GB for a whole 395-step trajectory.
+    With ``checkpoint`` each step runs under ``torch.utils.checkpoint``: only its input window is kept and the
+    step is recomputed during the backward pass, so memory is one step's activations plus ~0.65 MB per step
+    (0.41 GB for 20 steps, 0.43 GB for 60), for one extra forward pass per step (~4/3 of the plain time).
+    Gradients agree to 1e-7 either way. A truncated horizon (``horizon=``) is the other lever, but it changes
+    the question (the objective compares an earlier frame), so it is a setting, not a hidden default. The
+    neighbour graph is rebuilt from values each step and not differentiated, as in training.
     """
     length = model.config.input_sequence_length
     total = ground_truth.shape[0]
@@ -330,16 +331,22 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
             "failed_evaluations": n_trials - len(good), "wall_time_s": wall, "trace": trace}  # fmt: skip
 
 
+class _BudgetSpent(Exception):
+    """Raised inside L-BFGS's closure once ``steps`` evaluations are spent."""
+
+
 def gradient_optimize(loss_fn: Callable[[torch.Tensor], torch.Tensor], low: float, high: float, *,
                       init: float | None = None, optimizer: str = "adam", lr: float | None = None, steps: int = 20,
                       progress: bool = False) -> dict[str, Any]:  # fmt: skip
     """Minimise a differentiable 1-D ``loss_fn`` (physical units) inside [low, high].
 
     The optimiser works on s = (value - low) / (high - low) so that one learning rate fits every parameter
-    (Adam's ``lr`` is a step in prior widths). Adam: ``steps`` evaluations, projected back into the prior
-    after each update. L-BFGS (strong-Wolfe line search): at most ``steps`` evaluations; the value is clamped
-    into the prior, so the gradient vanishes outside it and the search stops at the bound. The estimate is the
-    evaluated value with the lowest loss, as for Bayesian optimisation.
+    (Adam's ``lr`` is a step in prior widths), on loss / loss(init) (L-BFGS's first step and tolerances assume
+    an O(1) loss; a rollout loss is ~1e-4 m). Adam: ``steps`` evaluations, projected back into the prior
+    after each update. L-BFGS (strong-Wolfe line search): at most ``steps`` evaluations, first trial step ``lr``
+    prior widths (0.1: with 1.0 a kinked loss such as runout_height jumped to the bound and stopped there); the
+    value is clamped into the prior, so the gradient vanishes outside it and the search stops at the bound. The
+    estimate is the evaluated value with the lowest loss, as for Bayesian optimisation.
     """
     if optimizer not in OPTIMIZERS:
         raise ValueError(f"gradient.optimizer={optimizer!r}; allowed: {', '.join(OPTIMIZERS)}")
@@ -355,17 +362,25 @@ def gradient_optimize(loss_fn: Callable[[torch.Tensor], torch.Tensor], low: floa
     note = None
     bar = tqdm(total=steps, desc=f"gradient ({optimizer})", disable=not progress)
 
+    scale: list[float] = []  # the first loss: the optimiser sees loss / loss(init)
+
     def evaluate() -> torch.Tensor:
+        if len(trace) >= steps:  # L-BFGS checks max_eval only between line searches
+            raise _BudgetSpent
         value = low + width * s.clamp(0.0, 1.0)
         loss = loss_fn(value)
-        if not bool(torch.isfinite(loss)):
-            raise FloatingPointError(f"non-finite loss {float(loss)} at value {float(value):.6g}")
-        loss.backward()
-        grad = float(s.grad) / width if s.grad is not None else float("nan")
-        trace.append({"evaluation": len(trace) + 1, "value": float(value), "loss": float(loss), "grad": grad})
+        raw, at = float(loss.detach()), float(value.detach())
+        if not math.isfinite(raw):
+            raise FloatingPointError(f"non-finite loss {raw} at value {at:.6g}")
+        if not scale:
+            scale.append(raw if raw > 0 else 1.0)
+        scaled = loss / scale[0]
+        scaled.backward()
+        grad = float(s.grad) * scale[0] / width if s.grad is not None else float("nan")
+        trace.append({"evaluation": len(trace) + 1, "value": at, "loss": raw, "grad": grad})
         bar.update(1)
-        bar.set_postfix(value=f"{float(value):.4g}", loss=f"{float(loss):.3g}")
-        return loss
+        bar.set_postfix(value=f"{at:.4g}", loss=f"{raw:.3g}")
+        return scaled.detach()
 
     begin = time.perf_counter()
     try:
@@ -387,6 +402,8 @@ def gradient_optimize(loss_fn: Callable[[torch.Tensor], torch.Tensor], low: floa
                 return evaluate()
 
             opt.step(closure)
+    except _BudgetSpent:
+        pass
     except FloatingPointError as err:
         note = f"stopped after {len(trace)} evaluations: {err}"
         log.warning("gradient inversion %s", note)
@@ -396,7 +413,7 @@ def gradient_optimize(loss_fn: Callable[[torch.Tensor], torch.Tensor], low: floa
     if not trace:
         raise RuntimeError(f"gradient inversion produced no finite loss ({note})")
     best = min(trace, key=lambda t: t["loss"])
-    at_bound = best["value"] in (low, high)
+    at_bound = any(math.isclose(best["value"], bound, rel_tol=1e-9) for bound in (low, high))
     return {"estimate": best["value"], "loss": best["loss"], "evaluations": len(trace), "wall_time_s": wall,
             "optimizer": optimizer, "lr": lr, "init": start_value, "at_prior_bound": at_bound, "note": note,
             "trace": trace}  # fmt: skip
@@ -446,7 +463,7 @@ def report_markdown(report: Mapping[str, Any]) -> str:
         label = labels[method] + (f" ({r['optimizer']}, lr {r['lr']:g})" if method == "gradient" else "")
         rel = None if r["rel_error"] is None else 100 * r["rel_error"]
         lines.append(f"| {label} | {_fmt(r['estimate'])} | {_fmt(r['abs_error'])} | {_fmt(rel, '.2f')} % | "
-                     f"{_fmt(r['loss'], '.4g')} | {r['evaluations']} | {r['wall_time_s']:.1f} |")  # fmt: skip
+                     f"{_fmt(r['loss'], '.6g')} | {r['evaluations']} | {r['wall_time_s']:.1f} |")  # fmt: skip
     grid = report.get("landscape") or {}
     if grid.get("values"):
         losses = grid["losses"][report["objective"]]
@@ -454,10 +471,11 @@ def report_markdown(report: Mapping[str, Any]) -> str:
         err = None if t["true_value"] is None else abs(grid["values"][k] - t["true_value"])
         rel = None if err is None or not t["true_value"] else 100 * err / abs(t["true_value"])
         lines.append(f"| grid minimum ({len(losses)} points) | {_fmt(grid['values'][k])} | {_fmt(err)} | "
-                     f"{_fmt(rel, '.2f')} % | {_fmt(losses[k])} | {len(losses)} | – |")  # fmt: skip
+                     f"{_fmt(rel, '.2f')} % | {_fmt(losses[k], '.6g')} | {len(losses)} | – |")  # fmt: skip
     truth = report.get("at_truth")
     if truth is not None:
-        lines.append(f"| true value | {_fmt(t['true_value'])} | 0 | 0 % | {_fmt(truth[report['objective']])} | – | – |")
+        loss = _fmt(truth[report["objective"]], ".6g")
+        lines.append(f"| true value | {_fmt(t['true_value'])} | 0 | 0 % | {loss} | – | – |")
     lines += ["", *[f"- {note}" for note in report.get("notes", [])]]
     return "\n".join(lines) + "\n"
 
@@ -475,8 +493,8 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
         if r is None:
             continue
         if truth is not None and r["loss"] < truth[objective] and r["abs_error"]:
-            notes.append(f"{method}: the loss at the estimate ({r['loss']:.4g}) is below the loss at the true value "
-                         f"({truth[objective]:.4g}): the surrogate and this objective prefer a wrong value, so no "
+            notes.append(f"{method}: the loss at the estimate ({r['loss']:.6g}) is below the loss at the true value "
+                         f"({truth[objective]:.6g}): the surrogate and this objective prefer a wrong value, so no "
                          f"optimiser can recover the truth from them.")  # fmt: skip
         if r.get("at_prior_bound"):
             notes.append(f"{method}: the estimate sits on the prior's bound (the search was clamped there).")
@@ -543,7 +561,8 @@ def plot_traces(report: Mapping[str, Any], path: Path) -> Path:
         ax_v.axhline(report["target"]["true_value"], color="k", ls="--", lw=1, label="true value")
     ax_v.set(xlabel="evaluation", ylabel=f"{report['parameter']['material_key']} ({report['parameter']['unit']})")
     ax_l.set(xlabel="evaluation", ylabel=report["objective"])
-    if all(t["loss"] > 0 for m in METHODS if report.get(m) for t in report[m]["trace"]):
+    losses = [t["loss"] for m in METHODS if report.get(m) for t in report[m]["trace"]]
+    if losses and min(losses) > 0 and max(losses) > 10 * min(losses):  # log only where it spreads the curve
         ax_l.set_yscale("log")
     for ax in (ax_v, ax_l):
         ax.grid(alpha=0.3)
@@ -710,6 +729,6 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
         finals["truth"] = at_truth["final"]
     report["notes"] = report_notes(report)
     out = Path(cfg.paths.output_dir)
-    write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
-    print(report_markdown(report) + f"\nwrote {out}/inverse.json, inverse.md, landscape.png, traces.png, overlay.png")
+    paths = write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
+    print(report_markdown(report) + f"\nwrote {', '.join(str(p) for p in paths.values())}")
     return report

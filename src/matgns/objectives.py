@@ -11,6 +11,11 @@ from collections.abc import Callable
 
 import torch
 
+# torch.cdist's default matrix-product path computes sqrt(|x|^2 + |y|^2 - 2 x.y): in float32 two coincident points
+# come out ~1e-4 m apart (cancellation), as large as the differences an inversion must resolve. The direct path is
+# exact to rounding, at the same O(N M) memory.
+CDIST_MODE = "donot_use_mm_for_euclid_dist"
+
 OBJECTIVES = ("mped", "mean_distance", "chamfer", "runout_height")
 Objective = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
@@ -36,7 +41,7 @@ def mped(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     it is what the paper optimises; prefer ``mean_distance`` or ``chamfer``.
     """
     _check_clouds("mped", predicted, target)
-    return torch.cdist(predicted, target).max()
+    return torch.cdist(predicted, target, compute_mode=CDIST_MODE).max()
 
 
 def mean_distance(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
@@ -50,7 +55,7 @@ def chamfer(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """Symmetric Chamfer distance (m): mean nearest-target distance of the predicted particles plus the mean
     nearest-prediction distance of the target particles. Needs no correspondence (e.g. observed deposits)."""
     _check_clouds("chamfer", predicted, target)
-    d = torch.cdist(predicted, target)
+    d = torch.cdist(predicted, target, compute_mode=CDIST_MODE)
     return d.min(dim=1).values.mean() + d.min(dim=0).values.mean()
 
 

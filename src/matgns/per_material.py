@@ -48,14 +48,21 @@ def categorise(value: Any, source: Sequence, interpolated: Sequence, extrapolate
     return "other"
 
 
-def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int) -> dict[str, Any]:
-    """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures."""
+def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int, horizon: int = 100) -> dict[str, Any]:
+    """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures.
+
+    A rollout stops when a particle leaves the box, so ``rollout_mse`` of two methods may average different
+    numbers of steps; ``rollout_mse_first`` (the first ``horizon`` steps, NaN if the rollout stopped before)
+    and ``survived_steps`` compare like with like."""
     positions, types = traj["positions"], traj["particle_type"]
     material = traj["material"][None] if traj["material"].numel() else None
     length = model.config.input_sequence_length
     result = rollout(model, positions, types, torch.zeros(positions.shape[1], dtype=torch.long), material)
     pred, truth, types_np = result.positions.numpy(), positions.numpy(), types.numpy()
     row: dict[str, Any] = trajectory_metrics(pred, truth, length, types_np)
+    row["survived_steps"] = len(pred) - length
+    first = trajectory_metrics(pred[: length + horizon], truth, length, types_np)
+    row["rollout_mse_first"] = first["rollout_mse"] if row["survived_steps"] >= horizon else float("nan")
     row |= one_step_errors(model, positions, types, material, one_step_frames)
     mask = types_np != KINEMATIC_TYPE
     energy = energy_errors(pred, truth[: len(pred)], float(traj["frame_dt"]), mask=mask)
@@ -67,7 +74,8 @@ def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int) ->
     return row | {"_prediction": pred, "_energy": energy}
 
 
-METRICS = ("rollout_mse", "one_step_acc_mse", "kinetic_energy_error", "potential_energy_error", "final_runout_error")
+METRICS = ("rollout_mse", "rollout_mse_first", "survived_steps", "one_step_acc_mse", "kinetic_energy_error",
+           "potential_energy_error", "final_runout_error")
 
 
 def _label(value: Any) -> str:
@@ -84,7 +92,8 @@ def summarise(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         entry: dict[str, Any] = {"method": method, "material": material, "category": category, "n": len(rs),
                                  "failed": sum(r["failed_at_step"] is not None for r in rs)}  # fmt: skip
         for m in METRICS:
-            q25, q50, q75 = np.nanpercentile([r[m] for r in rs], [25, 50, 75])
+            vals = np.asarray([r[m] for r in rs], dtype=float)
+            q25, q50, q75 = np.nanpercentile(vals, [25, 50, 75]) if np.isfinite(vals).any() else [np.nan] * 3
             entry |= {f"{m}_median": float(q50), f"{m}_q25": float(q25), f"{m}_q75": float(q75)}
         out.append(entry)
     return out
@@ -199,18 +208,24 @@ def plot_qualitative(rows: Sequence[Mapping[str, Any]], item: Mapping[str, Any],
 
 
 def write_report(rows: Sequence[Mapping[str, Any]], trajectories: Mapping[str, Mapping[str, Any]], out_dir: Path,
-                 qualitative: str | None, times: Sequence[float]) -> dict[str, Path]:  # fmt: skip
+                 qualitative: str | None, times: Sequence[float], horizon: int = 100) -> dict[str, Path]:  # fmt: skip
     """materials.csv (per trajectory), materials_summary.csv / .json, materials.md, and the figures."""
     summary = summarise(rows)
     paths = {"csv": _write_csv(out_dir / "materials.csv", rows),
              "summary_csv": _write_csv(out_dir / "materials_summary.csv", summary),
              "json": write_json(out_dir / "materials_summary.json", summary)}  # fmt: skip
-    text = "# Rollout MSE per material (m^2): median [25th, 75th percentile]\n\n" + markdown_table(summary)
+    text = ("# Rollout MSE per material (m^2) over the whole rollout (up to a particle leaving the box): median [25th, "
+            "75th percentile]\n\n" + markdown_table(summary))
+    text += (f"\n# Rollout MSE over the first {horizon} steps (m^2; rollouts that got that far)\n\n"
+             + markdown_table(summary, "rollout_mse_first"))
+    text += "\n# Steps before a particle left the box (the whole rollout if none did)\n\n" + markdown_table(
+        summary, "survived_steps")
     text += "\n# One-step acceleration MSE (normalised)\n\n" + markdown_table(summary, "one_step_acc_mse")
     text += "\n# Normalised potential-energy error (mean over the rollout)\n\n" + markdown_table(
         summary, "potential_energy_error")
     paths["md"] = atomic_write(out_dir / "materials.md", lambda tmp: tmp.write_text(text))
     paths["boxes"] = plot_boxes(rows, out_dir / "materials_rollout_mse.png")
+    paths["boxes_first"] = plot_boxes(rows, out_dir / "materials_rollout_mse_first.png", "rollout_mse_first")
     paths["one_step"] = plot_boxes(rows, out_dir / "materials_one_step_acc_mse.png", "one_step_acc_mse", "normalised")
     paths["energy"] = plot_energy(rows, trajectories, out_dir / "materials_energy.png")
     if qualitative is not None:

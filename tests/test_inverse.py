@@ -1,0 +1,363 @@
+"""The inverse problem: objectives by hand, BO on a planted minimum, gradient recovery of a known kappa on a tiny
+FiLM model, the mismatch errors, and `invert.py` end to end on a tiny checkpoint and dataset."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from matgns.data.samples import MATERIAL_FEATURES
+from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
+from matgns.inverse import (
+    TORCH_FEATURES,
+    InverseProblem,
+    Parameter,
+    bayesian_optimize,
+    check_model,
+    check_prior,
+    check_target,
+    differentiable_rollout,
+    gradient_optimize,
+    make_parameter,
+)
+from matgns.models.film import FiLMConfig, FiLMGNS
+from matgns.models.gns import GNS, GNSConfig
+from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
+from matgns.rollout import rollout
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# ------------------------------------------------------------------------------------------ objectives
+
+X = torch.tensor([[0.0, 0.0], [1.0, 0.0]])
+Y = torch.tensor([[0.0, 1.0], [3.0, 0.0]])  # |x0-y0| = 1, |x0-y1| = 3, |x1-y0| = sqrt 2, |x1-y1| = 2
+
+
+def test_mped_is_the_largest_distance_over_all_pairs_and_not_zero_for_identical_clouds():
+    assert float(mped(X, Y)) == pytest.approx(3.0)
+    assert float(mped(X, X)) == pytest.approx(1.0)  # the cloud's diameter: MPED measures spread, not agreement
+    assert float(mped(Y, Y)) == pytest.approx(math.sqrt(10.0))
+
+
+def test_mean_distance_pairs_particle_i_with_particle_i():
+    assert float(mean_distance(X, Y)) == pytest.approx(1.5)
+    assert float(mean_distance(X, X)) == 0.0
+    x = X.clone().requires_grad_(True)
+    mean_distance(x, Y).backward()  # d/dx_i of |x_i - y_i| / 2 = unit(x_i - y_i) / 2
+    torch.testing.assert_close(x.grad, torch.tensor([[0.0, -0.5], [-0.5, 0.0]]))
+
+
+def test_chamfer_is_symmetric_mean_nearest_distance():
+    expected = (1.0 + math.sqrt(2.0)) / 2 + (1.0 + 2.0) / 2
+    assert float(chamfer(X, Y)) == pytest.approx(expected)
+    assert float(chamfer(Y, X)) == pytest.approx(expected)
+    assert float(chamfer(X, X)) == 0.0
+    assert float(chamfer(X, torch.tensor([[0.0, 1.0]]))) == pytest.approx((1.0 + math.sqrt(2.0)) / 2 + 1.0)
+
+
+def test_runout_height_error_is_relative_to_the_initial_column():
+    target = torch.tensor([[0.0, 0.0], [0.2, 0.3]])  # extent 0.2, height 0.3
+    pred = torch.tensor([[0.0, 0.0], [0.3, 0.25]])  # extent 0.3, height 0.25
+    assert float(runout_height(pred, target, 0.1, 0.5)) == pytest.approx(0.1 / 0.1 + 0.05 / 0.5)
+    initial = torch.tensor([[0.0, 0.0], [0.1, 0.5]])
+    assert float(make_objective("runout_height", initial)(pred, target)) == pytest.approx(1.1)
+
+
+def test_objectives_refuse_clouds_they_cannot_compare():
+    with pytest.raises(ValueError, match="same particle count; got 2 predicted and 1 target"):
+        mean_distance(X, Y[:1])
+    with pytest.raises(ValueError, match="dim 2, target dim 3"):
+        chamfer(X, torch.zeros(2, 3))
+    with pytest.raises(ValueError, match="particles >= 1"):
+        mped(X[:0], Y)
+    with pytest.raises(ValueError, match="objective='mse'; allowed: mped, mean_distance, chamfer, runout_height"):
+        make_objective("mse")
+
+
+# ------------------------------------------------------------------------------------------- parameter
+
+
+def test_torch_feature_conversions_match_the_dataset_features():
+    for key, (material_key, convert) in MATERIAL_FEATURES.items():
+        value = 0.3 if material_key == "poisson_ratio" else 23.0 if "angle" in material_key else 1234.0
+        expected = convert(value)
+        assert float(TORCH_FEATURES[key](torch.tensor(value, dtype=torch.float64))) == pytest.approx(expected), key
+
+
+def test_kappa_is_the_checkpoint_normalised_feature_and_other_keys_are_held():
+    p = make_parameter({"keys": ["cohesion"], "normalization": {"cohesion": [1.0, 0.5]}})
+    assert (p.material_key, p.unit) == ("cohesion", "Pa")
+    assert float(p.kappa(1200.0)) == pytest.approx(0.4)  # (1.2 kPa - 1.0) / 0.5
+    two = {"keys": ["tan_phi", "cohesion"], "normalization": {"tan_phi": [0.5, 0.1], "cohesion": [0.5, 0.25]}}
+    p = make_parameter(two, "tan_phi", {"friction_angle": 30.0, "cohesion": 1000.0})
+    kappa = p.kappa(45.0)
+    assert kappa.shape == (1, 2) and p.unit == "deg"
+    torch.testing.assert_close(kappa, torch.tensor([[(1.0 - 0.5) / 0.1, (1.0 - 0.5) / 0.25]]))
+    with pytest.raises(ValueError, match=r"conditions on \['tan_phi', 'cohesion'\]; set parameter="):
+        make_parameter(two)
+    with pytest.raises(ValueError, match="parameter='density' is not a material key"):
+        make_parameter(two, "density")
+
+
+def test_prior_is_checked_against_the_parameter_range():
+    friction = make_parameter({"keys": ["tan_phi"], "normalization": {"tan_phi": [0.6, 0.1]}})
+    assert check_prior([17.5, 42.5], friction) == (17.5, 42.5)
+    with pytest.raises(ValueError, match=r"prior=\[500.0, 1375.0\] deg is outside the allowed range \[0.0, 90.0\)"):
+        check_prior([500.0, 1375.0], friction)
+    with pytest.raises(ValueError, match="low < high"):
+        check_prior([40.0, 20.0], friction)
+    with pytest.raises(ValueError, match="two numbers"):
+        check_prior([20.0], friction)
+
+
+# ------------------------------------------------------------------------------------------ optimisers
+
+
+def test_bayesian_optimisation_finds_a_planted_minimum_within_its_budget():
+    calls = []
+
+    def fn(v: float) -> float:
+        calls.append(v)
+        return (v - 0.731) ** 2 + 0.1 * math.sin(3 * v)
+
+    grid = np.linspace(0, 2, 200001)
+    planted = float(grid[np.argmin((grid - 0.731) ** 2 + 0.1 * np.sin(3 * grid))])
+    result = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)
+    assert len(calls) == result["evaluations"] == 12 and result["failed_evaluations"] == 0
+    assert abs(result["estimate"] - planted) < 0.01
+    assert result["trace"][-1]["best_value"] == result["estimate"]
+    again = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)
+    assert [t["value"] for t in again["trace"]] == [t["value"] for t in result["trace"]]  # seeded
+
+
+def test_bayesian_optimisation_counts_non_finite_rollouts_as_failed_trials():
+    result = bayesian_optimize(lambda v: float("nan") if v > 1.0 else (v - 0.5) ** 2, 0.0, 2.0, n_trials=8, seed=1,
+                               startup_trials=4)  # fmt: skip
+    assert result["failed_evaluations"] == sum(t["value"] > 1.0 for t in result["trace"]) > 0
+    assert result["estimate"] <= 1.0 and math.isfinite(result["loss"])
+
+
+@pytest.mark.parametrize("optimizer", ["adam", "lbfgs"])
+def test_gradient_descent_stays_in_the_prior(optimizer):
+    result = gradient_optimize(lambda v: (v - 3.0) ** 2, 0.0, 2.0, init=0.5, optimizer=optimizer, steps=40)
+    assert result["estimate"] == pytest.approx(2.0) and result["at_prior_bound"]
+    assert all(0.0 <= t["value"] <= 2.0 for t in result["trace"]) and result["evaluations"] <= 40
+
+
+# ---------------------------------------------------------------------------------- a tiny FiLM model
+
+META = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [3e-4, 3e-4],
+        "acc_mean": [0.0, 0.0], "acc_std": [2e-5, 2e-5]}  # fmt: skip
+CONFIG = GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.05, noise_std=0.0)
+COHESION = Parameter("cohesion", "cohesion", "Pa", mean=1.0, std=0.5)  # kappa = (c / 1000 - 1) / 0.5
+TRUE_C = 1200.0  # kappa 0.4
+STEPS = 20
+
+
+def tiny_film() -> FiLMGNS:
+    """A random backbone with a random (non-identity) conditioner, so kappa changes the dynamics."""
+    torch.manual_seed(0)
+    model = FiLMGNS(CONFIG, META, FiLMConfig(blocks=2, kappa_dim=1, cond_hidden=8, film_hidden=8))
+    with torch.no_grad():
+        for p in model.film.film_mlp.linears[-1].parameters():
+            p.normal_(0.0, 0.5)
+    return model.eval()
+
+
+def resting_column(side: int = 6) -> tuple[torch.Tensor, torch.Tensor]:
+    """6 frames of a side x side lattice at rest, spacing 0.02 m (about 12 neighbours within R)."""
+    xs = 0.2 + 0.02 * torch.arange(side, dtype=torch.float32)
+    grid = torch.cartesian_prod(xs, xs)
+    return grid[None].repeat(6, 1, 1), torch.full((side * side,), SAND_TYPE)
+
+
+@pytest.fixture(scope="module")
+def known_target():
+    model = tiny_film()
+    start, types = resting_column()
+    batch = torch.zeros(len(types), dtype=torch.long)
+    with torch.no_grad():
+        positions = differentiable_rollout(model, start, types, batch, COHESION.kappa(TRUE_C), STEPS)
+    return model, positions, types
+
+
+def test_differentiable_rollout_matches_the_inference_rollout(known_target):
+    model, positions, types = known_target
+    batch = torch.zeros(len(types), dtype=torch.long)
+    kappa = COHESION.kappa(900.0)
+    reference = rollout(model, positions, types, batch, kappa).positions
+    with torch.no_grad():
+        ours = differentiable_rollout(model, positions, types, batch, kappa, STEPS)
+    torch.testing.assert_close(ours, reference, rtol=0, atol=0)
+    assert float((positions[-1] - positions[5]).norm(dim=-1).mean()) > 1e-3  # it moves: kappa has work to do
+
+
+def test_gradient_through_the_rollout_is_right_with_and_without_checkpointing(known_target):
+    model, positions, types = known_target
+    grads = []
+    for ckpt in (True, False):
+        problem = InverseProblem(model, positions, types, COHESION, "mean_distance", checkpoint=ckpt)
+        v = torch.tensor(900.0, dtype=torch.float64, requires_grad=True)
+        problem.loss(v).backward()
+        grads.append(float(v.grad))
+    h = 25.0  # float32 positions: a smaller step is rounding noise
+    finite_difference = (problem.evaluate(900.0 + h) - problem.evaluate(900.0 - h)) / (2 * h)
+    assert grads[0] == pytest.approx(grads[1], rel=1e-5)
+    assert grads[0] == pytest.approx(finite_difference, rel=2e-2) and grads[0] < 0  # the loss falls towards 1200
+
+
+@pytest.mark.parametrize("optimizer", ["adam", "lbfgs"])
+def test_gradient_inversion_recovers_a_known_cohesion(known_target, optimizer):
+    model, positions, types = known_target
+    problem = InverseProblem(model, positions, types, COHESION, "mean_distance")
+    assert problem.evaluate(TRUE_C) == 0.0  # the target is this model's own rollout
+    result = gradient_optimize(problem.loss, 500.0, 1500.0, init=800.0, optimizer=optimizer, steps=30)
+    assert abs(result["estimate"] - TRUE_C) < 5.0, result["trace"][-5:]
+    assert result["loss"] < 0.02 * problem.evaluate(800.0)
+
+
+def test_bayesian_optimisation_recovers_a_known_cohesion(known_target):
+    model, positions, types = known_target
+    problem = InverseProblem(model, positions, types, COHESION, "chamfer")
+    result = bayesian_optimize(problem.evaluate, 500.0, 1500.0, n_trials=10, seed=0, startup_trials=3)
+    assert abs(result["estimate"] - TRUE_C) < 20.0
+
+
+# ------------------------------------------------------------------------------------- mismatch errors
+
+
+def test_a_checkpoint_without_material_input_is_refused():
+    with pytest.raises(ValueError, match="has no material input; the inverse problem needs a material-conditioned"):
+        check_model(GNS(CONFIG, META))
+    assert check_model(GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=1, material_dim=1), META)) \
+        == "baseline"  # fmt: skip
+    assert check_model(tiny_film()) == "film"
+
+
+def test_targets_that_do_not_fit_the_model_are_refused(known_target):
+    model, positions, types = known_target
+    assert check_target(model, positions, types) == STEPS
+    assert check_target(model, positions, types, horizon=5) == 5
+    with pytest.raises(ValueError, match="target positions have dim 3; the model simulates dim 2"):
+        check_target(model, torch.zeros(10, 4, 3), types[:4])
+    with pytest.raises(ValueError, match=r"particle_type has shape \(35,\); the target has 36 particles"):
+        check_target(model, positions, types[:35])
+    with pytest.raises(ValueError, match="the target has 6 frames; an inversion needs the 6 input frames"):
+        check_target(model, positions[:6], types)
+    shifted = positions.clone()
+    shifted[3, 7, 0] = 1.5
+    with pytest.raises(ValueError, match="target particle 7 at frame 3 is at .* outside the model's bounds"):
+        check_target(model, shifted, types)
+    with pytest.raises(ValueError, match="horizon=21 must be 1..20 rollout steps"):
+        check_target(model, positions, types, horizon=21)
+    with pytest.raises(ValueError, match="no non-kinematic particle"):
+        check_target(model, positions, torch.full_like(types, KINEMATIC_TYPE))
+
+
+# ------------------------------------------------------------------------------------------ end to end
+
+TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
+        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6", "scale.train.val_check_interval=3",
+        "scale.train.rollout_steps=8", "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+
+
+def compose_train(tmp: Path, *overrides: str):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+                 f"paths.output_dir={tmp / 'logs' / 'train' / 'run'}"]  # fmt: skip
+        return compose("train", overrides=[*TINY, *paths, *overrides])
+
+
+def compose_invert(data_dir: Path, out: Path, *overrides: str):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return compose("invert", overrides=["experiment=smoke", f"paths.data_dir={data_dir}",
+                                            f"paths.output_dir={out}", "progress=false", *overrides])  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def checkpoints(tmp_path_factory):
+    """A tiny pretraining, then a tiny FiLM on the smoke cohesion data (one test trajectory at 1125 Pa)."""
+    from matgns.cli import run_train
+
+    tmp = tmp_path_factory.mktemp("invert")
+    pre = run_train(compose_train(tmp / "pre"))
+    film = run_train(compose_train(tmp / "film", "model=film", "data=cohesion", "model.film.blocks=2",
+                                   "data.splits.test.values=[1125.0]",
+                                   f"model.pretrained={pre['last_checkpoint']}"))  # fmt: skip
+    return {"pretrain": pre["last_checkpoint"], "film": film["last_checkpoint"], "data": tmp / "film" / "data"}
+
+
+def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path):
+    out = tmp_path / "inv"
+    cmd = [sys.executable, str(ROOT / "invert.py"), "experiment=smoke", "data=cohesion",
+           f"paths.data_dir={checkpoints['data']}", f"ckpt_path={checkpoints['film']}", "material=1125",
+           f"hydra.run.dir={out}", "bo.n_trials=3", "bo.startup_trials=2", "gradient.steps=2", "landscape_points=3",
+           "progress=false"]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=os.environ | {"PROJECT_ROOT": str(ROOT)})
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = json.loads((out / "inverse.json").read_text())
+    assert report["objective"] == "mped" and report["model"] == "film"
+    assert report["parameter"]["prior"] == [500.0, 1375.0] and report["parameter"]["unit"] == "Pa"
+    target = report["target"]
+    assert target["true_value"] == 1125.0 and target["horizon"] == 15 and target["final_frame"] == 20
+    mean, std = report["parameter"]["normalization"]
+    assert target["true_kappa"] == pytest.approx((1.125 - mean) / std)
+    for method, evaluations in (("bo", 3), ("gradient", 2)):
+        r = report[method]
+        assert r["evaluations"] == evaluations == len(r["trace"])
+        assert 500.0 <= r["estimate"] <= 1375.0 and r["abs_error"] == pytest.approx(abs(r["estimate"] - 1125.0))
+        assert r["rel_error"] == pytest.approx(r["abs_error"] / 1125.0) and r["wall_time_s"] > 0
+        assert r["loss"] == min(t["loss"] for t in r["trace"])
+    assert report["gradient"]["trace"][0]["value"] == pytest.approx(937.5)  # the prior's midpoint
+    assert report["landscape"]["values"] == [500.0, 937.5, 1375.0]
+    assert all(len(v) == 3 for v in report["landscape"]["losses"].values())
+    assert set(report["at_truth"]) == {"mped", "mean_distance", "chamfer", "runout_height"}
+    assert any("MPED" in note for note in report["notes"])
+    md = (out / "inverse.md").read_text()
+    assert "| Bayesian optimisation (GP) |" in md and "| gradient (adam, lr 0.05) |" in md and "| true value |" in md
+    for name in ("landscape.png", "traces.png", "overlay.png"):
+        assert (out / name).stat().st_size > 0
+    assert "wrote" in run.stdout
+
+
+@pytest.mark.parametrize("suffix", ["h5", "npz"])
+def test_invert_from_a_target_file_with_a_horizon(checkpoints, tmp_path, suffix):
+    from matgns.data.convert import hdf5_to_npz
+    from matgns.inverse import run_invert
+
+    folder = checkpoints["data"] / "smoke_cpu"
+    if suffix == "npz":  # the reference format (pickled tuples, cohesion stored in kPa)
+        folder = hdf5_to_npz(folder, tmp_path / "npz")
+    cfg = compose_invert(checkpoints["data"], tmp_path, "data=cohesion", f"ckpt_path={checkpoints['film']}",
+                         f"target_file={folder / f'test.{suffix}'}", "allow_pickle=true", "horizon=4",
+                         "methods=[gradient]", "objective=mean_distance", "gradient.optimizer=lbfgs",
+                         "gradient.steps=3", "landscape_points=0")  # fmt: skip
+    report = run_invert(cfg)
+    assert "bo" not in report and report["gradient"]["evaluations"] == 3
+    assert report["target"]["final_frame"] == 9 and report["target"]["true_value"] == pytest.approx(1125.0)
+    assert report["target"]["source"].endswith(f"test.{suffix}")
+    assert (tmp_path / "inverse.md").exists() and not (tmp_path / "landscape.png").exists()
+
+
+def test_invert_refuses_a_checkpoint_without_material_input_and_bad_settings(checkpoints, tmp_path):
+    from matgns.inverse import run_invert
+
+    cfg = compose_invert(checkpoints["data"], tmp_path, "data=cohesion", f"ckpt_path={checkpoints['pretrain']}")
+    with pytest.raises(ValueError, match="has no material input"):
+        run_invert(cfg)
+    with pytest.raises(ValueError, match="objective='mse'; allowed"):
+        run_invert(compose_invert(checkpoints["data"], tmp_path, "objective=mse"))
+    with pytest.raises(ValueError, match=r"methods=\['grid'\]; allowed"):
+        run_invert(compose_invert(checkpoints["data"], tmp_path, "methods=[grid]"))
+    with pytest.raises(ValueError, match="target_index=5: split test holds 1 trajectories"):
+        run_invert(compose_invert(checkpoints["data"], tmp_path, "data=cohesion", f"ckpt_path={checkpoints['film']}",
+                                  "material=1125", "target_index=5"))  # fmt: skip
