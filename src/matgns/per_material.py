@@ -148,7 +148,8 @@ def plot_boxes(rows: Sequence[Mapping[str, Any]], path: Path, metric: str = "rol
             if not vals:
                 continue
             box = ax.boxplot(vals, positions=[i - 0.4 + width * (j + 0.5)], widths=width * 0.85, patch_artist=True,
-                             showfliers=True, flierprops={"markersize": 2})  # fmt: skip
+                             showfliers=True, flierprops={"markersize": 2},
+                             medianprops={"color": "black"})  # fmt: skip
             for patch in box["boxes"]:
                 patch.set_facecolor(f"C{j % 10}")
     ax.set_xticks(range(len(materials)), [_label(m) for m, _ in materials])
