@@ -52,15 +52,22 @@ def inputs(tmp_path_factory) -> dict[str, str]:
     env = os.environ | {"PROJECT_ROOT": str(ROOT), "OMP_NUM_THREADS": "1"}
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
     assert run.returncode == 0, run.stderr[-3000:]
-    return {"MATGNS_DATASET": str(tmp / "data" / "smoke_cpu"), "MATGNS_PRETRAINED": ckpt["pretrain"],
+    cmd = [sys.executable, str(ROOT / "invert.py"), "experiment=smoke", "data=friction",
+           f"paths.data_dir={tmp / 'data'}", f"ckpt_path={ckpt['film']}", "material=40",
+           f"hydra.run.dir={tmp / 'invert'}", "bo.n_trials=3",
+           "bo.startup_trials=2", "gradient.steps=2", "landscape_points=3", "progress=false"]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return {"MATGNS_INVERT_DIR": str(tmp / "invert"), "MATGNS_DATASET": str(tmp / "data" / "smoke_cpu"),
+            "MATGNS_PRETRAINED": ckpt["pretrain"],
             "MATGNS_FINETUNED": ckpt["finetune"], "MATGNS_FILM": ckpt["film"], "MATGNS_EVAL_DIR": str(tmp / "eval"),
             "MATGNS_NOTEBOOK_OUT": str(tmp / "figures"), "IPYTHONDIR": str(tmp / "ipython"),
             "JUPYTER_RUNTIME_DIR": str(tmp / "jupyter"), "OMP_NUM_THREADS": "1"}  # fmt: skip
 
 
-def test_the_four_notebooks_are_there():
+def test_the_five_notebooks_are_there():
     assert [p.name for p in NOTEBOOKS] == ["01_data_and_dynamics.ipynb", "02_sensitivity.ipynb", "03_film_pca.ipynb",
-                                           "04_rollouts.ipynb"]  # fmt: skip
+                                           "04_rollouts.ipynb", "05_inverse.ipynb"]  # fmt: skip
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
@@ -82,6 +89,6 @@ def test_notebook_runs_and_draws_its_figures(inputs, path, monkeypatch, tmp_path
     nbformat.write(nb, tmp_path / path.name)  # the executed copy, for a look after a failure
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
     images = [o for o in outputs if "image/png" in o.get("data", {})]
-    expected = {"01": 3, "02": 1, "03": 1, "04": 3}[path.name[:2]]
+    expected = {"01": 3, "02": 1, "03": 1, "04": 3, "05": 3}[path.name[:2]]
     assert len(images) == expected, f"{path.name}: {len(images)} figures, expected {expected}"
     assert not [o for o in outputs if o.get("output_type") == "error"]
