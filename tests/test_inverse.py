@@ -132,7 +132,8 @@ def test_bayesian_optimisation_finds_a_planted_minimum_within_its_budget():
     grid = np.linspace(0, 2, 200001)
     planted = float(grid[np.argmin((grid - 0.731) ** 2 + 0.1 * np.sin(3 * grid))])
     result = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)
-    assert len(calls) == result["evaluations"] == 12 and result["failed_evaluations"] == 0
+    assert result["evaluations"] == 12 and len(calls) == result["rollouts"] <= 12 and result["failed_evaluations"] == 0
+    assert len(set(calls)) == len(calls)  # a value proposed twice is not rolled out twice
     assert abs(result["estimate"] - planted) < 0.01
     assert result["trace"][-1]["best_value"] == result["estimate"]
     again = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)

@@ -206,10 +206,12 @@ def differentiable_rollout(
     5) ~185 MB per step, 3.4 GB for 20 steps and 10.9 GB for 60, so ~70 GB for a whole 395-step trajectory.
     With ``checkpoint`` each step runs under ``torch.utils.checkpoint``: only its input window is kept and the
     step is recomputed during the backward pass, so memory is one step's activations plus ~0.65 MB per step
-    (0.41 GB for 20 steps, 0.43 GB for 60), for one extra forward pass per step (~4/3 of the plain time).
-    Gradients agree to 1e-7 either way. A truncated horizon (``horizon=``) is the other lever, but it changes
-    the question (the objective compares an earlier frame), so it is a setting, not a hidden default. The
-    neighbour graph is rebuilt from values each step and not differentiated, as in training.
+    (0.41 GB for 20 steps, 0.43 GB for 60). The recomputation costs nothing measurable here: 20 steps forward +
+    backward took 3.4-3.5 s with it and 3.6-4.2 s without (2 CPU threads; allocating the activations costs as
+    much as recomputing them), ~2.5x a forward rollout. Gradients agree to 1e-7 either way. A truncated
+    horizon (``horizon=``) is the other lever, but it changes the question (the objective compares an earlier
+    frame), so it is a setting, not a hidden default. The neighbour graph is rebuilt from values each step and
+    not differentiated, as in training.
     """
     length = model.config.input_sequence_length
     total = ground_truth.shape[0]
@@ -292,7 +294,8 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
     """Minimise a 1-D ``fn`` on [low, high] with Optuna's seeded GP sampler (ask and tell).
 
     ``startup_trials`` random points first (Optuna's default, 10, would spend the paper's whole budget of 9
-    on random search). A non-finite loss is told as a failed trial (the GP ignores it) and counted.
+    on random search). A non-finite loss is told as a failed trial (the GP ignores it) and counted. A value
+    proposed again reuses its loss (``rollouts`` counts the distinct ones; ``evaluations`` the trials).
     """
     import optuna
 
@@ -304,12 +307,15 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
         sampler = optuna.samplers.GPSampler(seed=seed, n_startup_trials=startup_trials, deterministic_objective=True)
     study = optuna.create_study(direction="minimize", sampler=sampler)
     trace: list[dict[str, Any]] = []
+    cache: dict[float, float] = {}
     start = time.perf_counter()
     bar = tqdm(range(n_trials), desc="Bayesian optimisation", disable=not progress)
     for k in bar:
         trial = study.ask()
         value = trial.suggest_float("value", low, high)
-        loss = float(fn(value))
+        cached = value in cache  # the GP re-proposes a bound it likes: no second rollout of a deterministic loss
+        loss = cache[value] if cached else float(fn(value))
+        cache[value] = loss
         finite = math.isfinite(loss)
         if finite:
             study.tell(trial, loss)
@@ -318,7 +324,7 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
         best = min((t for t in trace if t["finite"]), key=lambda t: t["loss"], default=None)
         if finite and (best is None or loss < best["loss"]):
             best = {"value": value, "loss": loss}
-        trace.append({"evaluation": k + 1, "value": value, "loss": loss, "finite": finite,
+        trace.append({"evaluation": k + 1, "value": value, "loss": loss, "finite": finite, "cached": cached,
                       "best_value": None if best is None else best["value"],
                       "best_loss": None if best is None else best["loss"]})  # fmt: skip
         bar.set_postfix(value=f"{value:.4g}", loss=f"{loss:.3g}")
@@ -327,7 +333,7 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
     if not good:
         raise RuntimeError(f"every one of the {n_trials} Bayesian-optimisation rollouts gave a non-finite loss")
     best = min(good, key=lambda t: t["loss"])
-    return {"estimate": best["value"], "loss": best["loss"], "evaluations": n_trials,
+    return {"estimate": best["value"], "loss": best["loss"], "evaluations": n_trials, "rollouts": len(cache),
             "failed_evaluations": n_trials - len(good), "wall_time_s": wall, "trace": trace}  # fmt: skip
 
 
@@ -462,8 +468,10 @@ def report_markdown(report: Mapping[str, Any]) -> str:
             continue
         label = labels[method] + (f" ({r['optimizer']}, lr {r['lr']:g})" if method == "gradient" else "")
         rel = None if r["rel_error"] is None else 100 * r["rel_error"]
+        rollouts = r.get("rollouts", r["evaluations"])
+        evals = f"{r['evaluations']}" + (f" ({rollouts} rollouts)" if rollouts != r["evaluations"] else "")
         lines.append(f"| {label} | {_fmt(r['estimate'])} | {_fmt(r['abs_error'])} | {_fmt(rel, '.2f')} % | "
-                     f"{_fmt(r['loss'], '.6g')} | {r['evaluations']} | {r['wall_time_s']:.1f} |")  # fmt: skip
+                     f"{_fmt(r['loss'], '.6g')} | {evals} | {r['wall_time_s']:.1f} |")  # fmt: skip
     grid = report.get("landscape") or {}
     if grid.get("values"):
         losses = grid["losses"][report["objective"]]
@@ -712,7 +720,7 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     if "bo" in cfg.methods:
         bo = bayesian_optimize(problem.evaluate, low, high, n_trials=int(cfg.bo.n_trials), seed=int(cfg.seed),
                                startup_trials=int(cfg.bo.startup_trials), progress=progress)  # fmt: skip
-        report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["evaluations"]}, true_value)
+        report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["rollouts"]}, true_value)
     if "gradient" in cfg.methods:
         g = cfg.gradient
         grad = gradient_optimize(problem.loss, low, high, init=None if g.init is None else float(g.init),
