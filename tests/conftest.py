@@ -9,3 +9,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
 os.environ.setdefault("WANDB_MODE", "offline")
 os.environ.setdefault("MATGNS_WARP_CACHE", str(Path(__file__).resolve().parents[1] / ".warp_cache"))
+
+import sys  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # `from tiny import tiny` in every test folder

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
+from tiny import tiny
 
 from matgns.cli import run_analyze, run_train
 from matgns.data.trajectory import SAND_TYPE
@@ -18,9 +19,7 @@ from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNSConfig
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4", "scale.train.val_check_interval=2",
-        "scale.train.rollout_steps=6", "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+TINY = tiny(steps=4, val_every=2, rollout=6)
 META = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [3e-4, 3e-4],
         "acc_mean": [0.0, 0.0], "acc_std": [2e-5, 2e-5]}  # fmt: skip
 

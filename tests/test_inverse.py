@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
+from tiny import tiny
 
 from matgns.data.samples import MATERIAL_FEATURES
 from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
@@ -266,9 +267,7 @@ def test_targets_that_do_not_fit_the_model_are_refused(known_target):
 
 # ------------------------------------------------------------------------------------------ end to end
 
-TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6", "scale.train.val_check_interval=3",
-        "scale.train.rollout_steps=8", "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+TINY = tiny()
 
 
 def compose_train(tmp: Path, *overrides: str):

@@ -13,14 +13,13 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 from nbclient import NotebookClient
+from tiny import tiny
 
 from matgns.cli import run_train
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6", "scale.train.val_check_interval=3",
-        "scale.train.rollout_steps=8", "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+TINY = tiny()
 
 
 @pytest.fixture(scope="module")

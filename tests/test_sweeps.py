@@ -16,14 +16,12 @@ import pytest
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from optuna.distributions import CategoricalDistribution, FloatDistribution
 from optuna.trial import TrialState
+from tiny import tiny
 
 from matgns import sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=4", "scale.train.adapt_max_steps=4",
-        "scale.train.val_check_interval=2", "scale.train.rollout_steps=6",
-        "progress=false", "final_check_steps=0", "logger=csv"]  # fmt: skip
+TINY = tiny(steps=4, val_every=2, rollout=6)
 PARSE = OverridesParser.create().parse_override
 
 

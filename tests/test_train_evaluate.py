@@ -12,16 +12,14 @@ import numpy as np
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
+from tiny import tiny
 
 from matgns.cli import run_train
 from matgns.data.store import TrajectoryStore
 from matgns.lit import GNSModule
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_message_passing=2",
-        "scale.train.max_steps=6", "scale.train.adapt_max_steps=6",
-        "scale.train.val_check_interval=3", "scale.train.rollout_steps=8",
-        "progress=false", "final_check_steps=10", "trainer.log_every_n_steps=1"]  # fmt: skip
+TINY = [*tiny(final_check=10, logger=None), "trainer.log_every_n_steps=1"]
 
 
 def compose_train(tmp: Path, *overrides: str):
