@@ -305,7 +305,7 @@ def train_variant(cfg, v: Variant, steps: int, runs_dir: Path, fresh: bool):
     from lightning.pytorch.callbacks import ModelCheckpoint
 
     from matgns.data.datamodule import GNSDataModule
-    from matgns.lit import GNSModule
+    from matgns.lit import GNSModule, load_module
 
     logging.getLogger("lightning.pytorch").setLevel(logging.WARNING)  # after the import, which sets INFO
     settings = train_settings(cfg, v, steps)
@@ -317,7 +317,7 @@ def train_variant(cfg, v: Variant, steps: int, runs_dir: Path, fresh: bool):
     if ckpt.is_file() and info.is_file():
         rec = json.loads(info.read_text())
         if rec.get("settings") == settings:
-            return GNSModule.load_from_checkpoint(ckpt, map_location="cpu"), rec | {"cached": True}
+            return load_module(ckpt), rec | {"cached": True}
     folder.mkdir(parents=True, exist_ok=True)
     resume_dir = folder / "resume"
     resume = resume_dir / "last.ckpt"

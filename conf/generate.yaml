@@ -21,5 +21,12 @@ export_npz: false
 render: false
 render_count: 2
 progress: true
+# Sharded generation (many processes or nodes fill one dataset): `shard=i num_shards=n` simulates the fixed
+# solver batches whose index % n == i into the dataset's parts/ folder and stops; once every shard is done,
+# `merge=true` (same overrides otherwise) verifies every planned part (complete, sha256) and only then writes
+# the split files. Every shard and the merge must use the same batch_size. Default: one process does it all.
+shard: null
+num_shards: 1
+merge: false
 # Where the dataset goes; one folder per preset and scale.
 dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}

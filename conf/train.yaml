@@ -21,6 +21,8 @@ task_name: ${model.method}
 seed: 42
 # Resume: a path, or `last` for the newest last.ckpt of this task.
 ckpt_path: null
+# A rerun in a run folder that already has checkpoints/last.ckpt (same hydra.run.dir, a retried sweep job) resumes it.
+auto_resume: true
 dataset_dir: ${paths.data_dir}/${data.name}_${scale.name}
 generate_if_missing: true
 generation:            # used only when the dataset has to be generated first (see conf/generate.yaml)
@@ -33,6 +35,8 @@ loader:
   num_workers: ${scale.train.num_workers}
   n_per_material: ${data.n_per_material}
   rollout_max_frames: null
+  verify_checksums: true   # every trajectory's sha256 and finiteness, once when a split is opened
+  allow_pickle: false      # reference-format .npz with pickled (object) arrays: refused unless true
 # Train / validate on these values of the data preset's varied key only (`material=35`, `material=[20,40]`;
 # friction_cohesion: `material=[[25,500]]`); null: all materials of the preset.
 material: null

@@ -41,7 +41,7 @@ def test_train_generates_the_missing_dataset_trains_and_checks_a_rollout(trained
     assert (tmp / "data" / "smoke_cpu" / "train.h5").exists()
     assert Path(result["last_checkpoint"]).exists() and Path(result["best_checkpoint"]).exists()
     assert result["final_rollout"]["failure"] is None and result["final_rollout"]["steps"] == 10
-    metrics = (tmp / "logs" / "train" / "run" / "csv" / "metrics.csv").read_text()
+    metrics = (tmp / "logs" / "train" / "run" / "csv" / "version_0" / "metrics.csv").read_text()
     for key in ("train/loss", "val/rollout_mse", "val/one_step_acc_mse", "val/one_step_pos_mse", "val/rollout_mse_h5",
                 "val/energy_error_kinetic", "val/energy_error_potential"):
         assert key in metrics
@@ -196,7 +196,7 @@ def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_p
     cfg = compose_train(tmp_path, "model=finetune", "ablation.layers=1", f"model.pretrained={pre['last_checkpoint']}",
                         "logger=csv", "callbacks.update_magnitude.every_n_steps=2")  # fmt: skip
     run_train(cfg)
-    with open(tmp_path / "logs" / "train" / "run" / "csv" / "metrics.csv") as f:
+    with open(tmp_path / "logs" / "train" / "run" / "csv" / "version_0" / "metrics.csv") as f:
         rows = [r for r in csv.DictReader(f) if r.get("update/total")]
     assert [int(r["step"]) for r in rows] == [2, 4, 6]
     totals = [float(r["update/total"]) for r in rows]

@@ -7,6 +7,16 @@ model_checkpoint:
   save_top_k: 1
   save_last: true
   auto_insert_metric_name: false
+  enable_version_counter: false   # one last.ckpt, shared with resume_checkpoint below
+# last.ckpt every n steps between validations too, so a killed run loses at most n steps (ckpt_path=last resumes,
+# as does rerunning in the same run folder).
+resume_checkpoint:
+  _target_: lightning.pytorch.callbacks.ModelCheckpoint
+  dirpath: ${paths.output_dir}/checkpoints
+  every_n_train_steps: ${scale.train.checkpoint_every_n_steps}
+  save_top_k: 0
+  save_last: true
+  enable_version_counter: false
 lr_monitor:
   _target_: lightning.pytorch.callbacks.LearningRateMonitor
   logging_interval: step

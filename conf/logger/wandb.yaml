@@ -5,6 +5,8 @@ wandb:
   project: matgns
   name: ${task_name}-${data.name}-${scale.name}
   offline: true
+  # null: one id per run folder (matgns.training.wandb_run_id), resumed with the run
+  id: null
   log_model: false
   tags:
     - ${task_name}

@@ -20,5 +20,6 @@ train:
   max_steps: 5000
   adapt_max_steps: 2000  # fine-tuning and FiLM start from a pretrained model (the paper: 25 vs 780 epochs)
   val_check_interval: 1000
+  checkpoint_every_n_steps: 250   # ~40 s of training here; a 5 MB file
   rollout_steps: 100
   num_workers: 0        # loading is light; on 2 cores worker processes only compete with torch's threads

@@ -14,5 +14,6 @@ train:
   max_steps: 2000000
   adapt_max_steps: 100000  # fine-tuning and FiLM (the paper: 25 epochs against 780 for pretraining)
   val_check_interval: 10000
+  checkpoint_every_n_steps: 2000
   rollout_steps: 300
   num_workers: 4

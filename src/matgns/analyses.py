@@ -37,10 +37,10 @@ class Checkpoints:
         self.datasets: dict[tuple, Any] = {}
 
     def module(self, path: str):
-        from matgns.lit import GNSModule
+        from matgns.lit import load_module
 
         if path not in self.modules:
-            self.modules[path] = GNSModule.load_from_checkpoint(path, map_location="cpu").eval()
+            self.modules[path] = load_module(path).eval()
         return self.modules[path]
 
     def dataset(self, module, split: str, n_per_material: int | None):

@@ -9,19 +9,38 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
+from matgns.config_checks import validate_config
+from matgns.preflight import preflight
 
 log = logging.getLogger("matgns")
 
 
-def generate_from_config(cfg: DictConfig, data: DictConfig, out: Path, workers: int, batch_size: int) -> dict:
-    """Generate the dataset of preset ``data`` with the solver ``cfg.mpm`` into ``out`` (resumable)."""
-    from matgns.generation import generate_dataset
+def generate_from_config(cfg: DictConfig, data: DictConfig, out: Path, workers: int, batch_size: int, *,
+                         shard: int | None = None, num_shards: int = 1, merge: bool = False) -> dict:  # fmt: skip
+    """Generate the dataset of preset ``data`` with the solver ``cfg.mpm`` into ``out`` (resumable).
+
+    With ``shard`` only that shard's trajectories are simulated into ``out/parts`` (returns {}); with ``merge``
+    nothing is simulated: every part is verified, then the split files are assembled.
+    """
+    from matgns.generation import generate_dataset, merge_dataset, simulate_parts
     from matgns.mpm.warp_setup import init_warp
 
     data_dict = OmegaConf.to_container(data, resolve=True)
     mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
+    if merge:
+        files = merge_dataset(data_dict, mpm, out, batch_size=batch_size, num_shards=num_shards if num_shards > 1
+                              else None)  # fmt: skip
+        log.info("merged dataset %s: %s", data_dict["name"], {k: str(v) for k, v in files.items()})
+        return files
     cache = Path(cfg.paths.cache_dir) / "warp"
     init_warp(cache)
+    if shard is not None:
+        written = simulate_parts(data_dict, mpm, out, workers=workers, batch_size=batch_size, cache_dir=cache,
+                                 progress=bool(cfg.progress), shard=shard, num_shards=num_shards)  # fmt: skip
+        log.info("shard %d of %d of dataset %s done (%d trajectories simulated now) in %s; when every shard is "
+                 "done: python generate.py <the same overrides> merge=true", shard, num_shards, data_dict["name"],
+                 len(written), out / "parts")  # fmt: skip
+        return {}
     files = generate_dataset(data_dict, mpm, out, workers=workers, batch_size=batch_size, cache_dir=cache,
                              progress=bool(cfg.progress))  # fmt: skip
     log.info("dataset %s: %s", data_dict["name"], {k: str(v) for k, v in files.items()})
@@ -29,9 +48,21 @@ def generate_from_config(cfg: DictConfig, data: DictConfig, out: Path, workers: 
 
 
 def run_generate(cfg: DictConfig) -> dict[str, Path]:
-    """Generate the dataset of ``cfg.data`` with the solver ``cfg.mpm``; optionally export and render it."""
+    """Generate the dataset of ``cfg.data`` with the solver ``cfg.mpm``; optionally export and render it.
+
+    ``shard=i num_shards=n``: simulate one shard's parts only; ``merge=true``: verify all parts and assemble."""
+    validate_config(cfg, "generate")
+    preflight(cfg, "generate")  # every output folder writable, room on its disk
+    from matgns.generation import check_sharding
+
+    shard, num_shards, merge = check_sharding(cfg.get("shard"), cfg.get("num_shards", 1), cfg.get("merge", False))
+    if int(cfg.batch_size) < 1:
+        raise ValueError(f"batch_size={cfg.batch_size} is outside the allowed range >= 1")
     out = Path(cfg.dataset_dir)
-    files = generate_from_config(cfg, cfg.data, out, int(cfg.workers), int(cfg.batch_size))
+    files = generate_from_config(cfg, cfg.data, out, int(cfg.workers), int(cfg.batch_size), shard=shard,
+                                 num_shards=num_shards, merge=merge)  # fmt: skip
+    if shard is not None:
+        return files
     if cfg.export_npz:
         export_reference(out)
     if cfg.render:
@@ -121,6 +152,9 @@ def run_train(cfg: DictConfig) -> dict:
 
     from matgns import training
 
+    validate_config(cfg, "train")
+    training.check_ddp_launch(cfg)
+    preflight(cfg, "train")  # every output folder writable, room on its disk
     L.seed_everything(int(cfg.seed), workers=True)
     method = str(cfg.model.method)
     if method == "baseline":
@@ -144,8 +178,9 @@ def run_train(cfg: DictConfig) -> dict:
             load_pretrained(module, pretrained)
             log.info("%s from %s", method, pretrained)
         run_dir = Path(cfg.paths.output_dir)
-        summary = training.fit_stage(cfg, module, datamodule, run_dir,
-                                     resume=_resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name))  # fmt: skip
+        summary = training.fit_stage(cfg, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
+    if summary.get("global_rank", 0) != 0:  # DDP: the other ranks stop here; rank 0 checks and reports
+        return summary
     if int(cfg.final_check_steps) > 0 and not summary["fast_dev_run"]:
         summary["final_rollout"] = training.final_check(module, datamodule, int(cfg.final_check_steps))
     summary["output_dir"] = str(run_dir)
@@ -153,6 +188,23 @@ def run_train(cfg: DictConfig) -> dict:
     print(f"checkpoints: best {summary['best_checkpoint'] or '-'} | last {summary['last_checkpoint'] or '-'}\n"
           f"logs: {run_dir}")  # fmt: skip
     return summary
+
+
+def _resume_point(cfg: DictConfig, run_dir: Path) -> str | None:
+    """``ckpt_path`` if given; else, with ``auto_resume``, this run folder's own ``checkpoints/last.ckpt`` (a rerun
+    in the same ``hydra.run.dir``, or a sweep job retried in its folder, continues where it was killed)."""
+    from matgns.training import stage_resume_point
+
+    given = _resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name)
+    if given is not None:
+        return given
+    own = stage_resume_point(run_dir)
+    if own is not None:
+        if not cfg.get("auto_resume", True):
+            raise FileExistsError(f"{run_dir} already holds {own} and auto_resume=false: resume it with "
+                                  "ckpt_path=last (or auto_resume=true), or choose another hydra.run.dir")  # fmt: skip
+        log.info("resuming from %s (this run folder's last checkpoint; auto_resume=true)", own)
+    return own
 
 
 def _baseline_run_dir(cfg: DictConfig) -> Path:
@@ -183,12 +235,14 @@ def optimized_metric(summary: dict, name: str | None) -> float | None:
 def run_evaluate(cfg: DictConfig) -> dict:
     """Roll out a checkpoint on ``cfg.split`` of the dataset and write metrics, rollouts, GIFs and plots."""
     from matgns.evaluation import evaluate_split
-    from matgns.lit import GNSModule
+    from matgns.lit import load_module
 
+    validate_config(cfg, "evaluate")
+    preflight(cfg, "evaluate")  # every output folder writable, room on its disk
     ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
-    module = GNSModule.load_from_checkpoint(ckpt, map_location="cpu")
+    module = load_module(ckpt)
     material = module.hparams.get("material") or {}
     keys = list(material.get("keys", []))
     datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
@@ -208,6 +262,7 @@ def run_evaluate(cfg: DictConfig) -> dict:
 
 def run_analyze(cfg: DictConfig) -> dict:
     """Dispatch ``cfg.analysis.name``; each analysis writes its tables and plots into the run folder."""
+    validate_config(cfg, "analyze")
     name = cfg.analysis.name
     if name == "sensitivity":
         from matgns.sensitivity import analyse, load_state, write_report

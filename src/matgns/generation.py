@@ -5,15 +5,23 @@ or none) and how many trajectories each gets; a ``geometry`` block gives the ran
 are drawn from.
 Every trajectory's scene and material are fixed up front from the seed, so a rerun after a crash rebuilds
 the same plan, skips the parts already on disk and only simulates what is missing.
+
+Scenes are simulated in fixed batches (consecutive ``batch_size`` trajectories of the plan): the solver adapts
+one time step to the fastest particle of a batch, so batch composition changes the numbers, and a resumed or
+sharded run must batch exactly as an uninterrupted one to reproduce it. Sharded generation (``shard`` i of
+``num_shards`` n) simulates the batches whose index % n == i into the shared ``parts`` folder and stops; the
+merge step (``merge_dataset``) checks every planned part and only then assembles the split files.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import multiprocessing as mp
 import os
 import shutil
+import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -27,7 +35,9 @@ from matgns.data.store import (
     DatasetError,
     TrajectoryStore,
     assemble_split,
-    part_exists,
+    clean_part_temp_files,
+    clean_temp_files,
+    part_problem,
     write_metadata_json,
     write_part,
 )
@@ -37,6 +47,9 @@ from matgns.mpm.scene import ColumnScene
 from matgns.mpm.solver import SolverConfig
 
 SPLIT_NAMES = ("train", "valid", "test")
+PLAN_FILE = "plan.json"
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -146,24 +159,46 @@ def plan_hash(specs: Sequence[TrajectorySpec], config: SolverConfig, radius: flo
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str]) -> list[str]:
-    """Worker: simulate a batch of scenes in one solver and write each as an atomic part file."""
+def _die_with_parent() -> None:
+    """Pool initializer: a worker must not outlive a killed parent, or it would go on writing parts into a
+    folder that the rerun now owns (Linux only; elsewhere the worker ends when its task pipe closes)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+
+
+def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str | None, list[str]]) -> list[str]:
+    """Worker: simulate a batch of scenes in one solver; write each of the ``missing`` ones as an atomic part
+    file (a part already on disk is kept: a rerun never rewrites finished work). Returns the written ones."""
     from matgns.mpm.solver import MPMSolver
     from matgns.mpm.warp_setup import init_warp
 
-    specs, config, parts_root, cache_dir = job
+    specs, config, parts_root, cache_dir, missing = job
     init_warp(cache_dir)
     solver = MPMSolver([s.scene for s in specs], [s.material for s in specs], config)
     frames = solver.run()
+    written = []
     for spec, traj in zip(specs, solver.trajectories(frames, [s.name for s in specs])):
-        write_part(Path(parts_root) / spec.split, traj)
-    return [f"{s.split}/{s.name}" for s in specs]
+        key = f"{spec.split}/{spec.name}"
+        if key in missing:
+            write_part(Path(parts_root) / spec.split, traj)
+            written.append(key)
+    return written
 
 
 def _check_writable(folder: Path, need_bytes: int) -> None:
     """Fail before hours of work when the output folder is unwritable or the disk is too full."""
-    folder.mkdir(parents=True, exist_ok=True)
-    probe = folder / ".write_probe"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise OSError(f"cannot create the dataset folder {folder}: {err}") from err
+    probe = folder / f".write_probe.{os.getpid()}.tmp"  # per process (shards probe one folder at once); a kill
+    # leaves it as a temporary that the next cleaning removes
     try:
         probe.write_bytes(b"ok")
         probe.unlink()
@@ -197,6 +232,268 @@ def dataset_is_current(data: Mapping[str, Any], mpm: Mapping[str, Any], out_dir:
     return recorded == plan_hash(plan_dataset(data, mpm), solver_config(mpm), radius)
 
 
+def check_sharding(shard: Any = None, num_shards: Any = 1, merge: Any = False) -> tuple[int | None, int, bool]:
+    """Validate the sharding keys before any work; returns ``(shard, num_shards, merge)`` as ints/bool.
+
+    ``shard=null, num_shards=1``: one process does everything (the default). ``shard=i num_shards=n``: simulate
+    the i-th of n disjoint subsets and stop. ``merge=true``: simulate nothing, verify all parts and assemble.
+    """
+    def as_int(key: str, value: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer, str)):
+            raise ValueError(f"{key}={value!r} must be an integer")
+        try:
+            return int(value)
+        except ValueError as err:
+            raise ValueError(f"{key}={value!r} must be an integer") from err
+
+    n = as_int("num_shards", 1 if num_shards is None else num_shards)
+    if n < 1:
+        raise ValueError(f"num_shards={n} is outside the allowed range >= 1")
+    if not isinstance(merge, (bool, np.bool_)):
+        raise ValueError(f"merge={merge!r} must be true or false")
+    if shard is None:
+        if n > 1 and not merge:
+            raise ValueError(f"num_shards={n} needs shard=0..{n - 1} (which subset this process simulates), "
+                             f"or merge=true to assemble the shards' parts")  # fmt: skip
+        return None, n, bool(merge)
+    if merge:
+        raise ValueError(f"shard={shard!r} and merge=true exclude each other: run the shards, then one merge=true")
+    i = as_int("shard", shard)
+    if not 0 <= i < n:
+        raise ValueError(f"shard={i} is outside the allowed range 0..{n - 1} (num_shards={n})")
+    return i, n, False
+
+
+def plan_batches(specs: Sequence[TrajectorySpec], batch_size: int) -> list[list[TrajectorySpec]]:
+    """The fixed solver batches of a plan: consecutive ``batch_size`` trajectories (the last may be shorter)."""
+    if int(batch_size) < 1:
+        raise ValueError(f"batch_size={batch_size} is outside the allowed range >= 1")
+    size = int(batch_size)
+    return [list(specs[i : i + size]) for i in range(0, len(specs), size)]
+
+
+def shard_of(batch_index: int, num_shards: int) -> int:
+    """Which shard simulates batch ``batch_index``: round robin, so shards get similar amounts of work."""
+    return batch_index % num_shards
+
+
+def _read_record(parts: Path) -> dict[str, Any] | None:
+    """The ``parts/plan.json`` record of the plan, batch size and shard count the parts were made for."""
+    path = parts / PLAN_FILE
+    if not path.is_file():
+        return None
+    try:
+        record = json.loads(path.read_text())
+    except (OSError, ValueError) as err:  # written atomically, so this is outside damage
+        raise DatasetError(f"{path}: unreadable ({err}); remove it (the parts are checked one by one)") from err
+    if not isinstance(record, dict):
+        raise DatasetError(f"{path}: expected a JSON object; remove it")
+    return record
+
+
+class _Plan:
+    """A preset's plan with its solver settings, hash, fixed batches and folders."""
+
+    def __init__(self, data: Mapping[str, Any], mpm: Mapping[str, Any], out_dir: str | os.PathLike[str],
+                 batch_size: int) -> None:  # fmt: skip
+        self.data = data
+        self.out = Path(out_dir)
+        self.parts = self.out / "parts"
+        self.specs = plan_dataset(data, mpm)
+        self.config = solver_config(mpm)
+        self.radius = float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025)))
+        self.digest = plan_hash(self.specs, self.config, self.radius)
+        self.batch_size = int(batch_size)
+        self.batches = plan_batches(self.specs, self.batch_size)
+        self.splits = [s for s in SPLIT_NAMES if any(spec.split == s for spec in self.specs)]
+        self.files = {s: self.out / f"{s}.h5" for s in self.splits}
+
+    def complete(self) -> bool:
+        return all(_existing_complete(self.files[s], self.digest) for s in self.splits) and (
+            self.out / "metadata.json"
+        ).exists()
+
+    def claim(self, num_shards: int | None) -> None:
+        """Record (or check) the plan, the batch size and the shard count that the ``parts`` folder is for."""
+        record = _read_record(self.parts)
+        path = self.parts / PLAN_FILE
+        if record is not None:
+            if record.get("plan_sha256") != self.digest:
+                raise DatasetError(
+                    f"{self.parts} holds trajectories of a different plan (preset or mpm settings changed); "
+                    f"remove it or choose another data folder"
+                )
+            recorded_bs = record.get("batch_size")
+            if recorded_bs is not None and int(recorded_bs) != self.batch_size:
+                raise ValueError(
+                    f"batch_size={self.batch_size} but the parts in {self.parts} were simulated in batches of "
+                    f"{recorded_bs} (the batch sets the adaptive time step, so mixing them would not reproduce the "
+                    f"dataset); rerun with batch_size={recorded_bs}, or remove {self.parts} to start over"
+                )
+            recorded_n = record.get("num_shards")
+            if num_shards is not None and recorded_n is not None and int(recorded_n) != num_shards:
+                raise ValueError(
+                    f"num_shards={num_shards} but {path} records shards of num_shards={recorded_n}; use the same "
+                    f"num_shards for every shard (or remove {self.parts} to start over)"
+                )
+            if num_shards is None or recorded_n is not None:
+                return
+        write_metadata_json(path, {"plan_sha256": self.digest, "batch_size": self.batch_size,
+                                   "num_shards": num_shards, "specs": [s.as_dict() for s in self.specs]})  # fmt: skip
+
+    def problems(self, specs: Sequence[TrajectorySpec]) -> dict[str, str]:
+        """``{"split/name": reason}`` for the parts among ``specs`` that are missing or damaged."""
+        found = {}
+        for s in specs:
+            problem = part_problem(self.parts / s.split, s.name, verify_checksum=True)
+            if problem is not None:
+                found[f"{s.split}/{s.name}"] = problem
+        return found
+
+
+def simulate_parts(
+    data: Mapping[str, Any],
+    mpm: Mapping[str, Any],
+    out_dir: str | os.PathLike[str],
+    *,
+    workers: int = 2,
+    batch_size: int = 1,
+    cache_dir: str | os.PathLike[str] | None = None,
+    progress: bool = True,
+    shard: int | None = None,
+    num_shards: int = 1,
+) -> list[str]:
+    """Simulate the missing or damaged parts (``out_dir/parts/<split>/<name>.h5``) of the plan, or with ``shard``
+    only those of the shard's batches; finished parts are kept. Returns the ``split/name`` keys written."""
+    shard, num_shards, _ = check_sharding(shard, num_shards, False)
+    plan = _Plan(data, mpm, out_dir, batch_size)
+    if plan.complete():  # e.g. a requeued shard after the merge: nothing to redo
+        log.info("%s already holds the complete dataset of this plan; nothing to simulate", plan.out)
+        return []
+    mine = [(k, b) for k, b in enumerate(plan.batches) if shard is None or shard_of(k, num_shards) == shard]
+    my_specs = [s for _, b in mine for s in b]
+    frame_bytes = sum(2 * 4 * len(s.scene.positions()) for s in my_specs) * (plan.config.num_frames + 1)
+    _check_writable(plan.out, int(2.2 * frame_bytes))
+    plan.claim(None if shard is None else num_shards)
+    # Temporaries of killed writers: a shard removes only its own (other shards may be writing theirs now).
+    for split in plan.splits:
+        if shard is None:
+            clean_temp_files(plan.parts / split)
+        else:
+            clean_part_temp_files(plan.parts / split, [s.name for s in my_specs if s.split == split])
+    if shard is None:
+        clean_temp_files(plan.parts)
+    problems = plan.problems(my_specs)
+    for key, why in problems.items():
+        if why != "missing":
+            log.warning("part %s is %s: simulating it again", key, why)
+    jobs = []
+    for _, batch in mine:
+        missing = [f"{s.split}/{s.name}" for s in batch if f"{s.split}/{s.name}" in problems]
+        if missing:
+            jobs.append((batch, plan.config, str(plan.parts), str(cache_dir) if cache_dir else None, missing))
+    where = "" if shard is None else f"shard {shard} of {num_shards}: "
+    kept = len(my_specs) - len(problems)
+    log.info("%s%d of %d planned trajectories already complete (kept), simulating %d in %d batch(es) of <= %d",
+             where, kept, len(my_specs), len(problems), len(jobs), plan.batch_size)  # fmt: skip
+    bar = tqdm(total=len(my_specs), initial=kept, desc=f"mpm {where}{data.get('name', '')}", unit="traj",
+               disable=not progress)  # fmt: skip
+    written: list[str] = []
+    if workers <= 1 or len(jobs) <= 1:
+        for job in jobs:
+            written += _simulate_batch(job)
+            bar.update(len(job[4]))
+    else:
+        with mp.get_context("spawn").Pool(min(workers, len(jobs)), initializer=_die_with_parent) as pool:
+            for done in pool.imap_unordered(_simulate_batch, jobs):
+                written += done
+                bar.update(len(done))
+    bar.close()
+    return written
+
+
+def _shard_hint(plan: _Plan, keys: Sequence[str], num_shards: int | None) -> dict[str, int | None]:
+    index = {f"{s.split}/{s.name}": k for k, b in enumerate(plan.batches) for s in b}
+    return {key: (None if num_shards is None else shard_of(index[key], num_shards)) for key in keys}
+
+
+def merge_dataset(
+    data: Mapping[str, Any],
+    mpm: Mapping[str, Any],
+    out_dir: str | os.PathLike[str],
+    *,
+    batch_size: int | None = None,
+    num_shards: int | None = None,
+) -> dict[str, Path]:
+    """Verify that every planned trajectory's part exists, is complete and passes its checksum, then assemble
+    ``{split}.h5`` + ``metadata.json`` and remove the parts. Nothing is written unless every part is sound: the
+    error lists the missing or damaged ones with the shard that owns them (from the shards' record in
+    ``parts/plan.json``, or ``num_shards``/``batch_size`` when given)."""
+    out = Path(out_dir)
+    record = _read_record(out / "parts")
+    recorded_bs = (record or {}).get("batch_size")
+    if recorded_bs is not None:  # the batches the shards really ran (only used to name a part's shard)
+        if batch_size is not None and int(batch_size) != int(recorded_bs):
+            log.warning("merge: batch_size=%s, but the parts were simulated in batches of %s; using %s to name "
+                        "shards", batch_size, recorded_bs, recorded_bs)  # fmt: skip
+        batch_size = int(recorded_bs)
+    plan = _Plan(data, mpm, out, batch_size or 1)
+    if plan.complete():
+        shutil.rmtree(plan.parts, ignore_errors=True)
+        return plan.files
+    if record is not None and record.get("plan_sha256") != plan.digest:
+        raise DatasetError(f"{plan.parts} holds trajectories of a different plan (preset or mpm settings changed) "
+                           f"than the one merged now; merge with the shards' overrides")  # fmt: skip
+    if num_shards is None and record is not None and record.get("num_shards") is not None:
+        num_shards = int(record["num_shards"])
+    problems = plan.problems(plan.specs)
+    if problems:
+        shards = _shard_hint(plan, list(problems), num_shards)
+        lines = [f"  {key} (shard {shards[key] if shards[key] is not None else '?'}): {why}"
+                 for key, why in list(problems.items())[:50]]  # fmt: skip
+        more = f"\n  ... and {len(problems) - 50} more" if len(problems) > 50 else ""
+        todo = sorted({v for v in shards.values() if v is not None})
+        hint = (f"rerun shard(s) {todo} (shard=i num_shards={num_shards})" if todo else
+                "rerun the generation (the missing parts are simulated, finished ones kept)")  # fmt: skip
+        raise DatasetError(f"merge: {len(problems)} of {len(plan.specs)} planned trajectories in {plan.parts} are "
+                           f"missing or damaged; nothing was written; {hint}:\n" + "\n".join(lines) + more)  # fmt: skip
+    clean_temp_files(out)  # split files / metadata of an interrupted earlier merge
+    return _assemble(plan)
+
+
+def _assemble(plan: _Plan) -> dict[str, Path]:
+    """Statistics from the training split, the split files and metadata.json; then the parts go."""
+    specs, splits = plan.specs, plan.splits
+    train = [s for s in specs if s.split == "train"] or [s for s in specs if s.split == splits[0]]
+
+    def positions():  # streamed one trajectory at a time (the reference GNS convention)
+        for s in train:
+            with TrajectoryStore(plan.parts / s.split / f"{s.name}.h5") as store:
+                yield store.read(s.name).positions
+
+    stats = compute_stats(positions())
+    config = plan.config
+    metadata = build_metadata(
+        stats,
+        bounds=[[0.0, float(config.domain[0])], [0.0, float(config.domain[1])]],
+        sequence_length=int(config.num_frames),
+        connectivity_radius=plan.radius,
+        dim=2,
+        dt=float(config.frame_dt),
+        plan_sha256=plan.digest,
+        preset=str(plan.data.get("name", "")),
+        vary=plan.data.get("vary"),
+        solver=config.as_dict(),
+        counts={s: sum(1 for spec in specs if spec.split == s) for s in splits},
+    )
+    for split in splits:
+        names = [s.name for s in specs if s.split == split]
+        assemble_split(plan.parts / split, names, plan.files[split], metadata)
+    write_metadata_json(plan.out / "metadata.json", metadata)
+    shutil.rmtree(plan.parts, ignore_errors=True)
+    return plan.files
+
+
 def generate_dataset(
     data: Mapping[str, Any],
     mpm: Mapping[str, Any],
@@ -212,60 +509,10 @@ def generate_dataset(
     Resumable: finished trajectories are kept as parts under ``out_dir/parts`` and skipped on rerun; a split
     file whose recorded plan matches is not regenerated. Returns the split files.
     """
-    out = Path(out_dir)
-    specs = plan_dataset(data, mpm)
-    config = solver_config(mpm)
-    radius = float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025)))
-    digest = plan_hash(specs, config, radius)
-    splits = [s for s in SPLIT_NAMES if any(spec.split == s for spec in specs)]
-    files = {s: out / f"{s}.h5" for s in splits}
-    if all(_existing_complete(files[s], digest) for s in splits) and (out / "metadata.json").exists():
-        return files
-
-    parts = out / "parts"
-    frame_bytes = sum(2 * 4 * len(s.scene.positions()) for s in specs) * (config.num_frames + 1)
-    _check_writable(out, int(2.2 * frame_bytes))
-    plan_file = parts / "plan.json"
-    if plan_file.exists() and json.loads(plan_file.read_text()).get("plan_sha256") != digest:
-        raise DatasetError(
-            f"{parts} holds trajectories of a different plan (preset or mpm settings changed); "
-            f"remove it or choose another data folder"
-        )
-    write_metadata_json(plan_file, {"plan_sha256": digest, "specs": [s.as_dict() for s in specs]})
-
-    todo = [s for s in specs if not part_exists(parts / s.split, s.name, verify_checksum=False)]
-    batches = [todo[i : i + batch_size] for i in range(0, len(todo), max(1, batch_size))]
-    jobs = [(batch, config, str(parts), str(cache_dir) if cache_dir else None) for batch in batches]
-    bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc=f"mpm {data.get('name', '')}",
-               unit="traj", disable=not progress)  # fmt: skip
-    if workers <= 1 or len(jobs) <= 1:
-        for job in jobs:
-            bar.update(len(_simulate_batch(job)))
-    else:
-        with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
-            for done in pool.imap_unordered(_simulate_batch, jobs):
-                bar.update(len(done))
-    bar.close()
-
-    train = [s for s in specs if s.split == "train"] or [s for s in specs if s.split == splits[0]]
-    # Statistics from the training split, streamed one trajectory at a time (the reference GNS convention).
-    stats = compute_stats(TrajectoryStore(parts / s.split / f"{s.name}.h5").read(s.name).positions for s in train)
-    metadata = build_metadata(
-        stats,
-        bounds=[[0.0, float(config.domain[0])], [0.0, float(config.domain[1])]],
-        sequence_length=int(config.num_frames),
-        connectivity_radius=radius,
-        dim=2,
-        dt=float(config.frame_dt),
-        plan_sha256=digest,
-        preset=str(data.get("name", "")),
-        vary=data.get("vary"),
-        solver=config.as_dict(),
-        counts={s: sum(1 for spec in specs if spec.split == s) for s in splits},
-    )
-    for split in splits:
-        names = [s.name for s in specs if s.split == split]
-        assemble_split(parts / split, names, files[split], metadata)
-    write_metadata_json(out / "metadata.json", metadata)
-    shutil.rmtree(parts, ignore_errors=True)
-    return files
+    plan = _Plan(data, mpm, out_dir, batch_size)
+    if plan.complete():
+        shutil.rmtree(plan.parts, ignore_errors=True)  # left over if a run was killed while removing them
+        return plan.files
+    simulate_parts(data, mpm, out_dir, workers=workers, batch_size=batch_size, cache_dir=cache_dir,
+                   progress=progress)  # fmt: skip
+    return merge_dataset(data, mpm, out_dir, batch_size=batch_size)

@@ -678,13 +678,17 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     """Infer the material parameter of a target trajectory with a conditioned checkpoint (Bayesian optimisation
     and / or gradient descent); writes ``inverse.json``, ``inverse.md`` and plots into the run folder."""
     from matgns.cli import _resolve_ckpt
-    from matgns.lit import GNSModule
+    from matgns.config_checks import validate_config
+    from matgns.lit import load_module
+    from matgns.preflight import preflight
 
+    validate_config(cfg, "invert")
+    preflight(cfg, "invert")  # the run folder writable, room on its disk
     check_settings(cfg)
     ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
-    module = GNSModule.load_from_checkpoint(ckpt, map_location="cpu")
+    module = load_module(ckpt)
     kind = check_model(module.gns)
     material = dict(module.hparams.get("material") or {})
     feature = cfg.get("parameter")

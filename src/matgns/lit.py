@@ -6,13 +6,14 @@ from collections.abc import Mapping
 from typing import Any
 
 import lightning as L
+import numpy as np
 import torch
 
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.metrics import MaskedMSE, RolloutMSE
 from matgns.models.adaptation import restrict_training, trainable_block_ids
 from matgns.models.film import FiLMConfig, FiLMGNS
-from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
+from matgns.models.gns import GNS, GNSConfig, noisy_training_pair, random_walk_noise
 from matgns.physics import EnergyError
 from matgns.rollout import RolloutResult, rollout
 
@@ -46,7 +47,7 @@ def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Ma
 
 def load_pretrained(module: GNSModule, checkpoint: str) -> None:
     """Copy a pretraining checkpoint's network into ``module`` (FiLM's conditioner keeps its identity init)."""
-    state = torch.load(checkpoint, map_location="cpu", weights_only=True)["state_dict"]
+    state = load_checkpoint(checkpoint)["state_dict"]
     weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
     try:
         missing, unexpected = module.gns.load_state_dict(weights, strict=False)
@@ -77,6 +78,7 @@ class GNSModule(L.LightningModule):
         validation: Mapping[str, Any] | None = None,
         material: Mapping[str, Any] | None = None,
         adaptation: Mapping[str, Any] | None = None,
+        seed: int = 0,
     ):
         super().__init__()
         self.save_hyperparameters()
@@ -89,22 +91,50 @@ class GNSModule(L.LightningModule):
         self.val_energy = EnergyError()
         self.last_rollout: dict[str, torch.Tensor] | None = None
         self.rollout_failures: list[dict] = []
+        self.noise_seed = int(seed)
 
     # ------------------------------------------------------------------ training
     def forward(self, position_seq, particle_type, batch, material=None):
         return self.gns(position_seq, particle_type, batch, material)
 
-    def one_step_loss(self, sample: Mapping[str, torch.Tensor]) -> torch.Tensor:
-        """MSE of the normalised acceleration over non-kinematic particles, on noisy inputs."""
+    def sample_noise(self, sample: Mapping[str, torch.Tensor], step: int) -> torch.Tensor:
+        """Training noise of each sample from its own generator, seeded by (seed, step, trajectory, frame).
+
+        No random state to carry: a resumed run draws the same noise as an uninterrupted one, and a sample gets
+        the same noise whichever DDP rank or batch it lands in. Drawn on the CPU (a few thousand numbers per
+        sample) and moved, so CPU and GPU runs share it.
+        """
+        seq, types, ptr = sample["position_seq"], sample["particle_type"], sample["ptr"].tolist()
+        graphs = len(ptr) - 1
+        trajectory = sample.get("trajectory", torch.full((graphs,), -1)).tolist()
+        frame = sample.get("frame", torch.arange(graphs)).tolist()
+        parts = []
+        for g in range(graphs):
+            entropy = [self.noise_seed, int(step), int(trajectory[g]) + 1, int(frame[g])]
+            seed = int(np.random.SeedSequence(entropy).generate_state(1, np.uint64)[0] >> 1)
+            rows = slice(ptr[g], ptr[g + 1])
+            parts.append(random_walk_noise(seq[rows].cpu(), types[rows].cpu(), self.gns.config.noise_std,
+                                           torch.Generator().manual_seed(seed)))  # fmt: skip
+        return torch.cat(parts).to(device=seq.device, dtype=seq.dtype)
+
+    def one_step_loss(self, sample: Mapping[str, torch.Tensor], step: int | None = None) -> torch.Tensor:
+        """MSE of the normalised acceleration over non-kinematic particles, on noisy inputs (the noise of
+        ``sample_noise`` for ``step``; from the global generator if no step is given)."""
         types = sample["particle_type"]
-        noisy, target = noisy_training_pair(self.gns, sample["position_seq"], sample["target_position"], types)
+        noise = None if step is None else self.sample_noise(sample, step)
+        noisy, target = noisy_training_pair(self.gns, sample["position_seq"], sample["target_position"], types,
+                                            noise=noise)  # fmt: skip
         pred = self.gns(noisy, types, sample["batch"], sample.get("material"))
-        mask = types != KINEMATIC_TYPE
-        return ((pred - target) ** 2)[mask].mean()
+        squared = ((pred - target) ** 2)[types != KINEMATIC_TYPE]
+        world = int(self._trainer.world_size) if self._trainer is not None else 1
+        if world > 1:  # the mean over the global batch: DDP averages gradients, ranks hold different particle counts
+            total = self.all_gather(torch.tensor(float(squared.numel()), device=squared.device)).sum()
+            return squared.sum() * world / total
+        return squared.mean()
 
     def training_step(self, sample: Mapping[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
-        loss = self.one_step_loss(sample)
-        self.log("train/loss", loss, prog_bar=True, batch_size=int(sample["ptr"].numel() - 1))
+        loss = self.one_step_loss(sample, step=self.global_step)
+        self.log("train/loss", loss, prog_bar=True, batch_size=int(sample["ptr"].numel() - 1), sync_dist=True)
         return loss
 
     def configure_optimizers(self):
@@ -146,7 +176,7 @@ class GNSModule(L.LightningModule):
         self.log("val/one_step_pos_mse", self.val_pos_mse.compute())
         for key, value in self.val_rollout.compute().items():
             self.log(f"val/rollout_mse_{key}" if key != "mean" else "val/rollout_mse", value, prog_bar=key == "mean")
-        self.log("val/rollout_failures", float(len(self.rollout_failures)))
+        self.log("val/rollout_failures", float(len(self.rollout_failures)), sync_dist=True, reduce_fx="sum")
         for key, value in self.val_energy.compute().items():
             self.log(f"val/energy_error_{key}", value)
         self.val_energy.reset()
@@ -154,3 +184,36 @@ class GNSModule(L.LightningModule):
         self.val_pos_mse.reset()
         self.val_rollout.reset()
         self.rollout_failures = []
+
+
+class UnsafeCheckpointError(ValueError):
+    """A checkpoint that holds pickled Python objects beyond tensors and plain containers (refused unopened)."""
+
+
+def load_checkpoint(path: str) -> dict[str, Any]:
+    """A checkpoint's contents, unpickled with ``weights_only=True``: tensors and plain containers only, so a
+    foreign file cannot run code while it loads (our checkpoints hold nothing else)."""
+    import pickle
+
+    try:
+        checkpoint = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as err:
+        detail = next((line.strip() for line in str(err).splitlines() if "GLOBAL" in line), str(err).splitlines()[0])
+        raise UnsafeCheckpointError(
+            f"checkpoint {path} holds pickled Python objects that are not tensors or plain containers ({detail}); "
+            f"refused: unpickling them could run arbitrary code. Only if you trust its origin, load it yourself with "
+            f"torch.load(path, weights_only=False) and re-save the state_dict and hyper_parameters"
+        ) from err
+    except RuntimeError as err:  # not a torch zip file (truncated, or something else)
+        raise ValueError(f"checkpoint {path} is not a readable torch checkpoint (truncated or another format): "
+                         f"{err}") from err  # fmt: skip
+    if not isinstance(checkpoint, dict) or "state_dict" not in checkpoint:
+        raise ValueError(f"checkpoint {path} is not a Lightning checkpoint (no state_dict)")
+    return checkpoint
+
+
+def load_module(path: str, map_location: str = "cpu") -> GNSModule:
+    """``GNSModule.load_from_checkpoint`` with ``weights_only=True`` (the one way matgns opens a checkpoint to
+    use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
+    load_checkpoint(path)  # the clear refusal, before Lightning's own load
+    return GNSModule.load_from_checkpoint(path, map_location=map_location, weights_only=True)

@@ -1,20 +1,38 @@
-"""Autoregressive rollout of a GNS from the first frames of one or several trajectories (batched)."""
+"""Autoregressive rollout of a GNS from the first frames of one or several trajectories (batched).
+
+A rollout is checked after every step, so a divergence is reported where it starts instead of being propagated
+into NaN-filled metrics: a non-finite position, a particle further than ``escape_margin`` outside the dataset's
+bounds, or a particle moving more than ``max_displacement`` in one frame (a runaway velocity) stops it. A rollout
+may run past the ground truth (e.g. 3x the training sequence length); the model alone drives it there.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import torch
 
 from matgns.data.trajectory import KINEMATIC_TYPE
 
+NON_FINITE = "non-finite"
+RUNAWAY = "runaway velocity"
+LEFT_DOMAIN = "left the domain"
+# The kinds a failure's ``reason`` takes, in the order they are reported when several happen in the same step
+# (``counts`` in the failure has all of them): a runaway velocity is the warning sign inside the box, or with the
+# domain check off; a particle that is already outside is reported as such.
+FAILURE_KINDS = (NON_FINITE, LEFT_DOMAIN, RUNAWAY)
+
 
 @dataclass
 class RolloutResult:
     """``positions`` [T, N, D]: the first ``input_length`` frames are ground truth, the rest predicted.
 
-    ``failure`` is None, or says where the rollout stopped: {step, frame, particle, graph, reason}; then
-    ``positions`` holds only the frames up to the last good one.
+    ``failure`` is None, or says where the rollout stopped: ``step`` (1-based predicted step), ``frame`` (the
+    index the bad frame would have had), ``particle`` and ``graph`` (the first offending particle of the kind),
+    ``reason`` (one of ``FAILURE_KINDS``), its ``position`` and per-frame ``displacement`` (m), the ``limits``
+    in force and ``counts`` (offending particles per kind at that step); then ``positions`` holds only the frames
+    up to the last good one, all finite.
     """
 
     positions: torch.Tensor
@@ -23,6 +41,13 @@ class RolloutResult:
     @property
     def num_frames(self) -> int:
         return int(self.positions.shape[0])
+
+
+def _limit(value: float | None, default: float, name: str) -> float:
+    limit = default if value is None else float(value)
+    if math.isnan(limit) or limit <= 0:
+        raise ValueError(f"{name}={value!r} must be > 0 m (math.inf turns the check off) or None (default {default})")
+    return limit
 
 
 @torch.inference_mode()
@@ -34,12 +59,16 @@ def rollout(
     material: torch.Tensor | None = None,
     num_steps: int | None = None,
     escape_margin: float | None = None,
+    max_displacement: float | None = None,
 ) -> RolloutResult:
     """Predict frame after frame from ``ground_truth[:input_length]`` ([T, N, D], graphs concatenated).
 
-    Kinematic particles follow the ground truth. A non-finite prediction, or a particle further than
-    ``escape_margin`` (default: one connectivity radius) outside the dataset bounds, stops the rollout and is
-    reported with its step instead of being propagated.
+    ``num_steps`` (default: to the end of the ground truth) may exceed the ground truth: kinematic particles
+    follow the ground truth while it lasts and then stay at their last known position. Each step is checked
+    (see the module docstring); ``escape_margin`` defaults to one connectivity radius R outside the bounds and
+    ``max_displacement`` to 2 R per frame (a particle jumping that far per frame leaves its whole neighbourhood;
+    the fastest point in the cpu friction training data moves 0.59 R per frame, free fall through the 1 m box
+    ends at 0.49 R). ``math.inf`` turns either check off; non-finite values always stop the rollout.
     """
     length = model.config.input_sequence_length
     total = ground_truth.shape[0]
@@ -48,25 +77,34 @@ def rollout(
     steps = total - length if num_steps is None else int(num_steps)
     if steps < 0:
         raise ValueError(f"num_steps={num_steps} must be >= 0")
-    if length + steps > total and bool(torch.any(particle_type == KINEMATIC_TYPE)):
-        raise ValueError(f"num_steps={steps} runs past the {total} ground-truth frames the kinematic particles need")
-    margin = model.config.connectivity_radius if escape_margin is None else float(escape_margin)
+    radius = float(model.config.connectivity_radius)
+    margin = _limit(escape_margin, radius, "escape_margin")
+    jump = _limit(max_displacement, 2.0 * radius, "max_displacement")
     lower = model.bounds[:, 0] - margin
     upper = model.bounds[:, 1] + margin
     kinematic = (particle_type == KINEMATIC_TYPE)[:, None]
+    predicted = ~kinematic[:, 0]
     window = ground_truth[:length].transpose(0, 1).clone()  # [N, length, D]
     frames = [ground_truth[k] for k in range(length)]
     for step in range(steps):
         nxt = model.predict_positions(window, particle_type, batch, material)
         frame = length + step
-        if frame < total:
-            nxt = torch.where(kinematic, ground_truth[frame], nxt)
-        bad = ~torch.isfinite(nxt).all(dim=1) | (nxt < lower).any(dim=1) | (nxt > upper).any(dim=1)
-        if bool(bad.any()):
-            particle = int(torch.nonzero(bad)[0])
-            reason = "non-finite" if not bool(torch.isfinite(nxt[particle]).all()) else "left the domain"
+        nxt = torch.where(kinematic, ground_truth[min(frame, total - 1)], nxt)
+        displacement = (nxt - window[:, -1]).norm(dim=1)
+        finite = torch.isfinite(nxt).all(dim=1)
+        kinds = {
+            NON_FINITE: ~finite,
+            LEFT_DOMAIN: finite & ((nxt < lower).any(dim=1) | (nxt > upper).any(dim=1)),
+            RUNAWAY: finite & predicted & (displacement > jump),
+        }
+        if bool(torch.stack(list(kinds.values())).any()):
+            reason = next(kind for kind in FAILURE_KINDS if bool(kinds[kind].any()))
+            particle = int(torch.nonzero(kinds[reason])[0])
             failure = {"step": step + 1, "frame": frame, "particle": particle, "graph": int(batch[particle]),
-                       "reason": reason, "position": nxt[particle].tolist()}  # fmt: skip
+                       "reason": reason, "position": nxt[particle].tolist(),
+                       "displacement": float(displacement[particle]),
+                       "limits": {"escape_margin": margin, "max_displacement": jump},
+                       "counts": {kind: int(mask.sum()) for kind, mask in kinds.items()}}  # fmt: skip
             return RolloutResult(torch.stack(frames), failure)
         frames.append(nxt)
         window = torch.cat([window[:, 1:], nxt[:, None]], dim=1)

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import optuna
 from optuna.distributions import BaseDistribution, CategoricalDistribution, FloatDistribution
 from optuna.trial import TrialState
@@ -152,6 +153,15 @@ def open_study(study_name: str, storage: str | None, sampler: optuna.samplers.Ba
         Path(storage.removeprefix("sqlite:///")).parent.mkdir(parents=True, exist_ok=True)
     return optuna.create_study(study_name=study_name, storage=storage, sampler=sampler, direction=direction,
                                load_if_exists=True)  # fmt: skip
+
+
+def resumed_seed(seed: int | None, n_stored: int) -> int | None:
+    """The sampler seed of a study that already holds ``n_stored`` trials: the study's seed mixed with that count.
+    The plain seed again would replay the first session's random draws (the startup trials of TPE, all of
+    random), so a resumed study would repeat finished parameters; the mix keeps reruns deterministic."""
+    if seed is None or n_stored == 0:
+        return seed
+    return int(np.random.SeedSequence([int(seed), int(n_stored)]).generate_state(1)[0])
 
 
 def recover_interrupted(study: optuna.Study) -> int:

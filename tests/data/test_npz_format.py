@@ -89,7 +89,7 @@ def test_pickle_refused_with_clear_message(tmp_path: Path) -> None:
     with pytest.raises(DatasetError) as info:
         load_npz(path, metadata={"dt": 0.01})
     msg = str(info.value)
-    for needle in ["test.npz", "'t0'", "pickled", "execute", "allow_pickle=True", "data.allow_pickle=true"]:
+    for needle in ["test.npz", "'t0'", "pickled", "execute", "allow_pickle=True", "loader.allow_pickle=true"]:
         assert needle in msg, needle
 
 

@@ -32,10 +32,12 @@ from matgns.data.samples import (
     fit_material_normalization,
     material_features,
 )
+from matgns.data.sampling import EpochShuffleSampler, ResumableLoader, ShardSampler
+from matgns.data.selection import _as_material_ids, material_id, select_trajectories, vary_keys
 from matgns.data.stats import REFERENCE_METADATA_KEYS, STATS_KEYS
 from matgns.data.store import DatasetError
 
-__all__ = ["GNSDataModule", "material_id", "select_trajectories", "vary_keys"]
+__all__ = ["GNSDataModule", "_as_material_ids", "material_id", "select_trajectories", "vary_keys"]
 
 log = logging.getLogger(__name__)
 
@@ -45,68 +47,6 @@ FORMATS = {".h5": "hdf5", ".npz": "npz"}
 
 def _default_num_workers() -> int:
     return min(2, os.cpu_count() or 1)
-
-
-def vary_keys(vary: str | Sequence[str] | None) -> tuple[str, ...]:
-    """The material keys a dataset varies (metadata ``vary``: null, one key, or a list of keys)."""
-    if vary is None:
-        return ()
-    return (vary,) if isinstance(vary, str) else tuple(vary)
-
-
-def material_id(material: Mapping[str, Any], vary: str | Sequence[str] | None = None) -> tuple:
-    """What tells two trajectories' materials apart: the varied values, else the whole material dict."""
-    keys = vary_keys(vary)
-    if keys and all(k in material for k in keys):
-        return tuple(round(float(material[k]), 9) for k in keys)
-    return tuple(sorted((k, round(float(v), 9) if isinstance(v, (int, float)) else v) for k, v in material.items()))
-
-
-def _as_material_ids(materials: Any, vary: str | Sequence[str] | None) -> set[tuple]:
-    """``material=35`` / ``[35, 40]`` (one varied key) or ``[[25, 500], ...]`` (several) as material ids."""
-    keys = vary_keys(vary)
-    if not keys:
-        raise ValueError(f"material={materials} selects by the varied material value, but the dataset varies none")
-    items = list(materials) if isinstance(materials, (list, tuple)) else [materials]
-    if len(keys) > 1 and items and not isinstance(items[0], (list, tuple)):
-        items = [items]  # a single point [phi, c]
-    ids = set()
-    for item in items:
-        values = tuple(item) if isinstance(item, (list, tuple)) else (item,)
-        if len(values) != len(keys):
-            raise ValueError(f"material={materials}: each entry needs {len(keys)} value(s) for {list(keys)}")
-        ids.add(tuple(round(float(v), 9) for v in values))
-    return ids
-
-
-def select_trajectories(
-    source: TrajectorySource,
-    vary: str | Sequence[str] | None = None,
-    materials: Any = None,
-    n_per_material: int | None = None,
-    split: str = "train",
-) -> list[int]:
-    """Indices of the trajectories (split order) whose material is one of ``materials`` (all if None), keeping
-    the first ``n_per_material`` of each material (all if None). An unmatched material is an error."""
-    if n_per_material is not None and int(n_per_material) < 1:
-        raise ValueError(f"n_per_material={n_per_material} must be >= 1 (or None for all trajectories)")
-    wanted = None if materials is None else _as_material_ids(materials, vary)
-    kept: list[int] = []
-    seen: dict[tuple, int] = {}
-    for i in range(len(source)):
-        key = material_id(source.material(i), vary)
-        if wanted is not None and key not in wanted:
-            continue
-        if n_per_material is None or seen.get(key, 0) < int(n_per_material):
-            seen[key] = seen.get(key, 0) + 1
-            kept.append(i)
-    if wanted is not None and (missing := wanted - set(seen)):
-        found = sorted({material_id(source.material(i), vary) for i in range(len(source))})
-        raise ValueError(f"material={materials}: {sorted(missing)} not in the {split} split; it holds {found}")
-    if n_per_material is not None and (short := {k: c for k, c in seen.items() if c < int(n_per_material)}):
-        log.warning("n_per_material=%d: some materials have fewer trajectories in %s: %s", int(n_per_material),
-                    split, short)  # fmt: skip
-    return kept
 
 
 class GNSDataModule(L.LightningDataModule):
@@ -120,6 +60,7 @@ class GNSDataModule(L.LightningDataModule):
     ``None``: all). ``n_per_material``: keep only the first n train trajectories of each material
     (data-budget studies). ``rollout_max_frames``:
     truncate validation/test trajectories. ``allow_pickle`` / ``material_feature`` apply to ``.npz``.
+    ``verify_checksums``: check every HDF5 trajectory's sha256 (and that it is finite) once at setup.
     """
 
     def __init__(
@@ -140,6 +81,7 @@ class GNSDataModule(L.LightningDataModule):
         seed: int = 0,
         allow_pickle: bool = False,
         material_feature: str = "tan_phi",
+        verify_checksums: bool = True,
     ) -> None:
         super().__init__()
         self.dataset_dir = Path(dataset_dir)
@@ -170,6 +112,7 @@ class GNSDataModule(L.LightningDataModule):
         self.seed = int(seed)
         self.allow_pickle = bool(allow_pickle)
         self.material_feature = material_feature
+        self.verify_checksums = bool(verify_checksums)
         self.format, self.split_paths = self._find_splits()
         self._metadata = load_metadata_json(self.dataset_dir / "metadata.json", required=REFERENCE_METADATA_KEYS)
         self.material_normalization: dict[str, tuple[float, float]] | None = self._given_normalization
@@ -212,7 +155,7 @@ class GNSDataModule(L.LightningDataModule):
                 path, self._metadata, allow_pickle=self.allow_pickle, material_feature=self.material_feature
             )
         else:
-            source = HDF5Source(path)
+            source = HDF5Source(path, verify=self.verify_checksums)
         dim = int(self._metadata["dim"])
         for i, name in enumerate(source.names):
             if source.dim(i) != dim:
@@ -245,7 +188,12 @@ class GNSDataModule(L.LightningDataModule):
             train = self._source("train")
             selected = self._select(train, "train", self.n_per_material)
             if self.material_normalization is None and self.material_keys:
-                feats = [material_features(train.material(i), self.material_keys, dtype=np.float64) for i in selected]
+                feats = []
+                for i in selected:
+                    try:
+                        feats.append(material_features(train.material(i), self.material_keys, dtype=np.float64))
+                    except ValueError as exc:
+                        raise DatasetError(f"{train.description}: trajectory '{train.names[i]}': {exc}") from exc
                 self.material_normalization = fit_material_normalization(
                     {k: [f[j] for f in feats] for j, k in enumerate(self.material_keys)}
                 )
@@ -289,13 +237,26 @@ class GNSDataModule(L.LightningDataModule):
 
     # ------------------------------------------------------------------------------------ dataloaders
 
+    def _placement(self) -> tuple[int, int, int]:
+        """(rank, world size, batches this rank already trained on): from the attached trainer, else a fresh
+        single process. A resumed fit restores ``global_step`` before it asks for the train loader."""
+        trainer = getattr(self, "trainer", None)
+        if trainer is None:
+            return 0, 1, 0
+        done = int(trainer.global_step) * int(getattr(trainer, "accumulate_grad_batches", 1) or 1)
+        return int(trainer.global_rank), int(trainer.world_size), done
+
     def _loader(self, dataset: Any, batch_size: int, shuffle: bool) -> DataLoader:
-        generator = None
+        """Our samplers, not Lightning's: the train order is a function of (seed, epoch) that a resumed run
+        continues mid-epoch, each rank takes its own share (trainer configs set use_distributed_sampler=false)."""
+        rank, world, done = self._placement()
         if shuffle:
-            generator = torch.Generator()
-            generator.manual_seed(self.seed)
-        return DataLoader(
-            dataset, batch_size=batch_size, shuffle=shuffle, generator=generator, collate_fn=collate_graphs,
+            sampler: Any = EpochShuffleSampler(len(dataset), batch_size=batch_size, seed=self.seed, rank=rank,
+                                               world_size=world, start_batch=done)  # fmt: skip
+        else:
+            sampler = ShardSampler(len(dataset), rank=rank, world_size=world)
+        return ResumableLoader(
+            dataset, batch_size=batch_size, sampler=sampler, collate_fn=collate_graphs,
             num_workers=self.num_workers, pin_memory=self.pin_memory,
             persistent_workers=self.num_workers > 0,
         )  # fmt: skip

@@ -17,7 +17,9 @@ from __future__ import annotations
 import json
 import math
 import os
+import pickle
 import zipfile
+import zlib
 from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -42,6 +44,11 @@ MATERIAL_FEATURES = ("tan_phi", "friction_angle", "cohesion", "none")
 EXPORT_FORMATS = ("reference", "plain")
 _PLAIN_FIELDS = ("positions", "particle_type", "material_property", "info")
 DEFAULT_G = 9.81
+# What reading a damaged archive member can raise: bad CRC / zip structure, truncated data, a broken .npy
+# header, and (with allow_pickle) whatever unpickling garbage raises.
+_READ_ERRORS = (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error, pickle.UnpicklingError, AttributeError,
+                ImportError, IndexError, KeyError, TypeError, SyntaxError, MemoryError, NotImplementedError,
+                RuntimeError)  # fmt: skip  (zipfile: unknown compression method, "encrypted" flag)
 
 
 def _check_choice(name: str, value: str, allowed: tuple[str, ...]) -> None:
@@ -162,12 +169,54 @@ def load_metadata_json(
     for key in required:
         if key not in meta:
             raise DatasetError(f"{path}: missing required key '{key}'")
+    _check_metadata_values(path, meta)
+    return meta
+
+
+def _number(value: Any) -> float | None:
+    """``value`` as a finite float, or None for anything else (bools, strings, NaN, inf, lists)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return float(value) if math.isfinite(value) else None
+
+
+def _check_metadata_values(path: Path, meta: Mapping[str, Any]) -> None:
+    """The reference keys that are present must have usable values: a wrong one would otherwise surface as a
+    torch error, a NaN loss or a wrong graph deep inside training."""
     dim = meta.get("dim")
-    if dim is not None:
+    if "dim" in meta:
+        if isinstance(dim, bool) or not isinstance(dim, int) or dim not in (1, 2, 3):
+            raise DatasetError(f"{path}: key 'dim'={dim!r} must be 1, 2 or 3")
         for key in (*STATS_KEYS, "bounds"):
             if key in meta and (not isinstance(meta[key], list) or len(meta[key]) != dim):
-                raise DatasetError(f"{path}: key '{key}' must be a list of length dim={dim}")
-    return meta
+                raise DatasetError(f"{path}: key '{key}'={meta[key]!r} must be a list of length dim={dim}")
+    for key in STATS_KEYS:
+        if key in meta:
+            values = meta[key] if isinstance(meta[key], list) else [meta[key]]
+            nums = [_number(v) for v in values]
+            if not values or any(v is None for v in nums) or (key.endswith("_std") and min(nums) < 0):
+                allowed = "finite numbers >= 0" if key.endswith("_std") else "finite numbers"
+                raise DatasetError(f"{path}: key '{key}'={meta[key]!r} must be a list of {allowed}")
+    if "bounds" in meta:
+        pairs = meta["bounds"] if isinstance(meta["bounds"], list) else [meta["bounds"]]
+        for pair in pairs:
+            ends = [_number(v) for v in pair] if isinstance(pair, list) and len(pair) == 2 else [None]
+            if None in ends or ends[0] >= ends[1]:
+                raise DatasetError(f"{path}: key 'bounds'={meta['bounds']!r} must be one [low, high] pair per "
+                                   "dimension, finite, with low < high")  # fmt: skip
+    if "sequence_length" in meta:
+        value = meta["sequence_length"]
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise DatasetError(f"{path}: key 'sequence_length'={value!r} must be an integer >= 1 (frames - 1)")
+    for key in ("default_connectivity_radius", "dt"):
+        if key in meta:
+            value = _number(meta[key])
+            if value is None or value <= 0:
+                raise DatasetError(f"{path}: key '{key}'={meta[key]!r} must be a finite number > 0")
+    vary = meta.get("vary")
+    keys_ok = isinstance(vary, list) and all(isinstance(v, str) for v in vary)
+    if not (vary is None or isinstance(vary, str) or keys_ok):
+        raise DatasetError(f"{path}: key 'vary'={vary!r} must be null, a material key or a list of material keys")
 
 
 def _pickled_members(path: Path) -> list[str]:
@@ -177,14 +226,18 @@ def _pickled_members(path: Path) -> list[str]:
         for info in zf.infolist():
             if not info.filename.endswith(".npy"):
                 continue
-            with zf.open(info) as f:
-                version = np.lib.format.read_magic(f)
-                if version == (1, 0):
-                    _, _, dtype = np.lib.format.read_array_header_1_0(f)
-                elif version == (2, 0):
-                    _, _, dtype = np.lib.format.read_array_header_2_0(f)
-                else:  # rare v3 headers: np.load itself refuses object arrays below
-                    continue
+            try:
+                with zf.open(info) as f:
+                    version = np.lib.format.read_magic(f)
+                    if version == (1, 0):
+                        _, _, dtype = np.lib.format.read_array_header_1_0(f)
+                    elif version == (2, 0):
+                        _, _, dtype = np.lib.format.read_array_header_2_0(f)
+                    else:  # rare v3 headers: np.load itself refuses object arrays below
+                        continue
+            except _READ_ERRORS as exc:
+                key = info.filename[: -len(".npy")]
+                raise DatasetError(f"{path}: entry '{key}' has a damaged .npy header ({exc})") from exc
             if dtype.hasobject:
                 found.append(info.filename[: -len(".npy")])
     return found
@@ -194,9 +247,10 @@ def _pickle_error(path: Path, key: str) -> DatasetError:
     return DatasetError(
         f"{path}: entry '{key}' contains pickled Python objects (the reference GNS format stores "
         "(positions, particle_type[, material_property]) tuples as object arrays). Loading pickles from an "
-        "untrusted file can execute arbitrary code. If you trust this file, pass allow_pickle=True "
-        "(config key data.allow_pickle=true), or convert it once to the pickle-free format with "
-        "export_npz(..., format='plain')."
+        "untrusted file can execute arbitrary code. If you trust this file, allow it: allow_pickle=True in "
+        "Python, `loader.allow_pickle=true` for train.py, `allow_pickle=true` for evaluate.py / invert.py, "
+        "`--allow-pickle` for `python -m matgns.data.convert to-hdf5`; or convert it once to the pickle-free "
+        "format with export_npz(..., format='plain')."
     )
 
 
@@ -206,7 +260,10 @@ def _validate(
     """Check one entry; returns float32 positions, int64 [N] types, and a uniform material value or None."""
     if positions is None:
         raise DatasetError(f"{where}: positions missing")
-    pos = np.asarray(positions)
+    try:
+        pos = np.asarray(positions)
+    except (ValueError, TypeError) as exc:  # ragged nested lists and the like
+        raise DatasetError(f"{where}: positions are not an array ({exc})") from exc
     if pos.dtype.kind not in "fiu":
         raise DatasetError(f"{where}: positions must be numeric, got dtype {pos.dtype}")
     if pos.ndim != 3:
@@ -218,22 +275,32 @@ def _validate(
         raise DatasetError(f"{where}: trajectory has zero particles")
     if t < min_frames:
         raise DatasetError(f"{where}: {t} frames, need at least {min_frames} (6 input frames + 1 target)")
+    pos = pos.astype(np.float32, copy=False)  # float64 beyond float32's range becomes inf here: check after
     bad = ~np.isfinite(pos)
     if bad.any():
         frame = int(np.argwhere(bad)[0][0])
         raise DatasetError(f"{where}: {int(bad.sum())} NaN/inf position values (first in frame {frame})")
     if particle_type is None:
         raise DatasetError(f"{where}: particle_type missing")
-    pt = np.asarray(particle_type)
+    try:
+        pt = np.asarray(particle_type)
+    except (ValueError, TypeError) as exc:
+        raise DatasetError(f"{where}: particle_type is not an array ({exc})") from exc
     if pt.ndim == 0:
         pt = np.full(n, pt)
     if pt.shape != (n,):
         raise DatasetError(f"{where}: particle_type has shape {pt.shape}, expected ({n},) to match positions")
-    if pt.dtype.kind not in "iu" and not (pt.dtype.kind == "f" and np.all(pt == np.round(pt))):
+    integral_floats = pt.dtype.kind == "f" and bool(np.all(np.isfinite(pt))) and bool(np.all(pt == np.round(pt)))
+    if pt.dtype.kind not in "iu" and not integral_floats:
         raise DatasetError(f"{where}: particle_type must be integers, got dtype {pt.dtype}")
+    if pt.size and pt.min() < 0:
+        raise DatasetError(f"{where}: particle_type has negative ids (min {pt.min()}); ids are >= 0")
     value: float | None = None
     if prop is not None:
-        mp = np.asarray(prop, dtype=np.float64)
+        try:
+            mp = np.asarray(prop, dtype=np.float64)
+        except (ValueError, TypeError) as exc:
+            raise DatasetError(f"{where}: material_property is not numeric ({exc})") from exc
         if mp.ndim not in (0, 1) or (mp.ndim == 1 and mp.shape != (n,)):
             raise DatasetError(f"{where}: material_property must be a scalar or [{n}]; got shape {mp.shape}")
         if not np.all(np.isfinite(mp)):
@@ -335,13 +402,18 @@ def iter_npz(
     if not path.is_file():
         raise DatasetError(f"{path}: no such file")
     if not zipfile.is_zipfile(path):
-        raise DatasetError(f"{path}: not an .npz (zip) archive")
-    if not allow_pickle:
-        pickled = _pickled_members(path)
-        if pickled:
-            raise _pickle_error(path, pickled[0])
-    with zipfile.ZipFile(path) as zf:  # other members (a README, say) are not trajectories
-        keys = [n[: -len(".npy")] for n in zf.namelist() if n.endswith(".npy")]
+        raise DatasetError(f"{path}: not an .npz (zip) archive (truncated, or another kind of file)")
+    try:
+        if not allow_pickle:
+            pickled = _pickled_members(path)
+            if pickled:
+                raise _pickle_error(path, pickled[0])
+        with zipfile.ZipFile(path) as zf:  # other members (a README, say) are not trajectories
+            keys = [n[: -len(".npy")] for n in zf.namelist() if n.endswith(".npy")]
+    except DatasetError:
+        raise
+    except _READ_ERRORS as exc:
+        raise DatasetError(f"{path}: damaged .npz (zip) archive ({exc!r})") from exc
     if not keys:
         raise DatasetError(f"{path}: contains no .npy entries (no trajectories)")
     meta = _resolve_metadata(path, metadata)
@@ -358,7 +430,11 @@ def _iter_entries(
     defaults: dict[str, Any],
     min_frames: int,
 ) -> Iterator[Trajectory]:
-    with np.load(path, allow_pickle=allow_pickle) as data:
+    try:
+        archive = np.load(path, allow_pickle=allow_pickle)
+    except _READ_ERRORS as exc:
+        raise DatasetError(f"{path}: damaged .npz (zip) archive ({exc})") from exc
+    with archive as data:
 
         def get(key: str | None) -> Any:
             if key is None:
@@ -369,11 +445,24 @@ def _iter_entries(
                 if "pickle" in str(exc):
                     raise _pickle_error(path, key) from exc
                 raise DatasetError(f"{path}: entry '{key}' unreadable ({exc})") from exc
+            except _READ_ERRORS as exc:
+                raise DatasetError(f"{path}: entry '{key}' unreadable (damaged archive member: {exc!r})") from exc
+
+        def info_of(where: str, key: str | None) -> dict[str, Any]:
+            if key is None:
+                return {}
+            try:
+                info = json.loads(str(get(key)))
+            except ValueError as exc:
+                raise DatasetError(f"{where}: entry '{key}' is not valid JSON ({exc})") from exc
+            if not isinstance(info, dict) or not all(isinstance(info.get(k, {}), dict) for k in ("material", "scene")):
+                raise DatasetError(f"{where}: entry '{key}' must be a JSON object with 'material' and 'scene' objects")
+            return info
 
         for name, fields in _group_keys(keys):
             if fields is not None:  # plain format
                 where = f"{path}: trajectory '{name}'"
-                info = json.loads(str(get(fields["info"]))) if "info" in fields else {}
+                info = info_of(where, fields.get("info"))
                 prop = get(fields.get("material_property")) if material_feature != "none" else None
                 pos, pt, value = _validate(
                     where, get(fields.get("positions")), get(fields.get("particle_type")), prop, min_frames

@@ -258,6 +258,10 @@ class MemorySource(TrajectorySource):
         self._trajs = list(trajectories)
         if not self._trajs:
             raise DatasetError(f"{description or 'MemorySource'}: no trajectories")
+        for traj in self._trajs:
+            where = f"{description or 'MemorySource'}: trajectory '{traj.name}'"
+            _check_sizes(where, traj.num_frames, traj.num_particles, traj.dim)
+            _check_attributes(where, traj.material, traj.scene)
         self._metadata = dict(metadata or {})
         self.description = description or "in-memory trajectories"
 
@@ -315,13 +319,42 @@ class MemorySource(TrajectorySource):
         return dict(self._trajs[i].scene)
 
 
+_SCENE_NUMBERS = ("H0", "L0", "g", "frame_dt")
+
+
+def _check_attributes(where: str, material: Mapping[str, Any], scene: Mapping[str, Any]) -> None:
+    """Material values and the scene numbers the windows use must be finite numbers (foreign files, hand edits)."""
+    from matgns.data.trajectory import MATERIAL_KEYS
+
+    for group, values, keys in (("material", material, MATERIAL_KEYS), ("scene", scene, _SCENE_NUMBERS)):
+        for key in keys:
+            if key in values:
+                value = values[key]
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                    raise DatasetError(f"{where}: {group} '{key}'={value!r} must be a finite number")
+
+
+def _check_sizes(where: str, num_frames: int, num_particles: int, dim: int) -> None:
+    """A trajectory a GNS can use: particles, a known dim and at least one sample (6 inputs + 1 target)."""
+    if num_particles == 0:
+        raise DatasetError(f"{where}: trajectory has zero particles")
+    if dim not in (1, 2, 3):
+        raise DatasetError(f"{where}: positions last axis (dim) must be 1, 2 or 3; got {dim}")
+    if num_frames < INPUT_SEQUENCE_LENGTH + 1:
+        raise DatasetError(f"{where}: {num_frames} frames, need at least {INPUT_SEQUENCE_LENGTH + 1} "
+                           f"({INPUT_SEQUENCE_LENGTH} input frames + 1 target)")  # fmt: skip
+
+
 class HDF5Source(TrajectorySource):
     """A ``TrajectoryStore`` split read lazily; shapes, types, material and scene are cached at open.
 
     Picklable (the store drops its HDF5 handle and reopens it in each DataLoader worker process).
+    ``verify`` (default) reads every trajectory once at open to check its sha256 and that no position is
+    NaN/inf: samples read later are 7-frame slices that cannot be checked on their own, and a flipped bit or
+    a NaN would otherwise train silently. ``verify=False`` skips it (the ``complete`` flags are still checked).
     """
 
-    def __init__(self, path: str | os.PathLike[str]) -> None:
+    def __init__(self, path: str | os.PathLike[str], *, verify: bool = True) -> None:
         self.path = Path(path)
         self.store = TrajectoryStore(self.path)
         self.description = str(self.path)
@@ -340,8 +373,14 @@ class HDF5Source(TrajectorySource):
                     self._types.append(np.asarray(grp["particle_type"][()], dtype=np.int64))
                     for sub, out in (("material", self._materials), ("scene", self._scenes)):
                         out.append({k: _read_attr(v) for k, v in grp[sub].attrs.items()} if sub in grp else {})
-        except (OSError, KeyError) as exc:
+        except (OSError, KeyError, TypeError, ValueError) as exc:
             raise DatasetError(f"{self.path}: unreadable trajectory attributes ({exc})") from exc
+        for name, (t, n, dim), material, scene in zip(self._names, self._shapes, self._materials, self._scenes):
+            _check_sizes(f"{self.path}: trajectory '{name}'", t, n, dim)
+            _check_attributes(f"{self.path}: trajectory '{name}'", material, scene)
+        if verify:
+            for name in self._names:
+                self.store.verify(name, finite=True)
         self._metadata = self.store.metadata
 
     @property

@@ -33,9 +33,11 @@ __all__ = [
     "TrajectoryStore",
     "assemble_split",
     "atomic_write",
+    "clean_part_temp_files",
     "clean_temp_files",
     "part_exists",
     "part_path",
+    "part_problem",
     "trajectory_checksum",
     "write_metadata_json",
     "write_part",
@@ -83,6 +85,20 @@ def clean_temp_files(folder: str | os.PathLike[str]) -> int:
     for p in folder.glob(f".*{TMP_SUFFIX}"):
         p.unlink(missing_ok=True)
         removed += 1
+    return removed
+
+
+def clean_part_temp_files(parts_dir: str | os.PathLike[str], names: list[str]) -> int:
+    """Delete the temporaries of the parts ``names`` only; safe while other processes (other generation
+    shards) write the parts of *other* names into the same folder. Returns how many were removed."""
+    folder = Path(parts_dir)
+    if not folder.is_dir():
+        return 0
+    removed = 0
+    for name in names:
+        for p in folder.glob(f".{part_path(folder, name).name}.*{TMP_SUFFIX}"):
+            p.unlink(missing_ok=True)
+            removed += 1
     return removed
 
 
@@ -152,20 +168,28 @@ def _write_group(root: h5py.Group, traj: Trajectory, compression: str | None) ->
     grp.attrs["complete"] = True
 
 
-def _group_checksum(grp: h5py.Group) -> str:
-    """Hash a stored trajectory a block of frames at a time, so verifying needs little memory."""
+def _group_checksum(grp: h5py.Group) -> tuple[str, tuple[int, int] | None]:
+    """Hash a stored trajectory a block of frames at a time, so verifying needs little memory; the same pass
+    counts NaN/inf positions: returns (sha256 hex, (count, first frame) or None when all are finite)."""
     pos = grp["positions"]
     frame_bytes = max(1, int(np.prod(pos.shape[1:])) * 4)
     step = max(1, _HASH_BLOCK_BYTES // frame_bytes)
     h = hashlib.sha256()
+    bad_count, first_bad = 0, -1
     for start in range(0, pos.shape[0], step):
-        h.update(np.ascontiguousarray(pos[start : start + step], dtype="<f4").tobytes())
+        block = np.ascontiguousarray(pos[start : start + step], dtype="<f4")
+        h.update(block.tobytes())
+        bad = ~np.isfinite(block)
+        if bad.any():
+            first_bad = start + int(np.argwhere(bad)[0][0]) if first_bad < 0 else first_bad
+            bad_count += int(bad.sum())
     h.update(np.ascontiguousarray(grp["particle_type"][()], dtype="<i8").tobytes())
-    return h.hexdigest()
+    return h.hexdigest(), ((bad_count, first_bad) if bad_count else None)
 
 
-def _check_group(path: Path, root: h5py.File, name: str, *, checksum: bool) -> h5py.Group:
-    """Raise DatasetError unless ``/<name>`` is a complete (and, optionally, checksum-valid) trajectory."""
+def _check_group(path: Path, root: h5py.File, name: str, *, checksum: bool, finite: bool = False) -> h5py.Group:
+    """Raise DatasetError unless ``/<name>`` is a complete (and, optionally, checksum-valid and finite)
+    trajectory."""
     where = f"{path}: trajectory '{name}'"
     try:
         grp = root.get(name)
@@ -178,18 +202,23 @@ def _check_group(path: Path, root: h5py.File, name: str, *, checksum: bool) -> h
             raise DatasetError(f"{where}: not marked complete (the writer was interrupted)")
         if "sha256" not in grp.attrs:
             raise DatasetError(f"{where}: no sha256 attribute")
+        for key, kinds, allowed in (("positions", "fiu", "float32"), ("particle_type", "iu", "int64")):
+            if grp[key].dtype.kind not in kinds:
+                raise DatasetError(f"{where}: dataset '{key}' has dtype {grp[key].dtype}, expected {allowed}")
         pos_shape, pt_shape = grp["positions"].shape, grp["particle_type"].shape
         if len(pos_shape) != 3 or pt_shape != (pos_shape[1],):
             raise DatasetError(
                 f"{where}: inconsistent shapes positions {pos_shape}, particle_type {pt_shape}"
             )
-        if checksum:
-            expected = _read_attr(grp.attrs["sha256"])
-            if _group_checksum(grp) != expected:
+        if checksum or finite:
+            digest, nonfinite = _group_checksum(grp)
+            if checksum and digest != _read_attr(grp.attrs["sha256"]):
                 raise DatasetError(f"{where}: sha256 checksum mismatch (data damaged or modified)")
+            if finite and nonfinite is not None:
+                raise DatasetError(f"{where}: {nonfinite[0]} NaN/inf position values (first in frame {nonfinite[1]})")
     except DatasetError:
         raise
-    except (OSError, KeyError, RuntimeError) as exc:
+    except (OSError, KeyError, RuntimeError, TypeError, ValueError) as exc:
         raise DatasetError(f"{where}: unreadable ({exc})") from exc
     return grp
 
@@ -207,7 +236,9 @@ def _read_group(grp: h5py.Group, name: str) -> Trajectory:
 def _write_file(
     tmp: Path, trajs: Iterator[Trajectory], names: list[str], root_attrs: dict[str, Any], comp: str | None
 ) -> None:
-    with h5py.File(tmp, "w", track_order=True) as f:
+    # rdcc_nbytes=0: no chunk cache. With it, a disk that fills during the write crashed h5py 3.16 (HDF5 2.0)
+    # with a segfault at close; without it the write fails with a clean OSError(ENOSPC) (tests/test_preflight.py).
+    with h5py.File(tmp, "w", track_order=True, rdcc_nbytes=0) as f:
         f.attrs["format"] = FORMAT
         f.attrs["format_version"] = FORMAT_VERSION
         for key, value in root_attrs.items():
@@ -240,15 +271,23 @@ def part_exists(parts_dir: str | os.PathLike[str], name: str, *, verify_checksum
 
     Used to resume generation: anything else (absent, truncated, interrupted, damaged) means "redo it".
     """
+    return part_problem(parts_dir, name, verify_checksum=verify_checksum) is None
+
+
+def part_problem(parts_dir: str | os.PathLike[str], name: str, *, verify_checksum: bool = True) -> str | None:
+    """None if the part of ``name`` is usable, else why not: ``"missing"`` or the damage found (for logs and
+    the merge report of sharded generation)."""
     path = part_path(parts_dir, name)
     if not path.is_file():
-        return False
+        return "missing"
     try:
         with h5py.File(path, "r") as f:
             _check_group(path, f, name, checksum=verify_checksum)
-    except (DatasetError, OSError):
-        return False
-    return True
+    except DatasetError as exc:
+        return f"damaged ({exc})"
+    except OSError as exc:
+        return f"damaged ({path}: not readable as HDF5: {exc})"
+    return None
 
 
 def _read_part(path: Path, name: str) -> Trajectory:
@@ -427,6 +466,7 @@ class TrajectoryStore:
         """Frame count without reading the data (for sampling windows)."""
         return int(self._file[self._name(i_or_name)]["positions"].shape[0])
 
-    def verify(self, i_or_name: int | str) -> None:
-        """Raise DatasetError unless the trajectory is complete and matches its sha256."""
-        _check_group(self.path, self._file, self._name(i_or_name), checksum=True)
+    def verify(self, i_or_name: int | str, *, finite: bool = False) -> None:
+        """Raise DatasetError unless the trajectory is complete and matches its sha256 (and, with ``finite``,
+        holds no NaN/inf position: what a training loader needs, checked in the same pass)."""
+        _check_group(self.path, self._file, self._name(i_or_name), checksum=True, finite=finite)

@@ -192,7 +192,12 @@ class GNS(nn.Module):
         last = position_seq[:, -1]
         if edge_index is None:
             edge_index = self.build_graph(last, batch)
-        x = self.node_encoder(self.node_features(position_seq, particle_type, batch, material))
+        features = self.node_features(position_seq, particle_type, batch, material)
+        # The node encoder stays float32 under autocast: the acceleration is a small difference of the input
+        # velocities, which a bf16 input (8-bit mantissa) rounds away (cpu-scale model, median one-step relative
+        # error 8-20 % -> 3-8 %; benchmarks/long_rollout.py). Its float32 output keeps the residual stream float32.
+        with torch.autocast(features.device.type, enabled=False):
+            x = self.node_encoder(features.float())
         e = self.edge_encoder(self.edge_features(last, edge_index))
         return self.decoder(self.process(x, edge_index, e, batch, material))
 
@@ -240,10 +245,12 @@ def random_walk_noise(
 
 def noisy_training_pair(
     model: GNS, position_seq: torch.Tensor, target_position: torch.Tensor, particle_type: torch.Tensor,
-    generator: torch.Generator | None = None,
+    generator: torch.Generator | None = None, noise: torch.Tensor | None = None,
 ) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
     """(noisy inputs, normalised target acceleration): the target is corrected for the noise on the last
-    position, so the model learns to undo its own drift, as in the reference."""
-    noise = random_walk_noise(position_seq, particle_type, model.config.noise_std, generator)
+    position, so the model learns to undo its own drift, as in the reference. ``noise``: position noise drawn
+    by the caller (``random_walk_noise``), e.g. per sample from its own seed."""
+    if noise is None:
+        noise = random_walk_noise(position_seq, particle_type, model.config.noise_std, generator)
     noisy = position_seq + noise
     return noisy, model.target_acceleration(noisy, target_position + noise[:, -1])

@@ -1,0 +1,606 @@
+"""Start-up validation of a composed config: every bad value fails before any dataset is generated, any file is
+written or any step is trained, with the config key, the value and what is allowed.
+
+The checks reuse the objects that own the rules (``MohrCoulomb``, ``SolverConfig``, ``plan_dataset``,
+``GNSConfig``, ``FiLMConfig``, ``trainable_block_ids``, ``check_window``, ``inverse.check_settings``): they are
+built here from the config, cheaply (no simulation, no dataset read beyond ``metadata.json``), and their messages
+get the config key path. Checkpoints named by the config are opened with ``weights_only=True`` and their
+hyperparameters compared with what this run would build, so an architecture or dataset mismatch names the
+checkpoint, the keys and both values instead of failing inside ``load_state_dict`` later.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+TASKS = ("generate", "train", "evaluate", "analyze", "invert")
+ANALYSES = ("sensitivity", "collect", "materials", "film_pca", "timing")
+SPLITS = ("train", "valid", "test")
+# GNSConfig fields that change the network's parameter shapes (a checkpoint must agree on all of them).
+SHAPE_KEYS = ("dim", "latent_dim", "hidden_dim", "mlp_hidden_layers", "num_message_passing", "num_particle_types",
+              "type_embedding_dim", "material_dim", "input_sequence_length")  # fmt: skip
+FILM_KEYS = ("blocks", "kappa_dim", "cond_hidden", "film_hidden")
+# Lightning objects the config may instantiate through Hydra's ``_target_`` (the only config strings imported).
+TARGET_BASES = {"trainer": "lightning.pytorch.Trainer", "callbacks": "lightning.pytorch.Callback",
+                "logger": "lightning.pytorch.loggers.Logger"}  # fmt: skip
+
+
+class ConfigError(ValueError):
+    """A config value that cannot work; the message names the key, the value and what is allowed."""
+
+
+def validate_config(cfg: DictConfig, task: str) -> None:
+    """Check ``cfg`` (a composed ``conf/<task>.yaml``) for ``task`` before any work; raises ``ConfigError``."""
+    checks: dict[str, Callable[[DictConfig], None]] = {"generate": _generate, "train": _train,
+                                                        "evaluate": _evaluate, "analyze": _analyze,
+                                                        "invert": _invert}  # fmt: skip
+    if task not in checks:
+        raise ValueError(f"task={task!r}; allowed: {', '.join(TASKS)}")
+    checks[task](cfg)
+
+
+# ------------------------------------------------------------------------------------------------ small helpers
+
+
+def _plain(node: Any, resolve: bool = True) -> Any:
+    return OmegaConf.to_container(node, resolve=resolve) if OmegaConf.is_config(node) else node
+
+
+def _origin(cfg: DictConfig, key: str) -> str:
+    """`` (from other.key)`` when ``key`` interpolates another key (what the user would override), else ''."""
+    parent, _, leaf = key.rpartition(".")
+    node = OmegaConf.select(cfg, parent) if parent else cfg
+    raw = OmegaConf.to_container(node, resolve=False).get(leaf) if OmegaConf.is_dict(node) else None
+    ref = re.fullmatch(r"\$\{([\w.]+)\}", str(raw))
+    return f" (from {ref.group(1)})" if ref else ""
+
+
+def check_key(cfg: DictConfig, key: str, ok: Callable[[float], bool], allowed: str, *, integer: bool = False,
+              none_ok: bool = False) -> None:  # fmt: skip
+    """``check_number`` of the config value at ``key``, naming the key it interpolates if any."""
+    check_number(key, OmegaConf.select(cfg, key), ok, allowed, integer=integer, none_ok=none_ok,
+                 origin=_origin(cfg, key))  # fmt: skip
+
+
+def check_number(key: str, value: Any, ok: Callable[[float], bool], allowed: str, *, integer: bool = False,
+                 none_ok: bool = False, origin: str = "") -> None:  # fmt: skip
+    """``key=value`` must be a finite number (an integer with ``integer``) for which ``ok`` holds."""
+    if value is None and none_ok:
+        return
+    try:
+        if isinstance(value, bool) or value is None:
+            raise TypeError
+        number = float(value)
+        if integer and number != int(number):
+            raise TypeError
+    except (TypeError, ValueError, OverflowError):
+        kind = "an integer" if integer else "a number"
+        raise ConfigError(f"{key}={value!r}{origin} is not {kind}; allowed: {allowed}") from None
+    if not math.isfinite(number) or not ok(number):
+        raise ConfigError(f"{key}={value!r}{origin} is outside the allowed range {allowed}")
+
+
+def _rekey(err: Exception, old: str, new: str) -> ConfigError:
+    """``err`` as a ConfigError whose leading key ``old...`` reads ``new...`` (the config path)."""
+    text = str(err)
+    return ConfigError(new + text[len(old) :] if text.startswith(old) else f"{new.rstrip('.')}: {text}")
+
+
+def _load_hparams(path: str, key: str) -> dict:
+    from matgns.lit import load_checkpoint
+
+    try:
+        hparams = load_checkpoint(path).get("hyper_parameters") or {}
+    except ValueError as err:  # refused (pickled objects) or unreadable: the message names the file
+        raise ConfigError(f"{key}: {err}") from err
+    if not isinstance(hparams.get("model"), Mapping) or not isinstance(hparams.get("metadata"), Mapping):
+        raise ConfigError(f"checkpoint {path} holds no GNS hyperparameters (hyper_parameters.model / metadata): "
+                          f"not a matgns checkpoint")  # fmt: skip
+    return hparams
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return math.isclose(float(a), float(b), rel_tol=1e-9, abs_tol=1e-12)
+    return a == b
+
+
+def _require_match(what: str, path: str, pairs: Iterable[tuple[str, Any, Any]], allowed: str) -> None:
+    """``pairs``: (config key, this run's value, the checkpoint's value); any difference is one error."""
+    bad = [(key, ours, theirs) for key, ours, theirs in pairs if not _same(ours, theirs)]
+    if bad:
+        diffs = "; ".join(f"{key} = {ours!r} here, {theirs!r} in the checkpoint" for key, ours, theirs in bad)
+        raise ConfigError(f"{what}={path} does not fit this config: {diffs}. Allowed: {allowed}")
+
+
+def _resolve_ckpt(spec: Any, cfg: DictConfig, task: str, key: str) -> str | None:
+    from matgns.cli import _resolve_ckpt
+
+    try:
+        return _resolve_ckpt(None if spec is None else str(spec), cfg, task)
+    except FileNotFoundError as err:
+        raise FileNotFoundError(f"{key}: {err}") from err
+
+
+# -------------------------------------------------------------------------------------------- data and solver
+
+
+def _material_error(err: ValueError) -> str | None:
+    found = re.match(r"material\.(\w+)=", str(err))
+    return found.group(1) if found else None
+
+
+def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: str) -> None:
+    """Every material the preset names, built as ``plan_dataset`` builds it, so that ``MohrCoulomb``'s own
+    check names the config key the bad value came from (``mpm.material.*``, ``data.material.*``, a split's
+    ``values`` or the list they interpolate). Malformed presets are left to ``plan_dataset``."""
+    from matgns.data.selection import vary_keys
+    from matgns.data.trajectory import MATERIAL_KEYS
+    from matgns.mpm.material import MohrCoulomb
+
+    base = dict(mpm.get("material") or {})
+    local = dict(data.get("material") or {})
+    vary = data.get("vary")
+    if not isinstance(vary, (str, list, tuple, type(None))):
+        return
+    keys = vary_keys(vary)
+    if set(base) - set(MATERIAL_KEYS) or set(local) - set(MATERIAL_KEYS) or set(keys) - set(MATERIAL_KEYS):
+        return
+    try:
+        MohrCoulomb(**base)
+    except ValueError as err:
+        raise ConfigError(f"mpm.{err}") from err
+    try:
+        MohrCoulomb(**(base | local))
+    except ValueError as err:
+        raise ConfigError(f"{prefix + '.' if _material_error(err) in local else 'mpm.'}{err}") from err
+    candidates: list[tuple[str, Any]] = [(f"{prefix}.{name}", data.get(name))
+                                         for name in ("source", "interpolated", "extrapolated")]  # fmt: skip
+    for split, entry in (data.get("splits") or {}).items():
+        if not isinstance(entry, Mapping):
+            continue
+        where = f"{prefix}.splits.{split}.values"
+        ref = re.fullmatch(r"\$\{([\w.]+)\}", str((raw.get("splits") or {}).get(split, {}).get("values")))
+        candidates.append((f"{ref.group(1)} (via {where})" if ref else where, entry.get("values")))
+    for where, values in candidates:
+        for value in values or []:
+            point = tuple(value) if isinstance(value, (list, tuple)) else (value,)
+            if len(point) != len(keys):
+                continue
+            try:
+                props = base | local | {k: float(v) for k, v in zip(keys, point)}
+            except (TypeError, ValueError):
+                raise ConfigError(f"{where}: {value!r} is not a number; allowed: values of {list(keys)}") from None
+            try:
+                MohrCoulomb(**props)
+            except ValueError as err:
+                raise ConfigError(f"{where} holds {value!r}: {err} (data preset {data.get('name')!r})") from err
+
+
+def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data") -> list:
+    """The preset's plan (``plan_dataset``): materials, scenes, solver settings and the CFL limit of every
+    material it would simulate. Returns the trajectory specs."""
+    from matgns.generation import plan_dataset, solver_config
+
+    data, raw, mpm = _plain(data_node), _plain(data_node, resolve=False), _plain(mpm_node)
+    check_number("mpm.particles_per_cell", mpm.get("particles_per_cell"), lambda v: v >= 1, ">= 1 (points per cell "
+                 "side)", integer=True)  # fmt: skip
+    check_number(f"{prefix}.connectivity_radius", data.get("connectivity_radius", 0.025), lambda v: v > 0, "> 0 m")
+    try:
+        config = solver_config(mpm)
+    except (TypeError, ValueError) as err:
+        raise _rekey(err, "mpm.", "mpm.") from err
+    _check_named_materials(data, raw, mpm, prefix)
+    try:
+        specs = plan_dataset(data, mpm)
+    except (TypeError, ValueError, KeyError) as err:
+        text = str(err)
+        found = re.search(r"scene\.(\w+)=", text)
+        if found:  # a drawn column: its size and position come from the preset's geometry, its grid from mpm
+            field = found.group(1)
+            key = f"mpm.{field}" if field in ("cell_size", "particles_per_cell") else f"{prefix}.geometry.{field}"
+            raise ConfigError(f"{key}: {text}") from err
+        if text.startswith("data."):
+            raise ConfigError(prefix + text[4:]) from err
+        raise ConfigError(f"{prefix} (preset {data.get('name')!r}): {text}") from err
+    if not specs:
+        raise ConfigError(f"{prefix}.splits: every per_value is 0; allowed: at least one trajectory")
+    try:
+        config.time_step(list({s.material: None for s in specs}))
+    except ValueError as err:
+        raise ConfigError(f"{err}; allowed: mpm.dt <= the limit, or mpm.dt=null (courant * limit)") from err
+    return specs
+
+
+def _dataset_metadata(dataset_dir: Path) -> dict | None:
+    path = dataset_dir / "metadata.json"
+    if not path.is_file():
+        return None
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise ConfigError(f"dataset_dir={dataset_dir}: {path} is not readable JSON ({err})") from err
+
+
+def _expected_facts(cfg: DictConfig, data_node: DictConfig, dataset_dir: Path) -> dict:
+    """dim, bounds and connectivity radius of the dataset a training run will use: a foreign dataset's
+    ``metadata.json`` (never regenerated), else what generation writes for this preset."""
+    meta = _dataset_metadata(dataset_dir)
+    if meta is not None and meta.get("plan_sha256") is None:
+        return {"dim": int(meta["dim"]), "bounds": meta["bounds"], "radius": float(meta["default_connectivity_radius"]),
+                "where": f"{dataset_dir}/metadata.json"}  # fmt: skip
+    domain = [float(d) for d in cfg.mpm.domain]
+    return {"dim": 2, "bounds": [[0.0, domain[0]], [0.0, domain[1]]], "radius": float(data_node.connectivity_radius),
+            "where": "data.connectivity_radius / mpm.domain"}  # fmt: skip
+
+
+def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = False) -> bool:
+    """True when the preset's plan tells which materials the dataset holds: the dataset on disk is exactly that
+    plan, or (``regenerated``: training) it is missing or ours and will be (re)generated from it; a foreign
+    (imported) dataset is never regenerated, so only the data module can tell."""
+    from matgns.generation import dataset_is_current
+
+    meta = _dataset_metadata(dataset_dir)
+    if meta is None:
+        return regenerated
+    if meta.get("plan_sha256") is None:
+        return False
+    return regenerated or dataset_is_current(_plain(cfg.data), _plain(cfg.mpm), dataset_dir)
+
+
+def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits: Sequence[str], name: str) -> None:
+    """``material=`` must name values the preset has in each of ``splits`` (the data module filters them all)."""
+    from matgns.data.selection import _as_material_ids, material_id
+
+    if selection is None:
+        return
+    try:
+        wanted = _as_material_ids(_plain(selection), vary)
+    except (TypeError, ValueError) as err:
+        raise ConfigError(f"material={_plain(selection)!r}: {err}") from err
+    for split in splits:
+        held = sorted({material_id(asdict(s.material), vary) for s in specs if s.split == split})
+        missing = sorted(wanted - set(held))
+        if missing:
+            allowed = [v[0] if len(v) == 1 else list(v) for v in held]
+            missing = [v[0] if len(v) == 1 else list(v) for v in missing]
+            raise ConfigError(f"material={_plain(selection)!r}: {missing} not in split {split} of data preset "
+                              f"{name!r}; allowed: {allowed}")  # fmt: skip
+
+
+# ------------------------------------------------------------------------------------------------------ model
+
+
+def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
+    """The GNSConfig ``training.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
+    from matgns.models.gns import GNSConfig
+
+    net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
+                                   "material_dim": material_dim}  # fmt: skip
+    try:
+        return GNSConfig.from_dict(net)
+    except ValueError as err:
+        if str(err).startswith("unknown model key"):
+            raise ConfigError(f"model.net: {err}") from err
+        found = re.match(r"model\.(\w+)=", str(err))
+        origin = _origin(cfg, f"model.net.{found.group(1)}") if found and found.group(1) in cfg.model.net else ""
+        raise ConfigError(f"{_rekey(err, 'model.', 'model.net.')}{origin}") from err
+    except TypeError as err:
+        raise ConfigError(f"model.net: {err}") from err
+
+
+def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
+    from matgns.models.film import FiLMConfig
+
+    film = dict(_plain(cfg.model.film) or {})
+    try:
+        config = FiLMConfig(**(film | {"kappa_dim": kappa_dim}))
+    except TypeError as err:
+        raise ConfigError(f"model.film: {err}; allowed keys: blocks, cond_hidden, film_hidden") from err
+    try:
+        config.validate(num_blocks)
+    except (TypeError, ValueError) as err:
+        hint = " (model.film.blocks defaults to the data preset's data.film_blocks)" if "blocks=" in str(err) else ""
+        raise ConfigError(f"{_rekey(err, 'film.', 'model.film.')}{hint}") from err
+    return config
+
+
+def _block_ids(ablation: Mapping, num_blocks: int, key: str = "ablation") -> list[int]:
+    from matgns.models.adaptation import trainable_block_ids
+
+    try:
+        return trainable_block_ids(num_blocks, ablation.get("layers"), ablation.get("blocks"))
+    except (TypeError, ValueError) as err:
+        raise _rekey(err, "ablation.", f"{key}.") from err
+
+
+def _check_targets(cfg: DictConfig) -> None:
+    """``_target_`` strings are the only config values turned into code (Hydra imports and calls them): the
+    trainer, callbacks and loggers must name Lightning's classes (or subclasses), never a function."""
+    from hydra.utils import get_class
+
+    for group, base_path in TARGET_BASES.items():
+        node = cfg.get(group)
+        if not node:
+            continue
+        items = [(group, node)] if "_target_" in node else [(f"{group}.{k}", v) for k, v in node.items()]
+        base = get_class(base_path)
+        for key, item in items:
+            if not OmegaConf.is_config(item) or "_target_" not in item:
+                continue
+            target = str(item._target_)
+            try:
+                cls = get_class(target)
+            except Exception as err:  # noqa: BLE001 (Hydra raises several kinds for a bad path)
+                raise ConfigError(f"{key}._target_={target!r} is not an importable class ({err}); allowed: a "
+                                  f"subclass of {base_path}") from err  # fmt: skip
+            if not issubclass(cls, base):
+                raise ConfigError(f"{key}._target_={target!r} is not a {base_path}; allowed: a subclass of it")
+            for inner, value in _nested_targets(item, key):  # e.g. trainer.strategy: Hydra instantiates it too
+                try:
+                    get_class(value)
+                except Exception as err:  # noqa: BLE001
+                    raise ConfigError(f"{inner}._target_={value!r} is not an importable class ({err}); allowed: a "
+                                      f"class (Lightning's strategies, plugins, profilers ...)") from err  # fmt: skip
+
+
+def _nested_targets(node: DictConfig, key: str) -> list[tuple[str, str]]:
+    """(key, ``_target_``) of every config node below ``node`` that Hydra's recursive instantiation would call."""
+    found = []
+    for name, value in node.items():
+        if OmegaConf.is_dict(value):
+            if "_target_" in value:
+                found.append((f"{key}.{name}", str(value._target_)))
+            found += _nested_targets(value, f"{key}.{name}")
+    return found
+
+
+# ------------------------------------------------------------------------------------------------------ tasks
+
+
+def _generate(cfg: DictConfig) -> None:
+    from matgns.generation import check_sharding
+
+    try:  # generation's own sharding rules, with their messages
+        check_sharding(cfg.get("shard"), cfg.get("num_shards", 1), cfg.get("merge", False))
+    except ValueError as err:
+        raise ConfigError(str(err)) from err
+    check_key(cfg, "workers", lambda v: v >= 1, ">= 1 processes", integer=True)
+    check_key(cfg, "batch_size", lambda v: v >= 1, ">= 1 scenes per solver launch", integer=True)
+    check_key(cfg, "render_count", lambda v: v >= 0, ">= 0", integer=True)
+    check_data(cfg.data, cfg.mpm)
+
+
+def _train_scalars(cfg: DictConfig, method: str) -> None:
+    from matgns.data.samples import MATERIAL_FEATURES, check_window
+    from matgns.lit import METHODS
+
+    if method not in METHODS:
+        raise ConfigError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
+    positive_int = (lambda v: v >= 1, ">= 1")
+    check_key(cfg, "model.max_steps", *positive_int, integer=True)
+    check_key(cfg, "trainer.max_steps", *positive_int, integer=True)
+    check_key(cfg, "trainer.val_check_interval", lambda v: v > 0, "> 0 (steps, or a fraction of an epoch)",
+              none_ok=True)  # fmt: skip
+    check_key(cfg, "loader.batch_size", *positive_int, integer=True)
+    check_key(cfg, "loader.rollout_batch_size", *positive_int, integer=True)
+    check_key(cfg, "loader.num_workers", lambda v: v >= 0, ">= 0", integer=True, none_ok=True)
+    check_key(cfg, "loader.n_per_material", *positive_int, integer=True, none_ok=True)
+    check_key(cfg, "model.optimizer.lr", lambda v: v > 0, "> 0")
+    check_key(cfg, "model.optimizer.decay_steps", lambda v: v > 0, "> 0 steps")
+    check_key(cfg, "model.optimizer.lr_min", lambda v: v >= 0, ">= 0")
+    check_key(cfg, "model.validation.rollout_steps", *positive_int, integer=True)
+    check_key(cfg, "model.validation.one_step_frames", *positive_int, integer=True)
+    check_key(cfg, "final_check_steps", lambda v: v >= 0, ">= 0 (0: no check)", integer=True)
+    check_key(cfg, "generation.workers", *positive_int, integer=True)
+    check_key(cfg, "generation.batch_size", *positive_int, integer=True)
+    check_key(cfg, "seed", lambda v: 0 <= v < 2**32, "0..4294967295", integer=True)
+    try:
+        check_window(str(cfg.window.kind), cfg.window.bound)
+    except ValueError as err:
+        raise ConfigError(str(err)) from err
+    for key in cfg.material_keys or []:
+        if key not in MATERIAL_FEATURES:
+            raise ConfigError(f"material_keys: {key!r} is not a material feature; allowed: "
+                              f"{', '.join(MATERIAL_FEATURES)}")  # fmt: skip
+    if method in ("film", "baseline") and not list(cfg.material_keys or []):
+        raise ConfigError(f"model={method} needs material_keys=[...] (from the data preset: data=friction, "
+                          f"data=cohesion or data=friction_cohesion; data={cfg.data.name} varies none)")  # fmt: skip
+    if method == "baseline":
+        check_key(cfg, "model.stage1.max_steps", *positive_int, integer=True)
+        check_key(cfg, "model.stage1.patience", lambda v: v >= 0, ">= 0", integer=True)
+        if cfg.ckpt_path not in (None, "", "null", "last"):
+            raise ConfigError(f"ckpt_path={cfg.ckpt_path!r}: model=baseline resumes a whole run; allowed: last "
+                              f"(or null with the same hydra.run.dir)")  # fmt: skip
+    elif method != "pretrain" and cfg.model.get("pretrained") in (None, "", "null"):
+        raise ConfigError(f"model.pretrained=None: model={method} starts from a pretrained checkpoint; allowed: a "
+                          f"checkpoint path, a run folder, best or last")  # fmt: skip
+
+
+def _adaptation(cfg: DictConfig, method: str, num_blocks: int) -> dict:
+    """What this run trains, as comparable values (block ids, FiLM sizes)."""
+    out: dict[str, Any] = {"method": method}
+    if method == "finetune":
+        ablation = _plain(cfg.ablation)
+        out["blocks"] = _block_ids(ablation, num_blocks)
+        out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
+    if method == "film":
+        out["film"] = asdict(_film_config(cfg, len(cfg.material_keys), num_blocks))
+    return out
+
+
+def _checkpoint_adaptation(hparams: Mapping, num_blocks: int) -> dict:
+    adaptation = dict(hparams.get("adaptation") or {"method": "pretrain"})
+    out: dict[str, Any] = {"method": adaptation.get("method", "pretrain")}
+    if out["method"] == "finetune":
+        ablation = dict(adaptation.get("ablation") or {})
+        out["blocks"] = _block_ids(ablation, num_blocks, "checkpoint ablation")
+        out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
+    if out["method"] == "film":
+        from matgns.models.film import FiLMConfig
+
+        out["film"] = asdict(FiLMConfig(**dict(adaptation.get("film") or {})))
+    return out
+
+
+def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, Any]]:
+    from matgns.models.gns import GNSConfig
+
+    theirs = asdict(GNSConfig.from_dict(dict(hparams["model"])))
+    ours = asdict(net)
+    names = {"dim": f"dim ({facts['where']})", "material_dim": "material_dim (len(material_keys) for model=baseline)",
+             "connectivity_radius": f"connectivity radius ({facts['where']})"}  # fmt: skip
+    return [(names.get(k, f"model.net.{k}"), ours[k], theirs[k]) for k in (*SHAPE_KEYS, "connectivity_radius")]
+
+
+def _resume_checkpoint(cfg: DictConfig) -> tuple[str, str] | None:
+    """(config key, checkpoint) a training run resumes: ``ckpt_path``, else with ``auto_resume`` this run
+    folder's own ``checkpoints/last.ckpt`` (as ``cli._resume_point`` picks it)."""
+    if cfg.ckpt_path not in (None, "", "null"):
+        path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.task_name), "ckpt_path")
+        return ("ckpt_path", path) if path else None
+    if not cfg.get("auto_resume", False):
+        return None
+    try:
+        run_dir = Path(cfg.paths.output_dir)
+    except (OmegaConfBaseException, ValueError):  # ${hydra:runtime.output_dir} outside a Hydra run: no run folder
+        return None
+    own = run_dir / "checkpoints" / "last.ckpt"
+    return ("auto_resume (this run folder's checkpoints/last.ckpt)", str(own)) if own.is_file() else None
+
+
+def _train(cfg: DictConfig) -> None:
+    method = str(cfg.model.method)
+    _train_scalars(cfg, method)
+    dataset_dir = Path(cfg.dataset_dir)
+    specs = check_data(cfg.data, cfg.mpm)
+    counts = {s: sum(1 for spec in specs if spec.split == s) for s in SPLITS}
+    if counts["train"] < 1 or counts["valid"] + counts["test"] < 1:
+        raise ConfigError(f"data.splits: training needs >= 1 train and >= 1 valid (or test) trajectory; the preset "
+                          f"{cfg.data.name!r} plans {counts}")  # fmt: skip
+    if method == "baseline":
+        check_data(cfg.model.stage1.data, cfg.mpm, "model.stage1.data")
+    if _plan_is_dataset(cfg, dataset_dir, regenerated=True):  # the dataset is (or will be) this plan
+        check_key(cfg, "mpm.num_frames", lambda v: v >= 6, ">= 6 to train (frame 0 + 6 frames: 6 inputs and a "
+                  "target)", integer=True)  # fmt: skip
+        rollout_split = "valid" if counts["valid"] else "test"
+        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), ["train", rollout_split],
+                                 cfg.data.name)  # fmt: skip
+    facts = _expected_facts(cfg, cfg.data, dataset_dir)
+    material_dim = len(cfg.material_keys) if method == "baseline" else 0
+    net = build_net_config(cfg, facts, material_dim)
+    ours = _adaptation(cfg, method, net.num_message_passing)
+    if method in ("finetune", "film"):
+        path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained")
+        hparams = _load_hparams(path, "model.pretrained")
+        pairs = _net_pairs(net, hparams, facts)
+        theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
+        if theirs["method"] == "film":  # its conditioner loads only into a FiLM model of the same sizes
+            pairs.append(("model.method", method, "film"))
+            if method == "film":
+                pairs += [(f"model.film.{k}", ours["film"][k], theirs["film"][k]) for k in FILM_KEYS]
+        _require_match("model.pretrained", path, pairs, "a checkpoint of the same model sizes, trained on a dataset "
+                       "of the same dim and connectivity radius (the scale's connectivity_radius)")  # fmt: skip
+    resume = _resume_checkpoint(cfg) if method != "baseline" else None
+    if resume is not None:
+        key, path = resume
+        hparams = _load_hparams(path, key)
+        pairs = _net_pairs(net, hparams, facts)
+        theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
+        pairs += [(f"adaptation {k}" if k != "method" else "model.method", ours.get(k), theirs.get(k))
+                  for k in sorted(set(ours) | set(theirs))]  # fmt: skip
+        ckpt_keys = list((hparams.get("material") or {}).get("keys") or [])
+        keys = list(cfg.material_keys) if method in ("film", "baseline") else []
+        pairs.append(("material_keys", keys, ckpt_keys))
+        _require_match(key, path, pairs, "resume a checkpoint of this run's method, ablation, model sizes and "
+                       "dataset (or choose another hydra.run.dir)")  # fmt: skip
+    _check_targets(cfg)
+
+
+def _check_dataset_fit(key: str, path: str, hparams: Mapping, dataset_dir: Path) -> None:
+    """A checkpoint applied to a dataset: same dim, bounds and connectivity radius (from ``metadata.json``)."""
+    meta = _dataset_metadata(dataset_dir)
+    if meta is None:
+        return  # the data module reports a missing dataset with what the folder holds
+    trained = hparams["metadata"]
+    pairs = [(f"{name} of dataset_dir={dataset_dir}", meta.get(name), trained.get(name))
+             for name in ("dim", "bounds", "default_connectivity_radius")]  # fmt: skip
+    _require_match(key, path, pairs, "a dataset of the checkpoint's dim, bounds and connectivity radius (the same "
+                   "scale and mpm.domain as its training data)")  # fmt: skip
+
+
+def _rollout_settings(cfg: DictConfig) -> None:
+    if str(cfg.split) not in SPLITS:
+        raise ConfigError(f"split={cfg.split!r}; allowed: {', '.join(SPLITS)}")
+
+
+def _evaluate(cfg: DictConfig) -> None:
+    _rollout_settings(cfg)
+    check_key(cfg, "max_frames", lambda v: v >= 7, ">= 7 (6 input frames + 1), or null", integer=True,
+                 none_ok=True)  # fmt: skip
+    check_key(cfg, "render_count", lambda v: v >= 0, ">= 0", integer=True)
+    check_key(cfg, "one_step_frames", lambda v: v >= 1, ">= 1", integer=True)
+    if cfg.ckpt_path in (None, "", "null"):
+        raise ConfigError("ckpt_path=None; allowed: a checkpoint path, a run folder, last or best")
+    specs = check_data(cfg.data, cfg.mpm)
+    dataset_dir = Path(cfg.dataset_dir)
+    if _plan_is_dataset(cfg, dataset_dir):
+        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
+    path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task), "ckpt_path")
+    _check_dataset_fit("ckpt_path", path, _load_hparams(path, "ckpt_path"), dataset_dir)
+
+
+def _invert(cfg: DictConfig) -> None:
+    from matgns.inverse import check_settings
+
+    check_settings(cfg)  # the inversion's own settings first (objective, methods, budgets, device)
+    _rollout_settings(cfg)
+    check_key(cfg, "target_index", lambda v: v >= 0, ">= 0", integer=True)
+    specs = check_data(cfg.data, cfg.mpm)
+    dataset_dir = Path(cfg.dataset_dir)
+    from_dataset = not cfg.get("target_file")
+    if from_dataset and _plan_is_dataset(cfg, dataset_dir):
+        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
+    if cfg.ckpt_path in (None, "", "null"):
+        raise ConfigError("ckpt_path=None; allowed: a checkpoint path, a run folder, last or best")
+    path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task), "ckpt_path")
+    hparams = _load_hparams(path, "ckpt_path")
+    if from_dataset:
+        _check_dataset_fit("ckpt_path", path, hparams, dataset_dir)
+
+
+def _analyze(cfg: DictConfig) -> None:
+    name = str(cfg.analysis.name)
+    if name not in ANALYSES:
+        raise ConfigError(f"analysis.name={name!r}; allowed: {', '.join(ANALYSES)}")
+    if name == "collect":
+        return
+    if name == "sensitivity":
+        check_key(cfg, "analysis.share", lambda v: 0 < v <= 1, "(0, 1]")
+        pre = _resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", "analysis.pretrained")
+        tuned = _resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune", "analysis.finetuned")
+        if pre is None or tuned is None:
+            raise ConfigError("analysis.pretrained and analysis.finetuned are required (a path, best or last)")
+        a, b = _load_hparams(pre, "analysis.pretrained")["model"], _load_hparams(tuned, "analysis.finetuned")["model"]
+        _require_match("analysis.finetuned", tuned, [(f"model.{k} of analysis.pretrained={pre}", a.get(k), b.get(k))
+                                                     for k in SHAPE_KEYS if k in a or k in b],
+                       "a fine-tuning of analysis.pretrained (the same architecture)")  # fmt: skip
+        return
+    specs = check_data(cfg.data, cfg.mpm)
+    dataset_dir = Path(cfg.dataset_dir)
+    split = str(cfg.analysis.get("split", "test"))
+    if split not in SPLITS:
+        raise ConfigError(f"analysis.split={split!r}; allowed: {', '.join(SPLITS)}")
+    if _plan_is_dataset(cfg, dataset_dir):
+        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [split], cfg.data.name)

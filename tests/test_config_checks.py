@@ -1,0 +1,398 @@
+"""Start-up validation (matgns.config_checks) and safe checkpoint loading (matgns.lit.load_checkpoint/load_module):
+every bad value fails before any work with its key, its value and what is allowed; our own presets pass; a
+checkpoint with pickled objects is refused without running them."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import lightning as L
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+from hydra.errors import MissingConfigException
+from omegaconf import OmegaConf
+from tiny import tiny
+
+from matgns.config_checks import ConfigError, validate_config
+from matgns.lit import GNSModule, UnsafeCheckpointError, load_checkpoint, load_module
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = tiny(logger=None)  # 16-wide, 2 message-passing blocks, smoke data (connectivity radius 0.0225)
+
+
+def compose_cfg(name: str, tmp: Path, *overrides: str, hydra_config: bool = False):
+    paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}"]
+    if not hydra_config:
+        paths.append(f"paths.output_dir={tmp / 'logs' / 'run'}")
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return compose(name, overrides=[*paths, *overrides], return_hydra_config=hydra_config)
+
+
+def fake_checkpoint(path: Path, *, latent: int = 16, blocks: int = 2, radius: float = 0.0225, dim: int = 2,
+                    bounds: list | None = None, method: str = "pretrain", extra: dict | None = None,
+                    **adaptation) -> str:  # fmt: skip
+    """A Lightning-format checkpoint of a freshly built GNSModule (no training, no data): what a run of these sizes
+    would save. ``extra``: more top-level entries (e.g. a pickled object)."""
+    bounds = bounds or [[0.0, 1.0]] * dim
+    meta = {"bounds": bounds, "sequence_length": 20, "default_connectivity_radius": radius, "dim": dim,
+            "dt": 0.0025, "vel_mean": [0.0] * dim, "vel_std": [1.0] * dim, "acc_mean": [0.0] * dim,
+            "acc_std": [1.0] * dim}  # fmt: skip
+    model = {"dim": dim, "latent_dim": latent, "hidden_dim": latent, "num_message_passing": blocks,
+             "connectivity_radius": radius}  # fmt: skip
+    keys = ["tan_phi"] if method == "film" else []
+    module = GNSModule(model=model, metadata=meta, material={"keys": keys, "normalization": {"tan_phi": [0.5, 0.1]}},
+                       adaptation={"method": method, **adaptation})  # fmt: skip
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"state_dict": module.state_dict(), "hyper_parameters": dict(module.hparams),
+                "pytorch-lightning_version": L.__version__, **(extra or {})}, path)  # fmt: skip
+    return str(path)
+
+
+def message(cfg, task: str) -> str:
+    with pytest.raises(ValueError) as info:
+        validate_config(cfg, task)
+    assert isinstance(info.value, ConfigError), repr(info.value)
+    return str(info.value)
+
+
+# ------------------------------------------------------------------------------------------- one bad value each
+
+BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must appear in the message
+    (["data=friction", "data.source=[95.0,25.0]"], "data.source", "95", "[0, 90)"),
+    (["data=friction", "data.splits.test.values=[17.5,91.0]"], "data.splits.test.values", "91", "[0, 90)"),
+    (["data=cohesion", "data.source=[-500.0,750.0]"], "data.source", "-500", ">= 0 Pa"),
+    (["data=cohesion", "data.material.friction_angle=90"], "data.material.friction_angle", "90", "[0, 90)"),
+    (["mpm.material.cohesion=-1"], "mpm.material.cohesion", "-1", ">= 0 Pa"),
+    (["mpm.material.density=-1800"], "mpm.material.density", "-1800", "> 0 kg/m^3"),
+    (["mpm.material.density=0"], "mpm.material.density", "0", "> 0 kg/m^3"),
+    (["mpm.material.poisson_ratio=0.5"], "mpm.material.poisson_ratio", "0.5", "(0, 0.5)"),
+    (["mpm.material.poisson_ratio=0"], "mpm.material.poisson_ratio", "0", "(0, 0.5)"),
+    (["mpm.dt=0.01"], "mpm.dt", "0.01", "CFL limit dx/c_p = 0.0006464 s"),
+    (["mpm.courant=1.5"], "mpm.courant", "1.5", "(0, 1]"),
+    (["mpm.num_frames=4"], "mpm.num_frames", "4", ">= 6 to train"),
+    (["mpm.particles_per_cell=0"], "mpm.particles_per_cell", "0", ">= 1"),
+    (["data.geometry.jitter=0.7"], "data.geometry.jitter", "0.7", "[0, 0.5)"),
+    (["data.connectivity_radius=0"], "data.connectivity_radius", "0", "> 0"),
+    (["data=friction", "material=33"], "material=33", "[33.0]", "[20.0, 25.0, 35.0, 40.0]"),
+    (["data=friction_cohesion", "material=[[25,100]]"], "material=[[25, 100]]", "[25.0, 100.0]", "[20.0, 0.0]"),
+    (["material=30"], "material=30", "30", "varies none"),
+    (["window=early", "window.bound=0"], "window.bound", "0", "> 0"),
+    (["window=early", "window.bound=-1.5"], "window.bound", "-1.5", "> 0"),
+    (["window.kind=late"], "window.kind", "late", "full, early"),
+    (["model=finetune", "ablation.layers=3"], "ablation.layers", "3", "1..2"),
+    (["model=finetune", "ablation.layers=0"], "ablation.layers", "0", "1..2"),
+    (["model=finetune", "ablation.blocks=[2]"], "ablation.blocks", "[2]", "0..1"),
+    (["model=finetune"], "ablation.layers", "ablation.blocks", "exactly one"),
+    (["model=film", "data=friction", "model.film.blocks=3"], "model.film.blocks", "3", "1..2"),
+    (["model=film", "data=friction", "model.film.blocks=0"], "model.film.blocks", "0", "1..2"),
+    (["model=film", "data=cohesion"], "model.film.blocks", "5", "data.film_blocks"),
+    (["model=film"], "material_keys", "model=film", "data=friction"),
+    (["model=film", "data=friction", "model.pretrained=null"], "model.pretrained", "None", "checkpoint path"),
+    (["model.method=distill"], "model.method", "distill", "pretrain, finetune, film, baseline"),
+    (["scale.train.max_steps=0"], "model.max_steps", "0", ">= 1"),
+    (["scale.train.max_steps=-1"], "scale.train.max_steps", "-1", ">= 1"),
+    (["trainer.max_steps=-1"], "trainer.max_steps", "-1", ">= 1"),
+    (["scale.train.batch_size=0"], "loader.batch_size", "0", ">= 1"),
+    (["loader.rollout_batch_size=0"], "loader.rollout_batch_size", "0", ">= 1"),
+    (["data.n_per_material=0"], "loader.n_per_material", "0", ">= 1"),
+    (["scale.train.lr=0"], "model.optimizer.lr", "0", "> 0"),
+    (["model.optimizer.lr=-0.001"], "model.optimizer.lr", "-0.001", "> 0"),
+    (["model.optimizer.decay_steps=0"], "model.optimizer.decay_steps", "0", "> 0"),
+    (["scale.train.val_check_interval=0"], "trainer.val_check_interval", "0", "> 0"),
+    (["scale.model.latent_dim=0"], "model.net.latent_dim", "0", ">= 1"),
+    (["scale.model.num_message_passing=0"], "model.net.num_message_passing", "0", ">= 1"),
+    (["final_check_steps=-1"], "final_check_steps", "-1", ">= 0"),
+    (["material_keys=[phi]", "model=baseline", "data=friction"], "material_keys", "phi", "tan_phi"),
+    (["model=baseline", "data=friction", "ckpt_path=some.ckpt"], "ckpt_path", "some.ckpt", "last"),
+    (["model=baseline", "data=friction", "model.stage1.data.material.friction_angle=95"],
+     "model.stage1.data.material.friction_angle", "95", "[0, 90)"),  # stage 1's own preset
+    (["trainer._target_=os.system"], "trainer._target_", "os.system", "lightning.pytorch.Trainer"),
+    (["callbacks.lr_monitor._target_=builtins.eval"], "callbacks.lr_monitor._target_", "builtins.eval", "Callback"),
+    (["+logger.x._target_=subprocess.Popen"], "logger.x._target_", "subprocess.Popen", "Logger"),
+    (["+trainer.strategy._target_=shutil.rmtree"], "trainer.strategy._target_", "shutil.rmtree", "a class"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("overrides", "key", "value", "allowed"), BAD_TRAIN, ids=lambda v: None)
+def test_a_bad_train_value_names_key_value_and_allowed_range(tmp_path, overrides, key, value, allowed):
+    text = message(compose_cfg("train", tmp_path, *TINY, "model.pretrained=unused.ckpt", *overrides), "train")
+    for part in (key, value, allowed):
+        assert part in text, f"{part!r} not in {text!r}"
+    assert not (tmp_path / "data").exists() and not (tmp_path / "logs").exists()  # nothing written
+
+
+BAD_OTHER = [  # (primary config, overrides, key, value, allowed)
+    ("generate", ["mpm.material.friction_angle=90"], "mpm.material.friction_angle", "90", "[0, 90)"),
+    ("generate", ["data=friction", "data.splits.train.per_value=2", "data.source=[20.0,-1.0]"], "data.source", "-1",
+     "[0, 90)"),
+    ("generate", ["mpm.dt=0.001"], "mpm.dt", "0.001", "CFL limit"),
+    ("generate", ["workers=0"], "workers", "0", ">= 1"),
+    ("generate", ["batch_size=0"], "batch_size", "0", ">= 1"),
+    ("generate", ["mpm.domain=[1.0,0.99]"], "mpm.domain[1]", "0.99", "multiple of cell_size"),
+    ("generate", ["data.splits.train.per_value=-1"], "data.splits.train.per_value", "-1", ">= 0"),
+    ("generate", ["data.vary=colour"], "data.vary", "colour", "friction_angle"),
+    ("evaluate", ["split=training"], "split", "training", "train, valid, test"),
+    ("evaluate", ["max_frames=3"], "max_frames", "3", ">= 7"),
+    ("evaluate", ["ckpt_path=null"], "ckpt_path", "None", "a checkpoint path"),
+    ("evaluate", ["data=friction", "mpm.material.poisson_ratio=0.7"], "mpm.material.poisson_ratio", "0.7", "(0, 0.5)"),
+    ("analyze", ["analysis.name=histogram"], "analysis.name", "histogram", "sensitivity, collect"),
+    ("analyze", ["analysis.share=1.5"], "analysis.share", "1.5", "(0, 1]"),
+    ("analyze", ["analysis=materials", "analysis.split=dev"], "analysis.split", "dev", "train, valid, test"),
+    ("invert", ["split=dev", "ckpt_path=x.ckpt"], "split", "dev", "train, valid, test"),
+    ("invert", ["data.source=[-1.0,750.0]", "ckpt_path=x.ckpt"], "data.source", "-1", ">= 0 Pa"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("name", "overrides", "key", "value", "allowed"), BAD_OTHER, ids=lambda v: None)
+def test_a_bad_value_of_the_other_commands_names_key_value_and_allowed_range(tmp_path, name, overrides, key, value,
+                                                                             allowed):  # fmt: skip
+    text = message(compose_cfg(name, tmp_path, "experiment=smoke", *overrides), name)
+    for part in (key, value, allowed):
+        assert part in text, f"{part!r} not in {text!r}"
+
+
+def test_invert_reports_its_own_settings_first(tmp_path):
+    """validate_config(invert) runs inverse.check_settings before anything that needs a checkpoint."""
+    with pytest.raises(ValueError, match="objective='mse'; allowed"):
+        validate_config(compose_cfg("invert", tmp_path, "experiment=smoke", "objective=mse"), "invert")
+
+
+def test_unknown_task_and_unknown_preset(tmp_path):
+    with pytest.raises(ValueError, match="task='fit'; allowed: generate, train"):
+        validate_config(compose_cfg("train", tmp_path, *TINY), "fit")
+    with pytest.raises(MissingConfigException) as info:  # Hydra's own error, at composition
+        compose_cfg("train", tmp_path, "data=frictionn")
+    text = str(info.value)
+    assert "Could not find 'data/frictionn'" in text and "Available options in 'data'" in text
+    assert all(name in text for name in ("cohesion", "friction", "friction_cohesion", "pretrain"))
+
+
+# ---------------------------------------------------------------------------------------- our configs all pass
+
+MODELS = {"gns": [], "finetune": ["ablation.layers=1"], "film": [], "baseline": []}
+
+
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+def test_every_preset_combination_we_ship_passes(tmp_path, scale):
+    """data x model at each scale (film and baseline need a varied material, so not data=pretrain); fine-tuning
+    and FiLM from a checkpoint of the scale's sizes."""
+    sizes = {"cpu": (64, 0.0225), "paper": (128, 0.020)}[scale]
+    ckpt = fake_checkpoint(tmp_path / f"pre_{scale}.ckpt", latent=sizes[0], blocks=10, radius=sizes[1])
+    for data in ("pretrain", "friction", "cohesion", "friction_cohesion"):
+        for model, extra in MODELS.items():
+            cfg = compose_cfg("train", tmp_path, f"scale={scale}", f"data={data}", f"model={model}",
+                              f"model.pretrained={ckpt}", *extra)  # fmt: skip
+            if data == "pretrain" and model in ("film", "baseline"):
+                assert "needs material_keys" in message(cfg, "train")
+            else:
+                validate_config(cfg, "train")
+        validate_config(compose_cfg("generate", tmp_path, f"scale={scale}", f"data={data}"), "generate")
+    for extra in (["window=early", "debug=fdr"], ["trainer=ddp_cpu", "logger=wandb"], ["trainer=gpu", "logger=none"],
+                  ["trainer=ddp", "debug=overfit"], ["debug=limit", "data=friction", "material=[20,40]"],
+                  ["hparams_search=film_optuna", "data=cohesion", f"model.pretrained={ckpt}"]):  # fmt: skip
+        validate_config(compose_cfg("train", tmp_path, f"scale={scale}", *extra), "train")
+    validate_config(compose_cfg("analyze", tmp_path, f"scale={scale}", "analysis=materials"), "analyze")
+    assert not (tmp_path / "data").exists()
+
+
+@pytest.mark.parametrize("study", ["paper_friction", "paper_cohesion"])
+def test_every_paper_study_point_passes(tmp_path, study):
+    """Each point as the sweeper composes it; the fine-tuning / FiLM points start from the study's pretraining
+    folder (here a checkpoint of the cpu scale's sizes)."""
+    base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
+    points = OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)
+    fake_checkpoint(tmp_path / "logs" / "studies" / f"{study}_cpu" / "pretrain" / "checkpoints" / "last.ckpt",
+                    latent=64, blocks=10)  # fmt: skip
+    for overrides in points.values():
+        validate_config(compose_cfg("train", tmp_path, f"experiment={study}", *overrides), "train")
+    assert len(points) >= 18
+
+
+# ----------------------------------------------------------------------------------------- checkpoint mismatches
+
+
+@pytest.mark.parametrize(("sizes", "key", "ours", "theirs"), [
+    ({"latent": 32}, "model.net.latent_dim", "16", "32"),
+    ({"blocks": 3}, "model.net.num_message_passing", "2", "3"),
+    ({"radius": 0.03}, "connectivity radius", "0.0225", "0.03"),
+    ({"method": "film", "film": {"blocks": 1, "kappa_dim": 1}}, "model.method", "'finetune'", "'film'"),
+])  # fmt: skip
+def test_fine_tuning_from_a_checkpoint_of_another_architecture_is_refused_early(tmp_path, sizes, key, ours, theirs):
+    ckpt = fake_checkpoint(tmp_path / "other.ckpt", **sizes)
+    cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1", f"model.pretrained={ckpt}")
+    text = message(cfg, "train")
+    assert f"model.pretrained={ckpt}" in text and key in text and f"{ours} here, {theirs} in the checkpoint" in text
+    validate_config(compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1",
+                                f"model.pretrained={fake_checkpoint(tmp_path / 'same.ckpt')}"), "train")  # fmt: skip
+
+
+def test_film_from_a_film_checkpoint_of_other_conditioner_sizes_is_refused(tmp_path):
+    ckpt = fake_checkpoint(tmp_path / "film.ckpt", method="film", film={"blocks": 1, "kappa_dim": 1, "cond_hidden": 8})
+    text = message(compose_cfg("train", tmp_path, *TINY, "model=film", "data=friction", "model.film.blocks=1",
+                               f"model.pretrained={ckpt}"), "train")  # fmt: skip
+    assert "model.film.cond_hidden = 64 here, 8 in the checkpoint" in text
+
+
+def test_resuming_a_checkpoint_of_another_architecture_or_ablation_is_refused(tmp_path):
+    other = fake_checkpoint(tmp_path / "wide.ckpt", latent=32)
+    text = message(compose_cfg("train", tmp_path, *TINY, f"ckpt_path={other}"), "train")
+    assert f"ckpt_path={other}" in text and "model.net.latent_dim = 16 here, 32 in the checkpoint" in text
+    first = fake_checkpoint(tmp_path / "l1.ckpt", method="finetune", ablation={"layers": 1})
+    pre = fake_checkpoint(tmp_path / "pre.ckpt")
+    cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=2", f"model.pretrained={pre}",
+                      f"ckpt_path={first}")  # fmt: skip
+    assert "adaptation blocks = [0, 1] here, [0] in the checkpoint" in message(cfg, "train")
+    validate_config(compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.blocks=[0]",
+                                f"model.pretrained={pre}", f"ckpt_path={first}"), "train")  # fmt: skip
+
+
+def test_a_reused_run_folder_with_another_architecture_is_refused_unless_auto_resume_is_off(tmp_path):
+    """auto_resume: the run folder's own checkpoints/last.ckpt is what training would resume (cli._resume_point)."""
+    fake_checkpoint(tmp_path / "logs" / "run" / "checkpoints" / "last.ckpt", latent=32)
+    text = message(compose_cfg("train", tmp_path, *TINY), "train")
+    assert "auto_resume" in text and "model.net.latent_dim = 16 here, 32 in the checkpoint" in text
+    validate_config(compose_cfg("train", tmp_path, *TINY, "auto_resume=false"), "train")
+
+
+def write_metadata(folder: Path, **changes) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    meta = {"bounds": [[0.0, 1.0], [0.0, 1.0]], "sequence_length": 20, "default_connectivity_radius": 0.0225, "dim": 2,
+            "dt": 0.0025} | changes  # fmt: skip
+    (folder / "metadata.json").write_text(json.dumps(meta))
+
+
+@pytest.mark.parametrize(("dataset", "key", "ours", "theirs"), [
+    ({"bounds": [[0.0, 2.0], [0.0, 1.0]]}, "bounds", "[[0.0, 2.0], [0.0, 1.0]]", "[[0.0, 1.0], [0.0, 1.0]]"),
+    ({"default_connectivity_radius": 0.02}, "default_connectivity_radius", "0.02", "0.0225"),
+    ({"dim": 3, "bounds": [[0.0, 1.0]] * 3}, "dim", "3", "2"),
+])  # fmt: skip
+def test_evaluating_or_inverting_on_a_dataset_of_other_dim_bounds_or_radius_is_refused(tmp_path, dataset, key, ours,
+                                                                                        theirs):  # fmt: skip
+    ckpt = fake_checkpoint(tmp_path / "model.ckpt")
+    write_metadata(tmp_path / "data" / "smoke_cpu", **dataset)  # a foreign dataset (no plan): only its metadata
+    for name in ("evaluate", "invert"):
+        text = message(compose_cfg(name, tmp_path, "experiment=smoke", f"ckpt_path={ckpt}"), name)
+        assert f"ckpt_path={ckpt}" in text and f"{key} of dataset_dir=" in text
+        assert f"{ours} here, {theirs} in the checkpoint" in text
+    write_metadata(tmp_path / "data" / "smoke_cpu")
+    validate_config(compose_cfg("evaluate", tmp_path, "experiment=smoke", f"ckpt_path={ckpt}"), "evaluate")
+
+
+def test_training_on_a_foreign_dataset_checks_the_pretrained_model_against_its_metadata(tmp_path):
+    write_metadata(tmp_path / "data" / "smoke_cpu", default_connectivity_radius=0.03)
+    ckpt = fake_checkpoint(tmp_path / "pre.ckpt")
+    text = message(compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1",
+                               f"model.pretrained={ckpt}"), "train")  # fmt: skip
+    assert "connectivity radius" in text and "0.03 here, 0.0225 in the checkpoint" in text and "metadata.json" in text
+
+
+def test_sensitivity_of_two_different_architectures_is_refused(tmp_path):
+    a, b = fake_checkpoint(tmp_path / "a.ckpt"), fake_checkpoint(tmp_path / "b.ckpt", latent=24)
+    cfg = compose_cfg("analyze", tmp_path, f"analysis.pretrained={a}", f"analysis.finetuned={b}")
+    assert "model.latent_dim" in message(cfg, "analyze") and "16 here, 24 in the checkpoint" in message(cfg, "analyze")
+    validate_config(compose_cfg("analyze", tmp_path, f"analysis.pretrained={a}", f"analysis.finetuned={a}"), "analyze")
+
+
+def test_a_missing_checkpoint_names_the_key(tmp_path):
+    cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1", "model.pretrained=best")
+    with pytest.raises(FileNotFoundError, match="model.pretrained: ckpt_path=best: no best-"):
+        validate_config(cfg, "train")
+
+
+# ------------------------------------------------------------------------------------------- safe loading
+
+
+class Payload:
+    """Unpickling this runs code (creates ``marker``): what a malicious checkpoint would do."""
+
+    def __init__(self, marker: Path):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (os.mkdir, (str(self.marker),))
+
+
+def test_a_checkpoint_with_a_pickled_object_is_refused_without_running_it(tmp_path):
+    marker = tmp_path / "code_ran"
+    ckpt = fake_checkpoint(tmp_path / "evil.ckpt", extra={"callbacks": {"x": Payload(marker)}})
+    for load in (load_checkpoint, load_module):
+        with pytest.raises(UnsafeCheckpointError, match="holds pickled Python objects") as info:
+            load(ckpt)
+        assert ckpt in str(info.value) and "GLOBAL" in str(info.value) and "weights_only=False" in str(info.value)
+    for name, overrides in (("train", [*TINY, "model=finetune", "ablation.layers=1", f"model.pretrained={ckpt}"]),
+                            ("train", [*TINY, f"ckpt_path={ckpt}"]),  # before Lightning's resume opens it
+                            ("evaluate", ["experiment=smoke", f"ckpt_path={ckpt}"])):  # fmt: skip
+        text = message(compose_cfg(name, tmp_path, *overrides), name)
+        assert "refused" in text and ckpt in text
+    assert not marker.exists()  # nothing was executed
+    torch.load(ckpt, weights_only=False)  # the object really runs code when unpickled unsafely
+    assert marker.exists()
+
+
+def test_a_truncated_checkpoint_is_a_clear_error(tmp_path):
+    ckpt = Path(fake_checkpoint(tmp_path / "m.ckpt"))
+    ckpt.write_bytes(ckpt.read_bytes()[:200])
+    with pytest.raises(ValueError, match=re.escape(f"checkpoint {ckpt} is not a readable torch checkpoint")):
+        load_module(str(ckpt))
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    """A real tiny training run: its Lightning checkpoint holds optimizer, loop and callback states too."""
+    from matgns.cli import run_train
+
+    tmp = tmp_path_factory.mktemp("trained")
+    result = run_train(compose_cfg("train", tmp, *tiny(steps=2, val_every=2, logger="csv")))
+    return tmp, result["last_checkpoint"]
+
+
+def test_our_real_checkpoints_load_weights_only_and_validate_for_resume_and_evaluation(trained):
+    tmp, ckpt = trained
+    raw = load_checkpoint(ckpt)
+    assert {"state_dict", "optimizer_states", "callbacks", "loops", "hyper_parameters"} <= set(raw)
+    module = load_module(ckpt)
+    assert module.gns.config.latent_dim == 16 and module.gns.config.num_message_passing == 2
+    validate_config(compose_cfg("train", tmp, *TINY, f"ckpt_path={ckpt}"), "train")
+    validate_config(compose_cfg("evaluate", tmp, "experiment=smoke", f"ckpt_path={ckpt}"), "evaluate")
+    text = message(compose_cfg("train", tmp, *TINY, "scale.model.latent_dim=32", f"ckpt_path={ckpt}"), "train")
+    assert "model.net.latent_dim = 32 here, 16 in the checkpoint" in text
+    # The dataset on disk is this preset's plan: material= is checked against it before the checkpoint is loaded.
+    text = message(compose_cfg("evaluate", tmp, "experiment=smoke", f"ckpt_path={ckpt}", "material=30"), "evaluate")
+    assert "material=30" in text and "varies none" in text
+    # Another preset's plan on disk (data=friction here): only the data module can tell what it holds; not refused.
+    validate_config(compose_cfg("evaluate", tmp, "experiment=smoke", f"ckpt_path={ckpt}", "data=friction",
+                                "material=33"), "evaluate")  # fmt: skip
+
+
+# ------------------------------------------------------------------------------------- the real entry point
+
+
+def run_script(tmp: Path, *overrides: str) -> tuple[subprocess.CompletedProcess, float]:
+    cmd = [sys.executable, str(ROOT / "train.py"), f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
+           f"hydra.run.dir={tmp / 'run'}", *overrides]  # fmt: skip
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120, cwd=tmp,
+                          env=os.environ | {"PROJECT_ROOT": str(ROOT), "HYDRA_FULL_ERROR": "0"})  # fmt: skip
+    return proc, time.perf_counter() - start
+
+
+def test_train_script_with_a_bad_value_fails_fast_and_writes_nothing(tmp_path):
+    proc, seconds = run_script(tmp_path, *TINY, "data=friction", "data.source=[95.0,25.0]")
+    assert proc.returncode != 0 and seconds < 30
+    assert "data.source holds 95.0: material.friction_angle=95.0 is outside the allowed range [0, 90)" in proc.stderr
+    assert not (tmp_path / "data").exists()
+    assert not list(tmp_path.glob("**/*.ckpt")) and not list(tmp_path.glob("**/*.h5"))
+
+
+def test_train_script_with_an_unknown_preset_fails_with_hydras_list_of_options(tmp_path):
+    proc, seconds = run_script(tmp_path, "data=frictionn")
+    assert proc.returncode != 0 and seconds < 30
+    assert "Could not find 'data/frictionn'" in proc.stderr and "friction_cohesion" in proc.stderr
+    assert not (tmp_path / "data").exists()
