@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
+from tiny import compose_train as tiny_compose
 from tiny import tiny
 
 from matgns.data.samples import MATERIAL_FEATURES
@@ -271,10 +272,7 @@ TINY = tiny()
 
 
 def compose_train(tmp: Path, *overrides: str):
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
-                 f"paths.output_dir={tmp / 'logs' / 'train' / 'run'}"]  # fmt: skip
-        return compose("train", overrides=[*TINY, *paths, *overrides])
+    return tiny_compose(tmp, TINY, *overrides)
 
 
 def compose_invert(data_dir: Path, out: Path, *overrides: str):

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from hydra import compose, initialize_config_dir
+from tiny import compose_train as tiny_compose
 from tiny import tiny
 
 from matgns.cli import run_train
@@ -31,10 +31,7 @@ TINY = [*tiny(logger="csv"), "trainer.log_every_n_steps=1"]
 
 
 def compose_train(tmp: Path, name: str, *overrides: str):
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        paths = [f"paths.data_dir={tmp / 'data'}", f"paths.log_dir={tmp / 'logs'}",
-                 f"paths.output_dir={tmp / 'logs' / name}"]  # fmt: skip
-        return compose("train", overrides=[*TINY, *paths, *overrides])
+    return tiny_compose(tmp, TINY, *overrides, run=name)
 
 
 @pytest.fixture(scope="module")

@@ -45,6 +45,7 @@ from matgns.data.trajectory import MATERIAL_KEYS
 from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.scene import ColumnScene
 from matgns.mpm.solver import SolverConfig
+from matgns.preflight import Target, check_targets
 
 SPLIT_NAMES = ("train", "valid", "test")
 PLAN_FILE = "plan.json"
@@ -189,24 +190,6 @@ def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str | No
             write_part(Path(parts_root) / spec.split, traj)
             written.append(key)
     return written
-
-
-def _check_writable(folder: Path, need_bytes: int) -> None:
-    """Fail before hours of work when the output folder is unwritable or the disk is too full."""
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise OSError(f"cannot create the dataset folder {folder}: {err}") from err
-    probe = folder / f".write_probe.{os.getpid()}.tmp"  # per process (shards probe one folder at once); a kill
-    # leaves it as a temporary that the next cleaning removes
-    try:
-        probe.write_bytes(b"ok")
-        probe.unlink()
-    except OSError as err:
-        raise OSError(f"cannot write to the dataset folder {folder}: {err}") from err
-    free = shutil.disk_usage(folder).free
-    if free < need_bytes:
-        raise OSError(f"dataset needs about {need_bytes / 2**20:.0f} MiB but {folder} has {free / 2**20:.0f} MiB free")
 
 
 def _existing_complete(path: Path, digest: str) -> bool:
@@ -373,7 +356,9 @@ def simulate_parts(
     mine = [(k, b) for k, b in enumerate(plan.batches) if shard is None or shard_of(k, num_shards) == shard]
     my_specs = [s for _, b in mine for s in b]
     frame_bytes = sum(2 * 4 * len(s.scene.positions()) for s in my_specs) * (plan.config.num_frames + 1)
-    _check_writable(plan.out, int(2.2 * frame_bytes))
+    # Called directly (not only through generate.py's preflight): fail before simulating if the folder is
+    # unwritable or its disk too small for this process's parts and the split files.
+    check_targets([Target(plan.out, "dataset_dir", int(2.2 * frame_bytes), "dataset folder")])
     plan.claim(None if shard is None else num_shards)
     # Temporaries of killed writers: a shard removes only its own (other shards may be writing theirs now).
     for split in plan.splits:
