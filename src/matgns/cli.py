@@ -249,6 +249,7 @@ def run_evaluate(cfg: DictConfig) -> dict:
                                   material_keys=keys, rollout_max_frames=cfg.max_frames,
                                   allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
     dataset = datamodule.trajectory_dataset(str(cfg.split))
+    dataset.check_particle_types(module.gns.config.num_particle_types)
     out = Path(cfg.paths.output_dir)
     report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count), save_pkl=bool(cfg.save_pkl),
                             one_step_frames=int(cfg.one_step_frames))  # fmt: skip

@@ -87,6 +87,9 @@ def build_module(cfg: DictConfig, datamodule, keys: list[str]):
         "material_dim": len(keys) if cfg.model.method == "baseline" else 0,
     }
     norm = datamodule.material_normalization or {}
+    for dataset in (datamodule.train_dataset, datamodule.val_dataset):
+        if dataset is not None:
+            dataset.check_particle_types(int(net.get("num_particle_types", 9)))
     return GNSModule(
         model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
         validation=OmegaConf.to_container(cfg.model.validation, resolve=True),

@@ -324,3 +324,13 @@ def test_npz_source_gives_the_same_samples_as_hdf5(split, tmp_path):
     assert torch.equal(t_h5["positions"], t_npz["positions"]) and t_h5["tau_c"] == t_npz["tau_c"]
     # a plain path ending in .npz is recognised too
     assert len(OneStepDataset(npz_dir / "train.npz")) == 44
+
+
+def test_particle_types_the_model_cannot_embed_are_refused_naming_the_trajectory():
+    from matgns.data.store import DatasetError
+
+    trajs = make_trajs(SPECS)  # types 3 and SAND_TYPE (6)
+    dataset = TrajectoryDataset(MemorySource(trajs, description="foreign.npz"))
+    dataset.check_particle_types(9)  # the reference's 9 types: fine
+    with pytest.raises(DatasetError, match=r"foreign.npz: trajectory 'traj_00000' has particle types \[3, 6\].*0\.\.4"):
+        dataset.check_particle_types(5)

@@ -482,6 +482,17 @@ class _SplitDataset(Dataset):
         """The material feature vector of the k-th selected trajectory."""
         return self._materials[k]
 
+    def check_particle_types(self, num_types: int) -> None:
+        """Every particle type must have a row in the model's type embedding (0 .. num_types - 1); a foreign dataset
+        with other type ids fails here, naming the trajectory, not as an IndexError inside the embedding."""
+        for i, name in zip(self.trajectory_ids, self.names):
+            types = np.asarray(self.source.particle_type(i))
+            if types.size and (int(types.min()) < 0 or int(types.max()) >= int(num_types)):
+                raise DatasetError(
+                    f"{self.source.description}: trajectory '{name}' has particle types {sorted(set(types.tolist()))} "
+                    f"but the model embeds types 0..{int(num_types) - 1} (model.net.num_particle_types={num_types})"
+                )
+
 
 class OneStepDataset(_SplitDataset):
     """One-step samples ``(trajectory, target frame t)`` of a split, within a window (see module docs).
