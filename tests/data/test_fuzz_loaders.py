@@ -187,12 +187,17 @@ def _mutate(f: h5py.File, name: str, how: str) -> None:
         f.attrs["trajectory_names"] = "[]"
     elif how == "no_format":
         del f.attrs["format"]
-    elif how == "material_text":
+    elif how == "material_text":  # a foreign writer without the attribute checksum
         grp["material"].attrs["friction_angle"] = "steep"
+        del grp.attrs["attrs_sha256"]
     elif how == "no_material":
         del grp["material"]
+        del grp.attrs["attrs_sha256"]
     elif how == "no_scene":
         del grp["scene"]
+        del grp.attrs["attrs_sha256"]
+    elif how == "material_flipped":  # a bit flip in a stored friction angle: a finite number, caught by its sha256
+        grp["material"].attrs["friction_angle"] = float(grp["material"].attrs["friction_angle"]) + 2**-10
     else:
         raise AssertionError(how)
 
@@ -208,10 +213,11 @@ MUTATIONS = {
     "names_not_a_list": "unreadable root attributes", "names_unknown_group": "'ghost': group is missing",
     "names_empty": "no trajectories", "no_format": "not a complete matgns trajectory file",
     "material_text": "friction_angle", "no_material": "friction_angle", "no_scene": None,
+    "material_flipped": "material/scene attributes fail their sha256",
 }  # fmt: skip
 TRAJECTORY_LEVEL = {"no_positions", "no_particle_type", "incomplete", "no_sha256", "positions_2d", "positions_text",
                     "types_wrong_length", "nan_positions", "inf_positions", "too_short", "zero_particles", "dim_4",
-                    "dim_3", "material_text", "no_material"}  # fmt: skip
+                    "dim_3", "material_text", "no_material", "material_flipped"}  # fmt: skip
 
 
 @FUZZ

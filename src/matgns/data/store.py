@@ -8,8 +8,9 @@ so damage after the fact (truncation, bit rot, a hand edit) is detected on read.
 
 Layout of a trajectory group ``/<name>``: datasets ``positions`` [T, N, dim] float32 (one chunk per frame)
 and ``particle_type`` [N] int64; subgroups ``material`` and ``scene`` whose attributes are the dict entries;
-attributes ``complete`` and ``sha256``. The root carries ``format``, ``trajectory_names`` (JSON list, the
-order of the split) and, for split files, ``metadata`` (JSON dict).
+attributes ``complete``, ``sha256`` (positions and types) and ``attrs_sha256`` (material and scene values,
+canonical JSON; absent in files written before it existed). The root carries ``format``, ``trajectory_names``
+(JSON list, the order of the split) and, for split files, ``metadata`` (JSON dict).
 """
 
 from __future__ import annotations
@@ -165,7 +166,16 @@ def _write_group(root: h5py.Group, traj: Trajectory, compression: str | None) ->
         for key, value in values.items():
             sg.attrs[key] = _attr_value(f"{traj.name}/{sub}/{key}", value)
     grp.attrs["sha256"] = trajectory_checksum(traj.positions, traj.particle_type)
+    grp.attrs["attrs_sha256"] = _attrs_checksum(grp)
     grp.attrs["complete"] = True
+
+
+def _attrs_checksum(grp: h5py.Group) -> str:
+    """sha256 of the material and scene attributes as stored (canonical JSON): a flipped bit in a friction angle
+    or a column height would otherwise change kappa or tau_c silently."""
+    values = {sub: {k: _read_attr(v) for k, v in grp[sub].attrs.items()} for sub in ("material", "scene") if sub in grp}
+    text = json.dumps(values, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def _group_checksum(grp: h5py.Group) -> tuple[str, tuple[int, int] | None]:
@@ -214,6 +224,9 @@ def _check_group(path: Path, root: h5py.File, name: str, *, checksum: bool, fini
             digest, nonfinite = _group_checksum(grp)
             if checksum and digest != _read_attr(grp.attrs["sha256"]):
                 raise DatasetError(f"{where}: sha256 checksum mismatch (data damaged or modified)")
+            stored = _read_attr(grp.attrs["attrs_sha256"]) if "attrs_sha256" in grp.attrs else None  # older files: none
+            if checksum and stored is not None and _attrs_checksum(grp) != stored:
+                raise DatasetError(f"{where}: material/scene attributes fail their sha256 (damaged or modified)")
             if finite and nonfinite is not None:
                 raise DatasetError(f"{where}: {nonfinite[0]} NaN/inf position values (first in frame {nonfinite[1]})")
     except DatasetError:
