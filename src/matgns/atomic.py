@@ -79,3 +79,29 @@ def write_json(path: str | os.PathLike[str], obj: Any) -> Path:
     """Write ``obj`` as indented JSON atomically (arrays become lists, anything else unknown its ``str``)."""
     text = json.dumps(obj, indent=2, default=_json_default) + "\n"
     return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+
+
+class LockedError(RuntimeError):
+    """Another process holds the lock (non-blocking ``file_lock``)."""
+
+
+@contextmanager
+def file_lock(path: str | os.PathLike[str], *, shared: bool = False, blocking: bool = True,
+              busy: str = "") -> Iterator[None]:  # fmt: skip
+    """An advisory ``flock`` on ``path`` (created if missing) for the block: exclusive, or ``shared`` with other
+    shared holders. Non-blocking, a held lock raises ``LockedError(busy)`` at once. Released when the process dies,
+    so a killed job never leaves a stale lock (POSIX; on NFS it maps to fcntl locks on modern Linux)."""
+    import fcntl
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "a") as handle:
+        mode = (fcntl.LOCK_SH if shared else fcntl.LOCK_EX) | (0 if blocking else fcntl.LOCK_NB)
+        try:
+            fcntl.flock(handle, mode)
+        except BlockingIOError as err:
+            raise LockedError(busy or f"{path} is locked by another process") from err
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)

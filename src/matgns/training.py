@@ -11,8 +11,6 @@ import json
 import logging
 import math
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -26,19 +24,13 @@ SUMMARY_FILE = "train_summary.json"
 MATERIAL_METHODS = ("film", "baseline")  # the methods that see the material (kappa, or a node input)
 
 
-@contextmanager
-def dataset_lock(dataset_dir: Path) -> Iterator[None]:
+def dataset_lock(dataset_dir: Path):
     """One generator per dataset: parallel jobs (a joblib sweep, SLURM array tasks) that all find the dataset
     missing wait here for the first one, then find it current, instead of simulating it side by side."""
-    import fcntl
+    from matgns.atomic import file_lock
+    from matgns.generation import lock_path
 
-    dataset_dir.parent.mkdir(parents=True, exist_ok=True)
-    with open(dataset_dir.parent / f".{dataset_dir.name}.lock", "a") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
+    return file_lock(lock_path(dataset_dir, "ensure"))
 
 
 def ensure_dataset(cfg: DictConfig, data: DictConfig, dataset_dir: Path) -> None:
