@@ -22,4 +22,7 @@ max_frames: null        # truncate trajectories (null: whole trajectories)
 render_count: 2         # side-by-side GIFs (ground truth vs GNS) for the first trajectories
 save_pkl: false         # also the reference rollout pickles (initial_positions, predicted_rollout, ...)
 one_step_frames: 32
+# 32, or bf16: bfloat16 autocast around the rollouts (one-step differences of 3-8 % on the cpu model; README
+# "Numerics at the extremes")
+precision: 32
 allow_pickle: false

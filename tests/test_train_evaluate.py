@@ -202,3 +202,23 @@ def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_p
     assert all(float(r["update/share/block0"]) == pytest.approx(1.0) for r in rows)
     assert all(float(r["update/share/block1"]) == 0.0 and float(r["update/share/decoder"]) == 0.0 for r in rows)
     assert all(0 < float(r["update/fraction_85"]) < 1 for r in rows)
+
+
+def test_evaluate_in_bf16_stays_close_to_float32(trained, tmp_path):
+    from matgns.cli import run_evaluate
+    from matgns.config_checks import ConfigError
+
+    tmp, result = trained
+
+    def evaluate(precision: str) -> dict:
+        overrides = ["experiment=smoke", f"paths.data_dir={tmp / 'data'}", f"ckpt_path={result['last_checkpoint']}",
+                     "render_count=0", f"paths.output_dir={tmp_path / precision}", f"precision={precision}"]
+        with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+            cfg = compose("evaluate", overrides=overrides)
+        return run_evaluate(cfg)["summary"]
+
+    fp32, bf16 = evaluate("32"), evaluate("bf16")
+    assert np.isfinite(bf16["rollout_mse"]) and bf16["one_step_acc_mse"] != fp32["one_step_acc_mse"]  # bf16 ran
+    assert bf16["one_step_acc_mse"] == pytest.approx(fp32["one_step_acc_mse"], rel=0.1)
+    with pytest.raises(ConfigError, match="precision='fp8'; allowed: 32, bf16"):
+        evaluate("fp8")

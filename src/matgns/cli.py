@@ -234,6 +234,8 @@ def optimized_metric(summary: dict, name: str | None) -> float | None:
 
 def run_evaluate(cfg: DictConfig) -> dict:
     """Roll out a checkpoint on ``cfg.split`` of the dataset and write metrics, rollouts, GIFs and plots."""
+    import torch
+
     from matgns.evaluation import evaluate_split
     from matgns.lit import load_module
 
@@ -251,8 +253,10 @@ def run_evaluate(cfg: DictConfig) -> dict:
     dataset = datamodule.trajectory_dataset(str(cfg.split))
     dataset.check_particle_types(module.gns.config.num_particle_types)
     out = Path(cfg.paths.output_dir)
-    report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count), save_pkl=bool(cfg.save_pkl),
-                            one_step_frames=int(cfg.one_step_frames))  # fmt: skip
+    device = next(module.parameters()).device.type
+    with torch.autocast(device, dtype=torch.bfloat16, enabled=str(cfg.get("precision", "32")) == "bf16"):
+        report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count),
+                                save_pkl=bool(cfg.save_pkl), one_step_frames=int(cfg.one_step_frames))  # fmt: skip
     s = report["summary"]
     print(f"checkpoint {ckpt}\n{cfg.split}: {len(report['trajectories'])} trajectories, "
           f"rollout MSE {s['rollout_mse']:.3g}, one-step position MSE {s['one_step_pos_mse']:.3g}, "

@@ -23,6 +23,7 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
+PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
 ANALYSES = ("sensitivity", "collect", "materials", "film_pca", "timing")
 SPLITS = ("train", "valid", "test")
 # GNSConfig fields that change the network's parameter shapes (a checkpoint must agree on all of them).
@@ -551,6 +552,8 @@ def _evaluate(cfg: DictConfig) -> None:
                  none_ok=True)  # fmt: skip
     check_key(cfg, "render_count", lambda v: v >= 0, ">= 0", integer=True)
     check_key(cfg, "one_step_frames", lambda v: v >= 1, ">= 1", integer=True)
+    if str(cfg.get("precision", "32")) not in PRECISIONS:
+        raise ConfigError(f"precision={cfg.precision!r}; allowed: {', '.join(PRECISIONS)}")
     if cfg.ckpt_path in (None, "", "null"):
         raise ConfigError("ckpt_path=None; allowed: a checkpoint path, a run folder, last or best")
     specs = check_data(cfg.data, cfg.mpm)
