@@ -74,7 +74,10 @@ def test_optuna_sweep_killed_mid_trial_resumes_without_repeating_finished_trials
     (retry,) = [t for t in complete if t.user_attrs.get("retry_of") == 1]
     assert retry.params == trials[1].params and retry.number == 2
     assert (sweep / "0" / "train_summary.json").stat().st_mtime_ns == first_summary, "trial 0 ran again"
-    assert all((sweep / str(t.number) / "train_summary.json").is_file() for t in complete)
+    # the retry ran in the killed trial's folder (where train.py resumes from its last.ckpt), the next trial in its own
+    assert [sweeps.job_number(t) for t in complete] == [0, 1, 3]
+    assert all((sweep / str(sweeps.job_number(t)) / "train_summary.json").is_file() for t in complete)
+    assert not (sweep / "2").exists()
 
 
 def _read(path: Path) -> str:

@@ -33,6 +33,7 @@ log = logging.getLogger("matgns")
 
 SAMPLERS = ("tpe", "random", "grid", "gp")
 INTERRUPTED = "interrupted"  # user attribute of a trial a killed sweep left RUNNING
+RETRY_OF = "retry_of"  # user attribute of the trial that re-runs an interrupted one: its number
 POINT_KEY = "study_point"  # the categorical parameter of a study given as named points (experiment=paper_*)
 
 
@@ -164,13 +165,20 @@ def resumed_seed(seed: int | None, n_stored: int) -> int | None:
     return int(np.random.SeedSequence([int(seed), int(n_stored)]).generate_state(1)[0])
 
 
+def job_number(trial: optuna.trial.BaseTrial) -> int:
+    """The Hydra job number (and so the job folder) a trial runs in: its own number, or for the retry of an
+    interrupted trial that trial's, so the retry continues in the killed job's folder (train.py resumes from the
+    folder's last.ckpt there, auto_resume)."""
+    return int(trial.user_attrs.get(RETRY_OF, trial.number))
+
+
 def recover_interrupted(study: optuna.Study) -> int:
     """Trials a killed sweep left RUNNING: mark them failed (``interrupted``) and queue their parameters again."""
     stale = study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
     for frozen in stale:
         optuna.trial.Trial(study, frozen._trial_id).set_user_attr(INTERRUPTED, True)
         study.tell(frozen.number, state=TrialState.FAIL)
-        study.enqueue_trial(frozen.params, user_attrs={"retry_of": frozen.number})
+        study.enqueue_trial(frozen.params, user_attrs={RETRY_OF: frozen.number})
         log.warning("trial %d was interrupted by a killed sweep: running its parameters %s again", frozen.number,
                     frozen.params)  # fmt: skip
     return len(stale)
@@ -204,7 +212,10 @@ def run_study(
     while done < target:
         trials = [study.ask(space.distributions) for _ in range(min(n_jobs, target - done))]
         batch = [space.overrides(t.params) for t in trials]
-        returns = launch(batch, trials[0].number)
+        if any(RETRY_OF in t.user_attrs for t in trials):  # each in its own job number: see job_number
+            returns = [launch([overrides], job_number(t))[0] for t, overrides in zip(trials, batch)]
+        else:
+            returns = launch(batch, trials[0].number)
         for trial, ret in zip(trials, returns):
             try:
                 value = float(ret.return_value)
