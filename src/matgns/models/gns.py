@@ -87,10 +87,18 @@ class GNSConfig:
 
 
 class InteractionBlock(MessagePassing):
-    """One message-passing step: e' = e + f([x_i, x_j, e]), x' = x + g([x_i, sum_j e'_ij]) (PyG idiom)."""
+    """One message-passing step: e' = e + f([x_i, x_j, e]), x' = x + g([x_i, sum_j e'_ij]) (PyG idiom).
+
+    Layer 1 of each MLP is applied factorised, which is the same function with less work on the edges:
+    ``W [x_i, x_j, e] + b = (W_i x)_i + (W_j x)_j + W_e e + b``, so the nodes are projected once (N rows) and
+    the projections gathered, instead of concatenating and multiplying 3 x latent columns on every edge (E rows,
+    E ~ 9-30 N); likewise ``W [x, s] = W_x x + W_s s`` for the node MLP. Parameters and checkpoints are those of
+    the concatenated form (``edge_mlp.linears[0]`` keeps its 3 x latent inputs).
+    """
 
     def __init__(self, latent_dim: int, hidden_dim: int, mlp_hidden_layers: int):
         super().__init__(aggr="add")
+        self.latent_dim = latent_dim
         self.edge_mlp = MLP(3 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
         self.node_mlp = MLP(2 * latent_dim, hidden_dim, latent_dim, mlp_hidden_layers)
 
@@ -99,20 +107,35 @@ class InteractionBlock(MessagePassing):
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``film`` (a FiLM conditioner) with ``cond`` [N, width] (per-node conditioning rows) modulates Linear
         layers 2 and 3 of both MLPs; edges take their receiver's row."""
+        latent = self.latent_dim
+        w_receiver, w_sender, w_edge = self.edge_mlp.first_layer_blocks((latent, latent, latent))
+        receiver_part, sender_part = x @ w_receiver.t(), x @ w_sender.t()  # two contiguous [N, hidden] for gathers
         edge_cond = None if film is None else cond[edge_index[1]]
-        e_new = self.edge_updater(edge_index, x=x, e=e, film=film, edge_cond=edge_cond)
+        e_new = self.edge_updater(edge_index, receiver_part=receiver_part, sender_part=sender_part, e=e,
+                                  w_edge=w_edge, film=film, edge_cond=edge_cond)  # fmt: skip
         aggregated = self.propagate(edge_index, e=e_new, size=(x.shape[0], x.shape[0]))
-        node_in = torch.cat([x, aggregated], dim=-1)
-        x_new = self.node_mlp(node_in, modulate=None if film is None else film.modulator(cond, "node"))
-        return x + x_new, e + e_new
+        w_node, w_sum = self.node_mlp.first_layer_blocks((latent, latent))
+        h = torch.addmm(self.node_mlp.linears[0].bias, x, w_node.t())
+        h += aggregated.to(x.dtype) @ w_sum.t()
+        modulate = None if film is None else film.modulator(cond, "node")
+        return x + self.node_mlp.from_first_layer(h, modulate=modulate), e + e_new
 
-    def edge_update(self, x_i: torch.Tensor, x_j: torch.Tensor, e: torch.Tensor, film=None,
-                    edge_cond: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+    def edge_update(self, receiver_part_i: torch.Tensor, sender_part_j: torch.Tensor, e: torch.Tensor,
+                    w_edge: torch.Tensor, film=None, edge_cond: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+        """f([x_i, x_j, e_ij]) with layer 1 as ``(W_i x)_i + (W_j x)_j + W_e e_ij + b``."""
+        h = torch.addmm(self.edge_mlp.linears[0].bias, e, w_edge.t())
+        h += receiver_part_i
+        h += sender_part_j
         modulate = None if film is None else film.modulator(edge_cond, "edge")
-        return self.edge_mlp(torch.cat([x_i, x_j, e], dim=-1), modulate=modulate)
+        return self.edge_mlp.from_first_layer(h, modulate=modulate)
 
     def message(self, e: torch.Tensor) -> torch.Tensor:
         return e
+
+    def aggregate(self, inputs: torch.Tensor, index: torch.Tensor, ptr=None, dim_size: int | None = None):
+        """Sum of the incoming edges per receiver; ``index_add_`` (one index per row) rather than PyG's default
+        ``scatter_add_`` over an index expanded to every element."""
+        return inputs.new_zeros((dim_size, inputs.shape[-1])).index_add_(0, index, inputs)
 
 
 class GNS(nn.Module):
