@@ -86,6 +86,11 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["window=early", "window.bound=0"], "window.bound", "0", "> 0"),
     (["window=early", "window.bound=-1.5"], "window.bound", "-1.5", "> 0"),
     (["window.kind=late"], "window.kind", "late", "full, early"),
+    (["window.bound=1.0"], "window.bound", "1.0", "used only by window=early"),  # window=full ignored it
+    (["~window"], "window", "None", "window=full or window=early"),  # it fell back to full
+    (["ablation.layers=1"], "ablation.layers", "1", "used only by model=finetune"),  # a pretraining ignored it
+    (["model=film", "data=friction", "ablation.encoder=true"], "ablation.encoder", "True", "model=finetune"),
+    (["model=baseline", "data=friction", "ablation.blocks=[0]"], "ablation.blocks", "[0]", "model=finetune"),
     (["model=finetune", "ablation.layers=3"], "ablation.layers", "3", "1..2"),
     (["model=finetune", "ablation.layers=0"], "ablation.layers", "0", "1..2"),
     (["model=finetune", "ablation.blocks=[2]"], "ablation.blocks", "[2]", "0..1"),

@@ -130,7 +130,10 @@ def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -
 
 
 def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None, **overrides):
-    """The GNSDataModule of a train / evaluate config (``loader``, ``window``, ``material_keys``, ``seed``)."""
+    """The GNSDataModule of a train / evaluate config (``loader``, ``window``, ``material_keys``, ``seed``).
+
+    Training configs always have a ``window`` group (``config_checks`` refuses one without); evaluate, invert and
+    analyze only roll out whole trajectories, have none and need none (``full`` is passed, unused)."""
     from matgns.data.datamodule import GNSDataModule
 
     kwargs = OmegaConf.to_container(cfg.loader, resolve=True) if "loader" in cfg else {}

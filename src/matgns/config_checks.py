@@ -30,6 +30,8 @@ SPLITS = ("train", "valid", "test")
 SHAPE_KEYS = ("dim", "latent_dim", "hidden_dim", "mlp_hidden_layers", "num_message_passing", "num_particle_types",
               "type_embedding_dim", "material_dim", "input_sequence_length")  # fmt: skip
 FILM_KEYS = ("blocks", "kappa_dim", "cond_hidden", "film_hidden")
+# What layer-restricted fine-tuning reads from ``ablation`` (models.adaptation); only model=finetune uses them.
+ABLATION_KEYS = ("layers", "blocks", "encoder", "decoder")
 # Lightning objects the config may instantiate through Hydra's ``_target_`` (the only config strings imported).
 TARGET_BASES = {"trainer": "lightning.pytorch.Trainer", "callbacks": "lightning.pytorch.Callback",
                 "logger": "lightning.pytorch.loggers.Logger"}  # fmt: skip
@@ -407,10 +409,14 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     check_key(cfg, "generation.workers", *positive_int, integer=True)
     check_key(cfg, "generation.batch_size", *positive_int, integer=True)
     check_key(cfg, "seed", lambda v: 0 <= v < 2**32, "0..4294967295", integer=True)
+    if not OmegaConf.is_dict(cfg.get("window")):
+        raise ConfigError(f"window={_plain(cfg.get('window'))!r}: training needs a window group (which frames give "
+                          f"one-step samples); allowed: window=full or window=early")  # fmt: skip
     try:
-        check_window(str(cfg.window.kind), cfg.window.bound)
+        check_window(str(cfg.window.kind), cfg.window.get("bound"))
     except ValueError as err:
         raise ConfigError(str(err)) from err
+    _check_ablation(cfg, method)
     for key in cfg.material_keys or []:
         if key not in MATERIAL_FEATURES:
             raise ConfigError(f"material_keys: {key!r} is not a material feature; allowed: "
@@ -427,6 +433,19 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     elif method != "pretrain" and cfg.model.get("pretrained") in (None, "", "null"):
         raise ConfigError(f"model.pretrained=None: model={method} starts from a pretrained checkpoint; allowed: a "
                           f"checkpoint path, a run folder, best or last")  # fmt: skip
+
+
+def _check_ablation(cfg: DictConfig, method: str) -> None:
+    """``ablation.*`` chooses what layer-restricted fine-tuning trains: any other method would ignore it."""
+    if method == "finetune":
+        return
+    ablation = _plain(cfg.get("ablation")) or {}
+    used = {k: ablation.get(k) for k in ABLATION_KEYS if ablation.get(k) not in (None, False)}
+    if used:
+        settings = ", ".join(f"ablation.{k}={v!r}" for k, v in used.items())
+        raise ConfigError(f"{settings}: used only by model=finetune (layer-restricted fine-tuning of a pretrained "
+                          f"GNS), but this run is model={method}, which ignores it; allowed: model=finetune (with "
+                          f"model.pretrained), or leave ablation.* unset")  # fmt: skip
 
 
 def _adaptation(cfg: DictConfig, method: str, num_blocks: int) -> dict:

@@ -94,6 +94,9 @@ def check_window(kind: str, bound: float | None) -> float | None:
     if kind not in WINDOW_KINDS:
         raise ValueError(f"window.kind={kind!r} is not supported; allowed: {', '.join(WINDOW_KINDS)}")
     if kind == "full":
+        if bound is not None:
+            raise ValueError(f"window.bound={bound!r} is used only by window=early (t / tau_c <= bound); window=full "
+                             f"takes every frame: drop window.bound (null), or choose window=early")  # fmt: skip
         return None
     if bound is None:
         raise ValueError("window.bound is required for the 'early' window (a time in units of tau_c, > 0)")
@@ -117,7 +120,7 @@ def window_frames(
 
     ``traj_or_scene`` is a Trajectory or its scene dict (``H0``, ``g``, ``frame_dt``); ``num_frames`` and
     ``frame_dt`` default to the trajectory's frame count and ``scene["frame_dt"]``. ``kind="full"``: all
-    ``t`` in ``[6, num_frames)`` (``bound`` ignored); ``kind="early"``: those with
+    ``t`` in ``[6, num_frames)`` (``bound`` must be None); ``kind="early"``: those with
     ``t * frame_dt / tau_c <= bound`` (``bound > 0``, in units of ``tau_c = sqrt(H0 / g)``). The result is
     a contiguous ``range`` (possibly empty).
     """
