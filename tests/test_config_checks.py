@@ -75,6 +75,7 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["mpm.material.poisson_ratio=0.5"], "mpm.material.poisson_ratio", "0.5", "(0, 0.5)"),
     (["mpm.material.poisson_ratio=0"], "mpm.material.poisson_ratio", "0", "(0, 0.5)"),
     (["mpm.dt=0.01"], "mpm.dt", "0.01", "CFL limit dx/c_p = 0.0006464 s"),
+    (["mpm.dt=6e-4"], "mpm.dt", "0.0006", "nearest 0.0005 s (5 steps per frame)"),  # it was rounded to 5e-4
     (["mpm.courant=1.5"], "mpm.courant", "1.5", "(0, 1]"),
     (["mpm.num_frames=4"], "mpm.num_frames", "4", ">= 6 to train"),
     (["mpm.particles_per_cell=0"], "mpm.particles_per_cell", "0", ">= 1"),

@@ -12,7 +12,7 @@ damping: 0.05
 wall_friction: 0.4
 wall_contact: unilateral  # unilateral (walls only push) | bilateral (CB-Geo: zero normal velocity always)
 courant: 0.5           # dt = courant * dx / c_p, unless dt is set (see README: speed-accuracy trade)
-dt: null
+dt: null               # explicit: must divide frame_dt (0.0025 / n s) and stay under the CFL limit; never changed
 gravity: 9.81
 gravity_ramp: 0.0
 frame_dt: 0.0025

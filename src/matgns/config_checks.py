@@ -222,7 +222,8 @@ def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data"
     try:
         config.time_step(list({s.material: None for s in specs}))
     except ValueError as err:
-        raise ConfigError(f"{err}; allowed: mpm.dt <= the limit, or mpm.dt=null (courant * limit)") from err
+        allowed = "" if "allowed:" in str(err) else "; allowed: mpm.dt <= the limit, or mpm.dt=null (courant * limit)"
+        raise ConfigError(f"{err}{allowed}") from err
     return specs
 
 

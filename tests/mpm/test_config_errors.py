@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -27,12 +28,26 @@ def test_dt_above_cfl_limit_names_the_limit():
         SolverConfig(dt=0.9 * limit).time_step([material, stiff])
 
 
-def test_dt_at_cfl_limit_is_accepted_and_divides_the_frame():
+def test_an_explicit_dt_that_divides_the_frame_is_kept_exactly():
     material = MohrCoulomb()
-    limit = cfl_time_step(0.025, material)
-    config = SolverConfig(dt=limit)
-    dt, steps = config.time_step([material])
-    assert dt <= limit and steps * dt == pytest.approx(config.frame_dt, rel=1e-12)
+    config = SolverConfig(dt=0.0025 / 4)  # 6.25e-4 s, under the limit 6.46e-4 s
+    assert config.time_step([material]) == (0.0025 / 4, 4)
+    assert SolverConfig(dt=5.0e-4).time_step([material]) == (5.0e-4, 5)  # 0.0025 / 5e-4 is 5 up to rounding
+
+
+@pytest.mark.parametrize(("dt", "nearest"), [(6.0e-4, ["0.000625 s (4 steps", "0.0005 s (5 steps"]),
+                                             (cfl_time_step(0.025, MohrCoulomb()), ["0.000625 s (4 steps"]),
+                                             (3.0e-4, ["0.0003125 s (8 steps", "0.000277778 s (9 steps"])])  # fmt: skip
+def test_an_explicit_dt_that_does_not_divide_the_frame_is_refused_never_rounded(dt, nearest):
+    """It used to be rounded down silently (6e-4 ran as 5e-4); the error names the nearest allowed values under the
+    CFL limit (at the limit itself, 6.46e-4 s, only 6.25e-4 s: 0.0025 s / 3 is above the limit)."""
+    with pytest.raises(ValueError, match="does not divide mpm.frame_dt") as info:
+        SolverConfig(dt=dt).time_step([MohrCoulomb()])
+    text = str(info.value)
+    assert f"mpm.dt={dt:.6g}" in text and "never changed" in text and "mpm.dt=null" in text
+    for part in nearest:
+        assert part in text, text
+    assert "0.000833333" not in text  # 3 steps per frame would breach the limit
 
 
 # ------------------------------------------------------------------ out-of-range settings
@@ -136,8 +151,8 @@ def test_blow_up_names_particle_and_steps_and_keeps_frames():
 def test_speed_limit_breach_names_step_and_keeps_frames():
     """dt at the CFL limit with max_cfl_velocity tiny: the collapse soon moves a point > 0.01 cell per step."""
     material = MohrCoulomb()
-    solver = MPMSolver([ColumnScene()], [material], SolverConfig(dt=cfl_time_step(0.025, material),
-                                                                  max_cfl_velocity=0.01))  # fmt: skip
+    dt = 0.0025 / math.ceil(0.0025 / cfl_time_step(0.025, material))  # the largest dt that divides the frame
+    solver = MPMSolver([ColumnScene()], [material], SolverConfig(dt=dt, max_cfl_velocity=0.01))
     with pytest.raises(SimulationError, match=r"moves more than 0\.01 cells per step") as info:
         solver.run(100)
     found = re.search(r"at step (\d+) \(frame (\d+)\)", str(info.value))

@@ -257,7 +257,8 @@ def test_dilatant_collapse_adapts_the_time_step():
 
 def test_explicit_dt_past_the_current_cfl_limit_is_an_error():
     material = MohrCoulomb(friction_angle=60.0, cohesion=0.0, dilatancy_angle=30.0)
-    solver = MPMSolver([ColumnScene()], [material], SolverConfig(dt=0.9 * cfl_time_step(0.025, material)))
+    dt = 0.0025 / math.ceil(0.0025 / (0.9 * cfl_time_step(0.025, material)))  # ~0.9 of the limit, divides the frame
+    solver = MPMSolver([ColumnScene()], [material], SolverConfig(dt=dt))
     with pytest.raises(SimulationError, match="CFL limit has fallen") as err:
         solver.run(400)
     assert len(err.value.frames) > 1
@@ -299,12 +300,13 @@ def test_explicit_dt_at_0_9_of_the_cfl_limit_finishes_or_stops_clearly():
     """An explicit dt is never changed: it finishes while the limit holds, else stops naming the limit.
 
     The limit uses each point's current density and speed; tension-cutoff opening at the free surface of a
-    collapse lowers densities, so a dt rounded to 0.77 of the initial limit is breached at frame ~83.
+    collapse lowers densities, so a dt of 0.77 of the initial limit (0.9 of it, lowered to divide the frame) is
+    breached at frame ~83.
     """
-    dt = 0.9 * cfl_time_step(0.025, MohrCoulomb())
+    dt = 0.0025 / math.ceil(0.0025 / (0.9 * cfl_time_step(0.025, MohrCoulomb())))  # 0.77 of the limit, divides
     strong = MohrCoulomb(cohesion=1e6, tension_cutoff=1e6)
     solver = MPMSolver([ColumnScene()], [strong], SolverConfig(dt=dt))
-    assert solver.dt <= dt and solver.steps_per_frame == math.ceil(solver.config.frame_dt / dt)
+    assert solver.dt == dt and solver.steps_per_frame == round(solver.config.frame_dt / dt)
     assert_sane(solver, solver.run(200))  # an elastic column never approaches the limit
     collapse = MPMSolver([ColumnScene()], [MohrCoulomb()], SolverConfig(dt=dt))
     try:

@@ -40,7 +40,8 @@ class SolverConfig:
     FLIP, Cundall damping 0.05, wall friction 0.4, frames every 0.0025 s, 400 frames), except for the walls:
     ``wall_contact="unilateral"`` lets material leave a wall and takes friction from the contact impulse, where
     CB-Geo's ``"bilateral"`` glues nodes to the wall and over-brakes sliding under FLIP (see the README).
-    ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given.
+    ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given; an explicit ``dt`` must divide ``frame_dt``
+    (frame_dt / n) and is never changed (``time_step``).
     """
 
     cell_size: float = 0.025
@@ -89,19 +90,36 @@ class SolverConfig:
                 raise ValueError(f"mpm.{name}={length!r} must be a positive multiple of cell_size={self.cell_size}")
 
     def time_step(self, materials: Sequence[MohrCoulomb]) -> tuple[float, int]:
-        """(dt, steps per frame): dt divides frame_dt exactly and stays under the CFL limit of every material."""
+        """(dt, steps per frame): dt divides frame_dt and stays under the CFL limit of every material.
+
+        ``dt=None``: courant x the limit, rounded down to divide frame_dt. An explicit ``dt`` is never changed: one
+        above the limit, or one that does not divide frame_dt, is an error naming the nearest allowed values.
+        """
         limit = min(cfl_time_step(self.cell_size, m) for m in materials)
-        if self.dt is not None:
-            if self.dt > limit:
-                raise ValueError(
-                    f"mpm.dt={self.dt:.4g} s is above the CFL limit dx/c_p = {limit:.4g} s "
-                    f"(cell {self.cell_size} m, fastest material c_p = {self.cell_size / limit:.4g} m/s)"
-                )
-            target = self.dt
-        else:
-            target = self.courant * limit
-        steps = max(1, math.ceil(self.frame_dt / target - 1e-9))
-        return self.frame_dt / steps, steps
+        if self.dt is None:
+            steps = max(1, math.ceil(self.frame_dt / (self.courant * limit) - 1e-9))
+            return self.frame_dt / steps, steps
+        if self.dt > limit:
+            raise ValueError(
+                f"mpm.dt={self.dt:.4g} s is above the CFL limit dx/c_p = {limit:.4g} s "
+                f"(cell {self.cell_size} m, fastest material c_p = {self.cell_size / limit:.4g} m/s)"
+            )
+        ratio = self.frame_dt / self.dt
+        steps = round(ratio)
+        if steps < 1 or abs(ratio - steps) > 1e-9 * ratio:
+            # The nearest divisors frame_dt / n on either side that stay under the limit (n >= 1).
+            nearest = [(self.frame_dt / n, n) for n in sorted({max(1, math.floor(ratio)), math.ceil(ratio)})
+                       if self.frame_dt / n <= limit]  # fmt: skip
+            if not nearest:
+                nearest = [(self.frame_dt / math.ceil(ratio + 1), math.ceil(ratio + 1))]
+            options = " or ".join(f"{value:.6g} s ({n} steps per frame)" for value, n in reversed(nearest))
+            raise ValueError(
+                f"mpm.dt={self.dt:.6g} s does not divide mpm.frame_dt={self.frame_dt:.6g} s ({ratio:.4g} steps per "
+                f"frame), and an explicit dt is never changed; allowed: frame_dt / n under the CFL limit "
+                f"{limit:.4g} s, nearest {options}; or mpm.dt=null (courant x the limit, rounded down to divide "
+                f"the frame)"
+            )
+        return float(self.dt), steps
 
     def as_dict(self) -> dict:
         record = asdict(self)
