@@ -10,7 +10,7 @@ defaults:
   - window: full
   - model: gns
   - trainer: default
-  - logger: default        # csv + wandb (offline unless WANDB_API_KEY is set and logger.wandb.offline=false)
+  - logger: default        # csv + wandb (offline unless logger.wandb.offline=false and wandb has credentials)
   - callbacks: default
   - debug: null            # fdr (fast_dev_run) | overfit | limit
   - optional experiment: null

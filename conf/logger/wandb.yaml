@@ -1,4 +1,5 @@
-# Offline unless a key is configured (WANDB_API_KEY) and you set logger.wandb.offline=false; never needs network.
+# Offline unless you set logger.wandb.offline=false and wandb has credentials (WANDB_API_KEY, or the netrc
+# login of `wandb login`); without them it stays offline with a warning. The decision is logged at start-up.
 wandb:
   _target_: lightning.pytorch.loggers.WandbLogger
   save_dir: ${paths.output_dir}

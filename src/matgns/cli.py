@@ -96,13 +96,48 @@ def render_examples(dataset_dir: Path, files: dict[str, Path], count: int) -> li
     return written
 
 
-def offline_wandb(cfg: DictConfig) -> None:
-    """wandb must never hang or fail without network: offline unless a key exists and offline=false."""
+def wandb_credentials() -> str | None:
+    """Where wandb would find an API key: ``WANDB_API_KEY``, else a netrc login for the wandb host (``wandb
+    login`` writes one; ``$NETRC``, else ``~/.netrc`` or ``~/_netrc``); None without either."""
+    import netrc
+    from urllib.parse import urlsplit
+
+    if os.environ.get("WANDB_API_KEY"):
+        return "WANDB_API_KEY"
+    host = urlsplit(os.environ.get("WANDB_BASE_URL") or "https://api.wandb.ai").netloc
+    candidates = [Path(os.environ["NETRC"])] if os.environ.get("NETRC") else [Path("~/.netrc"), Path("~/_netrc")]
+    for path in (p.expanduser() for p in candidates):
+        try:
+            login = netrc.netrc(str(path)).authenticators(host)
+        except (OSError, netrc.NetrcParseError):
+            continue
+        if login and login[2]:
+            return f"the netrc login for {host} in {path}"
+    return None
+
+
+def offline_wandb(cfg: DictConfig, output_dir: Path) -> None:
+    """Decide, and log, whether this run's wandb logger is online: only with ``logger.wandb.offline=false`` and
+    credentials (``wandb_credentials``); without them it logs offline (never hangs without network). The choice
+    is this logger's ``offline`` argument (recorded in the run's config), never ``WANDB_MODE`` for the process."""
     os.environ.setdefault("WANDB_SILENT", "true")
-    if "wandb" in (cfg.get("logger") or {}):
-        if not os.environ.get("WANDB_API_KEY") or cfg.logger.wandb.get("offline", True):
-            cfg.logger.wandb.offline = True
-            os.environ["WANDB_MODE"] = "offline"
+    if not (cfg.get("logger") or {}).get("wandb"):
+        return
+    where = Path(output_dir) / "wandb"
+    mode = os.environ.get("WANDB_MODE")
+    decides = f" (WANDB_MODE={mode} in the environment decides over both)" if mode else ""
+    if cfg.logger.wandb.get("offline", True):
+        log.info("wandb: offline (logger.wandb.offline=true) into %s; `wandb sync` uploads it later%s", where,
+                 decides)  # fmt: skip
+        return
+    source = wandb_credentials()
+    if source is not None:
+        log.info("wandb: online (logger.wandb.offline=false, credentials from %s)%s", source, decides)
+        return
+    cfg.logger.wandb.offline = True
+    log.warning("wandb: logger.wandb.offline=false but no credentials (no WANDB_API_KEY and no netrc login: run "
+                "`wandb login`), so this run logs offline into %s; `wandb sync` uploads it later%s", where,
+                decides)  # fmt: skip
 
 
 def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -> str | None:

@@ -130,7 +130,7 @@ def _trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra_cal
 
     from matgns.cli import offline_wandb
 
-    offline_wandb(cfg)
+    offline_wandb(cfg, output_dir)
     loggers, callbacks = [], []
     for c in (cfg.get("logger") or {}).values():
         if c:
