@@ -50,7 +50,11 @@ ablation:
   decoder: false
 # The name of this run's point in a study (experiment=paper_*; set by the sweeper, names the job folder).
 study_point: null
-# After training: a rollout of the first validation trajectory must stay finite and inside the box.
+# After training: a rollout of the first validation trajectory must stay finite and inside the box (0: no check).
 final_check_steps: 100
-# The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default.
+# A failed final check fails the run (an error, exit 1, after the checkpoints and summary are written);
+# false: it is only recorded (train_summary.json final_rollout) and warned.
+final_check_required: true
+# The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default. Required only
+# when a sweeper reads it (Optuna); otherwise a metric that was not logged is a warning.
 optimized_metric: val/rollout_mse

@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import os
+from pathlib import Path
 
+import pytest
 from omegaconf import OmegaConf
+from tiny import compose_train, tiny
 
-from matgns.cli import offline_wandb
+from matgns import training
+from matgns.cli import offline_wandb, optimized_metric, run_train, sweeper_needs_value
 
 
 def _wandb_cfg(offline: bool):
@@ -52,3 +57,52 @@ def test_wandb_goes_online_only_with_credentials_honours_netrc_and_never_sets_wa
     offline_wandb(cfg, tmp_path)
     assert cfg.logger.wandb.offline is True and "offline (logger.wandb.offline=true)" in caplog.text
     assert "WANDB_MODE" not in os.environ
+
+
+# ------------------------------------------------------------------------------------- the end of a training run
+
+
+@pytest.fixture(scope="module")
+def shared(tmp_path_factory):
+    """One folder for this module's tiny runs: the smoke dataset is generated once, each run has its own folder."""
+    return tmp_path_factory.mktemp("decisions")
+
+
+def test_a_run_shorter_than_one_validation_interval_validates_at_its_end(shared):
+    """``model=film data=cohesion scale.train.adapt_max_steps=60`` (interval 1000) used to end with no validation,
+    no best checkpoint and a KeyError for optimized_metric: every run now validates after its last step."""
+    result = run_train(compose_train(shared, tiny(steps=4, val_every=10, logger="none"), run="train/short"))
+    assert result["global_step"] == 4
+    assert "val/rollout_mse" in result["metrics"] and result["best_score"] is not None
+    assert Path(result["best_checkpoint"]).name == "best-4.ckpt" and Path(result["best_checkpoint"]).is_file()
+    assert optimized_metric(result, "val/rollout_mse", required=True) == pytest.approx(result["best_score"])
+
+
+def test_a_metric_never_logged_is_required_only_by_a_sweeper(caplog):
+    summary = {"monitor": "val/rollout_mse", "best_score": None, "metrics": {"train/loss": 0.5}}
+    caplog.set_level(logging.WARNING, logger="matgns")
+    assert optimized_metric(summary, "val/other") is None and "no sweeper reads it" in caplog.text
+    with pytest.raises(KeyError, match="val/other"):
+        optimized_metric(summary, "val/other", required=True)
+    assert not sweeper_needs_value()  # no Hydra run here: nobody reads the value
+
+
+def _failed_check(module, datamodule, steps):
+    return {"steps": 3, "failure": {"reason": "outside the bounds", "step": 3, "count": 1}}
+
+
+def test_a_failed_final_check_fails_the_run_after_writing_it_unless_opted_out(shared, monkeypatch, caplog):
+    monkeypatch.setattr(training, "final_check", _failed_check)
+    cfg = compose_train(shared, tiny(steps=2, val_every=2, final_check=5, logger="none"), run="train/check")
+    with pytest.raises(training.FinalCheckError, match="final check failed.*outside the bounds.*final_check_required"):
+        run_train(cfg)
+    run = shared / "logs" / "train" / "check"
+    summary = json.loads((run / training.SUMMARY_FILE).read_text())
+    assert summary["final_rollout"]["failure"]["reason"] == "outside the bounds"
+    assert (run / "checkpoints" / "last.ckpt").is_file() and summary["best_checkpoint"]
+
+    caplog.set_level(logging.WARNING, logger="matgns")
+    cfg = compose_train(shared, tiny(steps=2, val_every=2, final_check=5, logger="none"), "final_check_required=false",
+                        run="train/check_optional")  # fmt: skip
+    result = run_train(cfg)
+    assert result["final_rollout"]["failure"] is not None and "the run still succeeds" in caplog.text

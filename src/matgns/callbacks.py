@@ -1,5 +1,6 @@
 """Lightning callbacks: validation rollouts as pictures (PNG snapshots, optional GIF), also sent to wandb;
-parameter-update magnitudes during training (where a fine-tuning moves the network)."""
+parameter-update magnitudes during training (where a fine-tuning moves the network); a validation at the end of
+every fit (``ValidateAtEnd``, always attached by ``matgns.training``)."""
 
 from __future__ import annotations
 
@@ -23,6 +24,21 @@ def rollout_trajectories(rollout: dict, frame_dt: float, h0: float, g: float = 9
     truth = rollout["truth"].numpy()[:t, graph]
     pred = rollout["predicted"].numpy()[:, graph]
     return [Trajectory("ground truth", truth, types, scene=scene), Trajectory("GNS", pred, types, scene=scene)]
+
+
+class ValidateAtEnd(L.Callback):
+    """Validate after the last training step whatever ``val_check_interval`` is, so every run ends with its
+    validation metrics logged and (with a monitor) its best checkpoint written, also a run shorter than one
+    interval. Lightning validates when a fit asks to stop (``trainer.should_stop``): the last step asks."""
+
+    def on_train_batch_end(self, trainer: L.Trainer, pl_module: L.LightningModule, outputs, batch,
+                           batch_idx: int) -> None:  # fmt: skip
+        if 0 < trainer.max_steps <= trainer.global_step and not trainer.should_stop:
+            interval = trainer.val_check_interval
+            if not isinstance(interval, int) or trainer.global_step % interval:
+                log.info("step %d is the last (max_steps): validating now, off the val_check_interval=%s grid",
+                         trainer.global_step, interval)  # fmt: skip
+            trainer.should_stop = True
 
 
 class RolloutMedia(L.Callback):

@@ -225,6 +225,14 @@ def run_train(cfg: DictConfig) -> dict:
     write_json(run_dir / training.SUMMARY_FILE, summary)
     print(f"checkpoints: best {summary['best_checkpoint'] or '-'} | last {summary['last_checkpoint'] or '-'}\n"
           f"logs: {run_dir}")  # fmt: skip
+    failure = (summary.get("final_rollout") or {}).get("failure")
+    if failure is not None:
+        text = (f"final check failed: the {cfg.final_check_steps}-step rollout of the first validation trajectory "
+                f"stopped ({failure}); checkpoints and {training.SUMMARY_FILE} are written in {run_dir}")  # fmt: skip
+        if cfg.get("final_check_required", True):
+            raise training.FinalCheckError(f"{text}. final_check_required=false records it without failing the "
+                                           f"run; final_check_steps=0 skips the check")  # fmt: skip
+        log.warning("%s; final_check_required=false: the run still succeeds", text)
     return summary
 
 
@@ -259,14 +267,33 @@ def _baseline_run_dir(cfg: DictConfig) -> Path:
                      f"not ckpt_path={cfg.ckpt_path}")
 
 
-def optimized_metric(summary: dict, name: str | None) -> float | None:
-    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value."""
+def sweeper_needs_value() -> bool:
+    """Whether this job's return value is read: a multirun under a sweeper other than Hydra's basic one (Optuna)."""
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    if not HydraConfig.initialized():
+        return False
+    hydra_cfg = HydraConfig.get()
+    return hydra_cfg.mode == RunMode.MULTIRUN and not str(hydra_cfg.sweeper.get("_target_", "")).endswith(
+        "BasicSweeper")  # fmt: skip
+
+
+def optimized_metric(summary: dict, name: str | None, required: bool = False) -> float | None:
+    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value.
+
+    Only a sweeper that reads it (``required``) makes a missing metric an error; otherwise it is logged and
+    None returned, so a finished run is not turned into a failed one."""
     if not name:
         return None
     if summary.get("monitor") == name and summary.get("best_score") is not None:
         return float(summary["best_score"])
     if name not in summary.get("metrics", {}):
-        raise KeyError(f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}")
+        text = f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}"
+        if required:
+            raise KeyError(f"{text}; the sweeper needs it (set optimized_metric to a logged metric)")
+        log.warning("%s; no sweeper reads it, so none is returned", text)
+        return None
     return float(summary["metrics"][name])
 
 

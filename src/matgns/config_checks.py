@@ -407,6 +407,9 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     check_key(cfg, "model.validation.rollout_steps", *positive_int, integer=True)
     check_key(cfg, "model.validation.one_step_frames", *positive_int, integer=True)
     check_key(cfg, "final_check_steps", lambda v: v >= 0, ">= 0 (0: no check)", integer=True)
+    if not isinstance(cfg.get("final_check_required", True), bool):
+        raise ConfigError(f"final_check_required={cfg.final_check_required!r}; allowed: true (a failed final check "
+                          f"fails the run) or false (only recorded and warned)")  # fmt: skip
     check_key(cfg, "generation.workers", *positive_int, integer=True)
     check_key(cfg, "generation.batch_size", *positive_int, integer=True)
     check_key(cfg, "seed", lambda v: 0 <= v < 2**32, "0..4294967295", integer=True)

@@ -152,6 +152,9 @@ def _trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra_cal
         from matgns.checkpoint_io import AtomicCheckpointIO
 
         overrides["plugins"] = [AtomicCheckpointIO()]
+    from matgns.callbacks import ValidateAtEnd
+
+    callbacks.append(ValidateAtEnd())  # every fit ends validated, so its metrics and best checkpoint exist
     trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks + extra_callbacks, **overrides)
     return trainer, loggers
 
@@ -205,6 +208,10 @@ def fit_stage(cfg: DictConfig, module, datamodule, output_dir: Path, *, resume: 
     if trainer.is_global_zero:  # under DDP every rank runs this; one writes
         write_json(output_dir / SUMMARY_FILE, summary)
     return summary
+
+
+class FinalCheckError(RuntimeError):
+    """The rollout after training left the box or went non-finite (``final_check_required=true``)."""
 
 
 def final_check(module, datamodule, steps: int) -> dict:
