@@ -106,3 +106,18 @@ def test_a_failed_final_check_fails_the_run_after_writing_it_unless_opted_out(sh
                         run="train/check_optional")  # fmt: skip
     result = run_train(cfg)
     assert result["final_rollout"]["failure"] is not None and "the run still succeeds" in caplog.text
+
+
+def test_baseline_stage_2_says_when_it_starts_from_stage_1s_last_checkpoint(tmp_path, caplog):
+    """Without a validation (hence no best checkpoint) stage 2 starts from stage 1's last one, and says so."""
+    caplog.set_level(logging.INFO, logger="matgns")
+    small = ["model.stage1.data.splits.train.per_value=2", "model.stage1.data.splits.valid.per_value=1",
+             "model.stage1.data.splits.test.per_value=1"]  # fmt: skip
+    cfg = compose_train(tmp_path, tiny(steps=2, logger="none"), "model=baseline", "data=friction",
+                        "model.stage1.max_steps=2", "+trainer.limit_val_batches=0",
+                        "scale.train.checkpoint_every_n_steps=1", *small)  # fmt: skip
+    result = run_train(cfg)
+    stage1 = json.loads((Path(result["output_dir"]) / "stage1" / training.SUMMARY_FILE).read_text())
+    assert not stage1["best_checkpoint"] and result["initialized_from"] == stage1["last_checkpoint"]
+    assert result["initialized_from_kind"] == "last"
+    assert any(r.levelno == logging.WARNING and "LAST checkpoint" in r.getMessage() for r in caplog.records)

@@ -293,9 +293,17 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     module = build_module(cfg, target, keys)
     resume = stage_resume_point(stage2_dir)
     start = stage1["best_checkpoint"] or stage1["last_checkpoint"]
+    if resume is None and not start:
+        raise RuntimeError(f"stage 1 in {stage1_dir} wrote no checkpoint to start stage 2 from (no validation and no "
+                           f"last.ckpt: scale.train.checkpoint_every_n_steps > model.stage1.max_steps?)")  # fmt: skip
     if resume is None:
         load_pretrained(module, start)
-        log.info("stage 2 starts from %s", start)
+        if stage1["best_checkpoint"]:
+            log.info("stage 2 starts from stage 1's best checkpoint %s", start)
+        else:
+            log.warning("stage 2 starts from stage 1's LAST checkpoint %s: stage 1 wrote no best one (no validation "
+                        "with the %s monitor)", start, stage1.get("monitor"))  # fmt: skip
     stage2 = fit_stage(cfg, module, target, stage2_dir, resume=resume, stage="stage2",
-                       info={"initialized_from": start})  # fmt: skip
+                       info={"initialized_from": start,
+                             "initialized_from_kind": "best" if stage1["best_checkpoint"] else "last"})  # fmt: skip
     return {"stage1": stage1, "stage2": stage2, "module": module, "datamodule": target}
