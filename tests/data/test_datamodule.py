@@ -105,6 +105,24 @@ def test_material_normalization_is_fitted_on_distinct_train_values(dataset):
     assert dm3.material_normalization is None and dm3.train_dataset[0]["material"].shape == (0,)
 
 
+def test_resuming_a_checkpoint_of_another_material_normalization_is_refused(dataset):
+    """It used to continue with this run's normalization (a warning only): the material input changed mid-run."""
+    folder, _ = dataset
+    dm = GNSDataModule(folder, num_workers=0, material_keys=("tan_phi",))
+    dm.setup("fit")
+    dm.load_state_dict(dm.state_dict())  # the same normalization: resumes
+    stored = dm.state_dict() | {"material_normalization": {"tan_phi": [0.5, 0.1]}, "materials": [20.0]}
+    with pytest.raises(ValueError, match="normalised the material as") as info:
+        dm.load_state_dict(stored)
+    text = str(info.value)
+    assert "(0.5, 0.1)" in text and str(dm.material_normalization) in text and "'materials': [20.0]" in text
+    assert "another hydra.run.dir" in text and "material_normalization=" in text  # how to go on
+    norm = {"tan_phi": [0.5, 0.1]}
+    given = GNSDataModule(folder, num_workers=0, material_keys=("tan_phi",), material_normalization=norm)
+    given.setup("fit")
+    given.load_state_dict(stored)  # the checkpoint's normalization given: resumes with it
+
+
 def test_n_per_material_keeps_the_first_n_of_each_material(dataset):
     folder, _ = dataset
     dm = GNSDataModule(folder, num_workers=0, n_per_material=2)

@@ -9,6 +9,7 @@ rolls out the ``valid`` split (the ``test`` split if there is no ``valid``), tes
 from __future__ import annotations
 
 import logging
+import math
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -287,14 +288,32 @@ class GNSDataModule(L.LightningDataModule):
         }
 
     def load_state_dict(self, state_dict: dict[str, Any]) -> None:
-        """Resuming: Lightning calls this after ``setup``, so a stored normalization that differs is only
-        reported (pass ``material_normalization=`` to the constructor to reuse a checkpoint's)."""
+        """Resuming: Lightning calls this after ``setup``. A stored material normalization that differs from this
+        data module's is refused: the rest of the run would feed the model other material inputs than it was
+        trained on (pass the checkpoint's as ``material_normalization=`` to resume with it)."""
         norm = state_dict.get("material_normalization")
         if norm is None:
             return
         stored = {k: tuple(float(x) for x in v) for k, v in norm.items()}
         if self.material_normalization is None:
             self.material_normalization = stored
-        elif stored != self.material_normalization:
-            log.warning("checkpoint material normalization %s differs from this data module's %s",
-                        stored, self.material_normalization)  # fmt: skip
+        elif not _same_normalization(stored, self.material_normalization):
+            was = {k: state_dict.get(k) for k in ("material_keys", "materials", "n_per_material")}
+            now = {"material_keys": list(self.material_keys), "materials": self.materials,
+                   "n_per_material": self.n_per_material}  # fmt: skip
+            raise ValueError(
+                f"the checkpoint being resumed normalised the material as {stored}, this run's data gives "
+                f"{self.material_normalization} (its selection {was}, this run's {now}): resuming would change "
+                f"what the model's material input means mid-run. Resume with the data selection it was trained on "
+                f"(data, material=, data.n_per_material), or start a new run in another hydra.run.dir, from its "
+                f"weights if you like (model.pretrained=<that checkpoint>); in code, GNSDataModule("
+                f"material_normalization=<the checkpoint's>) resumes with the checkpoint's normalization"
+            )
+
+
+def _same_normalization(a: Mapping[str, Sequence[float]], b: Mapping[str, Sequence[float]]) -> bool:
+    """The same keys and (mean, std) pairs, up to float rounding."""
+    if set(a) != set(b):
+        return False
+    pairs = [(x, y) for k in a for x, y in zip(a[k], b[k], strict=True)]
+    return all(math.isclose(float(x), float(y), rel_tol=1e-9, abs_tol=1e-12) for x, y in pairs)
