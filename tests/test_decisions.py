@@ -72,7 +72,7 @@ def test_a_run_shorter_than_one_validation_interval_validates_at_its_end(shared)
     """``model=film data=cohesion scale.train.adapt_max_steps=60`` (interval 1000) used to end with no validation,
     no best checkpoint and a KeyError for optimized_metric: every run now validates after its last step."""
     result = run_train(compose_train(shared, tiny(steps=4, val_every=10, logger="none"), run="train/short"))
-    assert result["global_step"] == 4
+    assert result["global_step"] == 4 and result["validation_split"] == "valid"
     assert "val/rollout_mse" in result["metrics"] and result["best_score"] is not None
     assert Path(result["best_checkpoint"]).name == "best-4.ckpt" and Path(result["best_checkpoint"]).is_file()
     assert optimized_metric(result, "val/rollout_mse", required=True) == pytest.approx(result["best_score"])

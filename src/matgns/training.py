@@ -189,6 +189,7 @@ def fit_stage(cfg: DictConfig, module, datamodule, output_dir: Path, *, resume: 
         "material": datamodule.materials,
         "n_per_material": datamodule.n_per_material,
         "window": {"kind": datamodule.window_kind, "bound": datamodule.window_bound},
+        "validation_split": getattr(datamodule, "val_split", None),  # test when the data has no valid split
         **counts,
         "global_step": int(trainer.global_step),
         "epochs": int(trainer.current_epoch),

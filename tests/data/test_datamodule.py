@@ -222,8 +222,8 @@ def test_validation_falls_back_to_test(tmp_path, caplog):
     dm = GNSDataModule(tmp_path, num_workers=0)
     with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
         dm.setup("fit")
-    assert "no valid split" in caplog.text
-    assert dm.val_dataset.names == ["traj_00000"] and len(dm.val_dataset) == 1
+    assert "no valid split" in caplog.text and "model selection" in caplog.text and "not held out" in caplog.text
+    assert dm.val_dataset.names == ["traj_00000"] and len(dm.val_dataset) == 1 and dm.val_split == "test"
 
 
 def test_clear_errors(tmp_path, dataset):

@@ -3,7 +3,8 @@
 ``dataset_dir`` holds ``metadata.json`` and the split files, either matgns HDF5 (``train.h5``,
 ``valid.h5``, ``test.h5``) or the reference format (``train.npz``, ...; detected by suffix, HDF5 first).
 Training uses ``OneStepDataset`` over the train split within a window (``full`` or ``early``); validation
-rolls out the ``valid`` split (the ``test`` split if there is no ``valid``), testing the ``test`` split.
+rolls out the ``valid`` split (the ``test`` split if there is no ``valid``: a warning says that model selection
+then sees the test data, and ``val_split`` records it), testing the ``test`` split.
 """
 
 from __future__ import annotations
@@ -120,6 +121,7 @@ class GNSDataModule(L.LightningDataModule):
         self.train_dataset: OneStepDataset | None = None
         self.val_dataset: TrajectoryDataset | None = None
         self.test_dataset: TrajectoryDataset | None = None
+        self.val_split: str | None = None  # the split validation rolls out: valid, else test (set up by ``setup``)
 
     # ------------------------------------------------------------------------------------------ files
 
@@ -214,7 +216,11 @@ class GNSDataModule(L.LightningDataModule):
         if self.val_dataset is None:
             split = "valid" if "valid" in self.split_paths else "test"
             if split == "test":
-                log.warning("%s has no valid split: validating on the test split", self.dataset_dir)
+                log.warning("%s has no valid split: validation rolls out the TEST split, so model selection (the best "
+                            "checkpoint, early stopping, the optimized metric) sees the test data and its test "
+                            "metrics are not held out; generate a valid split to keep them apart",
+                            self.dataset_dir)  # fmt: skip
+            self.val_split = split
             self.val_dataset = self.trajectory_dataset(split)
             log.info("val: %d trajectories from %s", len(self.val_dataset), self.split_paths[split])
         if self.test_dataset is None and stage in (None, "test", "predict"):
