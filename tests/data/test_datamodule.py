@@ -17,8 +17,9 @@ from matgns.data.trajectory import SAND_TYPE, Trajectory
 FRAME_DT = 0.01
 
 
-def make_dataset(folder, splits=None, dim=2):
-    """train: 3 trajectories at 20 deg then 3 at 40 deg, then 1 more at 20 deg; valid/test: one per angle."""
+def make_dataset(folder, splits=None, dim=2, frames=None):
+    """train: 3 trajectories at 20 deg then 3 at 40 deg, then 1 more at 20 deg; valid/test: one per angle.
+    ``frames``: {split: [frames of each trajectory]} (default 16 each)."""
     splits = splits or {"train": [20.0] * 3 + [40.0] * 3 + [20.0], "valid": [20.0, 40.0], "test": [30.0]}
     rng = np.random.default_rng(0)
     all_trajs = {}
@@ -27,7 +28,7 @@ def make_dataset(folder, splits=None, dim=2):
         for k, phi in enumerate(angles):
             n = 4 + k  # graphs of different sizes
             x0 = rng.uniform(0.1, 0.4, size=(n, 2))
-            t = np.arange(16)[:, None, None]
+            t = np.arange((frames or {}).get(split, [16] * len(angles))[k])[:, None, None]
             trajs.append(Trajectory(
                 name=f"traj_{k:05d}", positions=x0[None] - 1e-4 * t**2 * np.array([0.0, 1.0]),
                 particle_type=np.full(n, SAND_TYPE), material={"friction_angle": phi, "cohesion": 100.0},
@@ -224,6 +225,22 @@ def test_validation_falls_back_to_test(tmp_path, caplog):
         dm.setup("fit")
     assert "no valid split" in caplog.text and "model selection" in caplog.text and "not held out" in caplog.text
     assert dm.val_dataset.names == ["traj_00000"] and len(dm.val_dataset) == 1 and dm.val_split == "test"
+
+
+def test_a_rollout_batch_of_unequal_trajectories_is_cut_to_the_shortest_and_says_so(tmp_path, caplog):
+    make_dataset(tmp_path, splits={"train": [20.0, 40.0], "valid": [20.0, 40.0]}, frames={"valid": [16, 12]})
+    dm = GNSDataModule(tmp_path, num_workers=0, rollout_batch_size=2)
+    dm.setup("fit")
+    with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
+        batch = next(iter(dm.val_dataloader()))
+    assert batch["positions"].shape[0] == 12 and batch["num_frames"].tolist() == [16, 12]
+    assert "12 to 16 frames" in caplog.text and "rollout_batch_size=1 keeps every frame" in caplog.text
+    caplog.clear()
+    one = GNSDataModule(tmp_path, num_workers=0, rollout_batch_size=1)
+    one.setup("fit")
+    with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
+        assert [b["positions"].shape[0] for b in one.val_dataloader()] == [16, 12]
+    assert "cut to its shortest" not in caplog.text
 
 
 def test_clear_errors(tmp_path, dataset):

@@ -277,10 +277,23 @@ class GNSDataModule(L.LightningDataModule):
         return self._loader(self._need(self.train_dataset, "train_dataloader"), self.batch_size, shuffle=True)
 
     def val_dataloader(self) -> DataLoader:
-        return self._loader(self._need(self.val_dataset, "val_dataloader"), self.rollout_batch_size, shuffle=False)
+        dataset = self._need(self.val_dataset, "val_dataloader")
+        self._report_truncation(dataset, "validation")
+        return self._loader(dataset, self.rollout_batch_size, shuffle=False)
 
     def test_dataloader(self) -> DataLoader:
-        return self._loader(self._need(self.test_dataset, "test_dataloader"), self.rollout_batch_size, shuffle=False)
+        dataset = self._need(self.test_dataset, "test_dataloader")
+        self._report_truncation(dataset, "test")
+        return self._loader(dataset, self.rollout_batch_size, shuffle=False)
+
+    def _report_truncation(self, dataset: TrajectoryDataset, what: str) -> None:
+        """A batch of trajectories is cut to its shortest (``collate_graphs``): say so when lengths differ."""
+        counts = dataset.frame_counts()
+        if self.rollout_batch_size > 1 and len(set(counts)) > 1:
+            log.warning("%s trajectories have %d to %d frames and loader.rollout_batch_size=%d: each batch of them is "
+                        "cut to its shortest, so longer ones are rolled out and scored on fewer frames; "
+                        "loader.rollout_batch_size=1 keeps every frame", what, min(counts), max(counts),
+                        self.rollout_batch_size)  # fmt: skip
 
     def state_dict(self) -> dict[str, Any]:
         """Stored in Lightning checkpoints: the material normalization and the data set-up."""

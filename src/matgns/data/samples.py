@@ -631,6 +631,11 @@ class TrajectoryDataset(_SplitDataset):
     def __len__(self) -> int:
         return len(self.trajectory_ids)
 
+    def frame_counts(self) -> list[int]:
+        """The frames each item holds (after ``max_frames``), without reading positions."""
+        cap = self.max_frames if self.max_frames is not None else math.inf
+        return [int(min(self.source.num_frames(i), cap)) for i in self.trajectory_ids]
+
     def __getitem__(self, index: int) -> dict[str, Any]:
         k = int(index)
         if k < 0:
