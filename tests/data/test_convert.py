@@ -47,6 +47,7 @@ def test_hdf5_npz_hdf5_round_trip_keeps_positions_and_friction(tmp_path):
         for original, copy in zip(trajs["train"], store, strict=True):
             assert np.array_equal(copy.positions, original.positions)
             assert copy.material["friction_angle"] == pytest.approx(original.material["friction_angle"], abs=1e-9)
+            assert copy.scene["inferred"] == "L0,H0,g"  # the reference format has no scene: what was assumed stays
     assert json.loads((tmp_path / "back" / "metadata.json").read_text())["vel_std"] == pytest.approx(
         json.loads((tmp_path / "ours" / "metadata.json").read_text())["vel_std"]
     )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import logging
 import math
 import zipfile
 from pathlib import Path
@@ -68,6 +69,30 @@ def test_reference_round_trip_and_reference_loader_semantics(tmp_path: Path) -> 
         assert got.scene["frame_dt"] == 0.0025 and got.scene["g"] == 9.81
         assert got.scene["L0"] == pytest.approx(float(np.ptp(moving[:, 0])))
         assert got.scene["H0"] == pytest.approx(float(np.ptp(moving[:, 1])))
+
+
+def test_assumed_scene_values_are_logged_and_recorded(tmp_path: Path, caplog) -> None:
+    """A reference file has no H0, L0 or g: what is assumed moves t / tau_c (the early window), so it is said once per
+    file and kept in each trajectory's scene; values given as scene_defaults are not assumed."""
+    trajs = [make_traj(f"simulation_trajectory_{i}", seed=i) for i in range(3)]
+    path = export_npz(trajs, tmp_path / "train.npz", metadata=metadata_for(trajs))
+    with caplog.at_level(logging.WARNING, logger="matgns.data.npz_format"):
+        loaded = load_npz(path, allow_pickle=True)
+    assert all(t.scene["inferred"] == "L0,H0,g" for t in loaded)
+    (record,) = [r for r in caplog.records if "assumed" in r.getMessage()]
+    text = record.getMessage()
+    assert str(path) in text and "g = 9.81 m/s^2 for 3 of 3 trajectories" in text and "scene_defaults" in text
+    caplog.clear()
+    with caplog.at_level(logging.WARNING, logger="matgns.data.npz_format"):
+        partial = load_npz(path, allow_pickle=True, scene_defaults={"H0": 0.3, "g": 9.8})
+    assert all(t.scene["inferred"] == "L0" and t.scene["g"] == 9.8 for t in partial)
+    assert "L0 (initial width" in caplog.text and "H0 (" not in caplog.text
+    caplog.clear()
+    with caplog.at_level(logging.WARNING, logger="matgns.data.npz_format"):
+        given = load_npz(path, allow_pickle=True, scene_defaults={"H0": 0.3, "L0": 0.15, "g": 9.81})
+    assert all("inferred" not in t.scene for t in given) and "assumed" not in caplog.text
+    plain = load_npz(export_npz(trajs, tmp_path / "plain.npz", format="plain"))  # stores its scenes: none assumed
+    assert all("inferred" not in t.scene for t in plain)
 
 
 def test_plain_round_trip_is_exact_and_pickle_free(tmp_path: Path) -> None:

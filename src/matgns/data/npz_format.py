@@ -15,6 +15,7 @@ export holds only one trajectory in memory.
 from __future__ import annotations
 
 import json
+import logging
 import math
 import os
 import pickle
@@ -43,7 +44,10 @@ __all__ = [
 MATERIAL_FEATURES = ("tan_phi", "friction_angle", "cohesion", "none")
 EXPORT_FORMATS = ("reference", "plain")
 _PLAIN_FIELDS = ("positions", "particle_type", "material_property", "info")
+log = logging.getLogger(__name__)
+
 DEFAULT_G = 9.81
+INFERRED_SCENE_KEYS = ("L0", "H0", "g")  # what a file without scene values gets assumed (see _infer_scene)
 # What reading a damaged archive member can raise: bad CRC / zip structure, truncated data, a broken .npy
 # header, and (with allow_pickle) whatever unpickling garbage raises.
 _READ_ERRORS = (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error, pickle.UnpicklingError, AttributeError,
@@ -318,7 +322,8 @@ def _infer_scene(
     defaults: Mapping[str, Any],
     where: str,
 ) -> dict[str, Any]:
-    """Scene dict: frame_dt from metadata dt, H0/L0 from the initial extents of the moving particles."""
+    """Scene dict: frame_dt from metadata dt, H0/L0 from the initial extents of the moving particles, g = 9.81,
+    each unless ``defaults`` gives it; the values assumed are listed in ``scene["inferred"]`` ("L0,H0,g")."""
     scene: dict[str, Any] = dict(defaults)
     if "frame_dt" not in scene:
         if metadata is None or "dt" not in metadata:
@@ -329,10 +334,25 @@ def _infer_scene(
     moving = pt != KINEMATIC_TYPE
     x0 = pos[0][moving] if moving.any() else pos[0]
     extent = x0.max(axis=0) - x0.min(axis=0)
+    inferred = [key for key in INFERRED_SCENE_KEYS if key not in scene]
     scene.setdefault("L0", float(extent[0]))
     scene.setdefault("H0", float(extent[-1]))
     scene.setdefault("g", DEFAULT_G)
+    if inferred:
+        scene["inferred"] = ",".join(inferred)
     return scene
+
+
+def _report_inferred(path: Path, inferred: dict[str, int], total: int) -> None:
+    """One log line per file: which scene values were assumed, how, and for how many trajectories."""
+    if not inferred:
+        return
+    how = {"L0": "L0 (initial width of the non-kinematic particles)", "H0": "H0 (their initial height)",
+           "g": f"g = {DEFAULT_G} m/s^2"}  # fmt: skip
+    parts = ", ".join(f"{how[k]} for {n}" for k, n in inferred.items())
+    log.warning("%s: the file gives no scene values, so %s of %d trajectories are assumed (H0 and g set tau_c = "
+                "sqrt(H0 / g), hence t / tau_c and the early window); recorded as scene['inferred']; pass "
+                "scene_defaults={'H0': ..., 'L0': ..., 'g': ...} to set them", path, parts, total)  # fmt: skip
 
 
 def _resolve_metadata(
@@ -459,32 +479,46 @@ def _iter_entries(
                 raise DatasetError(f"{where}: entry '{key}' must be a JSON object with 'material' and 'scene' objects")
             return info
 
-        for name, fields in _group_keys(keys):
-            if fields is not None:  # plain format
-                where = f"{path}: trajectory '{name}'"
-                info = info_of(where, fields.get("info"))
-                prop = get(fields.get("material_property")) if material_feature != "none" else None
-                pos, pt, value = _validate(
-                    where, get(fields.get("positions")), get(fields.get("particle_type")), prop, min_frames
-                )
-                _check_dim(where, pos, meta)
-                material = info.get("material") or _material_from_property(value, material_feature)
-                scene = info.get("scene") or _infer_scene(pos, pt, meta, defaults, where)
-                yield Trajectory(name=name, positions=pos, particle_type=pt, material=material, scene=scene)
-                continue
-            for traj_name, item in _reference_items(name, get(name)):
-                where = f"{path}: entry '{traj_name}'"
-                parts = _tuple_parts(where, item)
-                prop = parts[2] if len(parts) == 3 and material_feature != "none" else None
-                pos, pt, value = _validate(where, parts[0], parts[1], prop, min_frames)
-                _check_dim(where, pos, meta)
-                yield Trajectory(
-                    name=traj_name,
-                    positions=pos,
-                    particle_type=pt,
-                    material=_material_from_property(value, material_feature),
-                    scene=_infer_scene(pos, pt, meta, defaults, where),
-                )
+        inferred: dict[str, int] = {}
+        total = 0
+
+        def scene_of(pos: np.ndarray, pt: np.ndarray, where: str) -> dict[str, Any]:
+            scene = _infer_scene(pos, pt, meta, defaults, where)
+            for key in filter(None, str(scene.get("inferred", "")).split(",")):
+                inferred[key] = inferred.get(key, 0) + 1
+            return scene
+
+        try:
+            for name, fields in _group_keys(keys):
+                if fields is not None:  # plain format
+                    where = f"{path}: trajectory '{name}'"
+                    info = info_of(where, fields.get("info"))
+                    prop = get(fields.get("material_property")) if material_feature != "none" else None
+                    pos, pt, value = _validate(
+                        where, get(fields.get("positions")), get(fields.get("particle_type")), prop, min_frames
+                    )
+                    _check_dim(where, pos, meta)
+                    material = info.get("material") or _material_from_property(value, material_feature)
+                    scene = info.get("scene") or scene_of(pos, pt, where)
+                    total += 1
+                    yield Trajectory(name=name, positions=pos, particle_type=pt, material=material, scene=scene)
+                    continue
+                for traj_name, item in _reference_items(name, get(name)):
+                    where = f"{path}: entry '{traj_name}'"
+                    parts = _tuple_parts(where, item)
+                    prop = parts[2] if len(parts) == 3 and material_feature != "none" else None
+                    pos, pt, value = _validate(where, parts[0], parts[1], prop, min_frames)
+                    _check_dim(where, pos, meta)
+                    total += 1
+                    yield Trajectory(
+                        name=traj_name,
+                        positions=pos,
+                        particle_type=pt,
+                        material=_material_from_property(value, material_feature),
+                        scene=scene_of(pos, pt, where),
+                    )
+        finally:  # also when the reader stops early: what was assumed so far
+            _report_inferred(path, inferred, total)
 
 
 def _check_dim(where: str, pos: np.ndarray, meta: Mapping[str, Any] | None) -> None:
