@@ -4,6 +4,7 @@ and a damaged finished dataset refused by the loader (file and trajectory named)
 from __future__ import annotations
 
 import json
+import logging
 import os
 import random
 import shutil
@@ -176,14 +177,17 @@ def test_sigkill_during_writes_then_resume_gives_the_uninterrupted_dataset(tmp_p
     assert_same_dataset(out, reference)
 
 
-def test_resume_after_a_partial_batch_keeps_its_part_and_matches(tmp_path, reference, monkeypatch):
+def test_resume_after_a_partial_batch_keeps_its_part_and_matches(tmp_path, reference, monkeypatch, caplog):
     """A batch killed between its two part writes: the rerun simulates that batch (same batch, same numbers)
     but keeps the finished part on disk; parts in the batch-of-1 layout are refused."""
     out = tmp_path / f"{NAME}_cpu"
     data, mpm = plan_dicts(tmp_path)
+    caplog.set_level(logging.INFO, logger="matgns")
     written = generation.simulate_parts(data, mpm, out, workers=1, batch_size=2, progress=False, shard=0,
                                         num_shards=4)  # fmt: skip
     assert written == ["train/traj_00000", "train/traj_00001"]
+    # The return mapping's apex fallbacks are counted: none here, and the run says so.
+    assert "return mapping: 0 apex fallbacks (no admissible active set) in the 2 trajectories" in caplog.text
     (out / "parts" / "train" / "traj_00001.h5").unlink()  # as if killed after the first part of the batch
     kept = out / "parts" / "train" / "traj_00000.h5"
     kept_mtime = kept.stat().st_mtime_ns

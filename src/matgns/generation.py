@@ -175,9 +175,11 @@ def _die_with_parent() -> None:
             pass
 
 
-def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str | None, list[str]]) -> list[str]:
+def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str | None, list[str]],
+                    ) -> tuple[list[str], int]:  # fmt: skip
     """Worker: simulate a batch of scenes in one solver; write each of the ``missing`` ones as an atomic part
-    file (a part already on disk is kept: a rerun never rewrites finished work). Returns the written ones."""
+    file (a part already on disk is kept: a rerun never rewrites finished work). Returns the written ones and
+    their return-mapping apex fallbacks (point-steps)."""
     from matgns.mpm.solver import MPMSolver
     from matgns.mpm.warp_setup import init_warp
 
@@ -185,13 +187,14 @@ def _simulate_batch(job: tuple[list[TrajectorySpec], SolverConfig, str, str | No
     init_warp(cache_dir)
     solver = MPMSolver([s.scene for s in specs], [s.material for s in specs], config)
     frames = solver.run()
-    written = []
+    written, fallbacks = [], 0
     for spec, traj in zip(specs, solver.trajectories(frames, [s.name for s in specs])):
         key = f"{spec.split}/{spec.name}"
         if key in missing:
             write_part(Path(parts_root) / spec.split, traj)
             written.append(key)
-    return written
+            fallbacks += int(traj.scene["return_mapping_fallbacks"])
+    return written, fallbacks
 
 
 def _existing_complete(path: Path, digest: str) -> bool:
@@ -411,16 +414,24 @@ def _simulate_locked(plan: _Plan, *, workers: int, cache_dir: str | os.PathLike[
     bar = tqdm(total=len(my_specs), initial=kept, desc=f"mpm {where}{data.get('name', '')}", unit="traj",
                disable=not progress)  # fmt: skip
     written: list[str] = []
+    fallbacks = 0
     if workers <= 1 or len(jobs) <= 1:
         for job in jobs:
-            written += _simulate_batch(job)
+            done, count = _simulate_batch(job)
+            written += done
+            fallbacks += count
             bar.update(len(job[4]))
     else:
         with mp.get_context("spawn").Pool(min(workers, len(jobs)), initializer=_die_with_parent) as pool:
-            for done in pool.imap_unordered(_simulate_batch, jobs):
+            for done, count in pool.imap_unordered(_simulate_batch, jobs):
                 written += done
+                fallbacks += count
                 bar.update(len(done))
     bar.close()
+    if written:
+        (log.warning if fallbacks else log.info)(
+            "%sreturn mapping: %d apex fallbacks (no admissible active set) in the %d trajectories simulated now; "
+            "each trajectory's scene records its return_mapping_fallbacks", where, fallbacks, len(written))
     return written
 
 

@@ -221,13 +221,16 @@ def stencil_position(st: Stencil, a: int, b: int, grid: GridSpec) -> wp.vec2:
 @wp.func
 def constitutive_update(
     p: int,
+    s: int,
     vel_grad: wp.mat22,
     dt: float,
     sp: SceneParams,
     stress: wp.array(dtype=wp.vec4),
     volume: wp.array(dtype=float),
+    fallbacks: wp.array(dtype=int),
 ) -> wp.vec4:
-    """Jaumann-rotated elastic trial stress from the strain increment, return mapping, volume update."""
+    """Jaumann-rotated elastic trial stress from the strain increment, return mapping (its apex fallbacks counted
+    in ``fallbacks[s]``, s the scene), volume update."""
     de = 0.5 * (vel_grad + wp.transpose(vel_grad)) * dt  # plane strain: d eps_zz = 0
     spin = 0.5 * (vel_grad - wp.transpose(vel_grad)) * dt
     sig = stress[p]
@@ -236,7 +239,8 @@ def constitutive_update(
     tr = de[0, 0] + de[1, 1]
     sig2 = sig2 + sp.lam * tr * wp.identity(n=2, dtype=float) + 2.0 * sp.shear * de
     trial = wp.vec4(sig2[0, 0], sig2[1, 1], 0.5 * (sig2[0, 1] + sig2[1, 0]), sig[3] + sp.lam * tr)
-    new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear))
+    new_sig = plane_strain_return(trial, sp.sin_phi, sp.sin_psi, sp.k_mc, sp.tension, sp.lam / (2.0 * sp.shear),
+                                  fallbacks, s)  # fmt: skip
     stress[p] = new_sig
     volume[p] = volume[p] * wp.determinant(wp.identity(n=2, dtype=float) + vel_grad * dt)
     return new_sig
@@ -334,6 +338,7 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         volume: wp.array(dtype=float),
         mass: wp.array(dtype=float),
         grid_f: wp.array(dtype=wp.vec2),
+        fallbacks: wp.array(dtype=int),
     ):
         """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes."""
         p = wp.tid()
@@ -347,7 +352,7 @@ def particle_kernels(shape: int) -> SimpleNamespace:
             for b in range(SUPPORT):
                 vel_grad = vel_grad + wp.outer(grid_v[stencil_node(st, a, b, s, grid)], stencil_grad(st, a, b, grid))
         sp = scenes[s]
-        new_sig = constitutive_update(p, vel_grad, dt, sp, stress, volume)
+        new_sig = constitutive_update(p, s, vel_grad, dt, sp, stress, volume, fallbacks)
         scatter_force(st, s, new_sig, volume[p], mass[p], sp.gravity * gravity_scale, grid, grid_f)
 
     @wp.kernel(module=module)
@@ -367,6 +372,7 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         stress: wp.array(dtype=wp.vec4),
         volume: wp.array(dtype=float),
         bad_particle: wp.array(dtype=int),
+        fallbacks: wp.array(dtype=int),
     ):
         """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (USL)."""
         p = wp.tid()
@@ -403,7 +409,7 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         x[p] = x_new
         new_sig = stress[p]
         if with_stress == 1:
-            new_sig = constitutive_update(p, vel_grad, dt, scenes[s], stress, volume)
+            new_sig = constitutive_update(p, s, vel_grad, dt, scenes[s], stress, volume, fallbacks)
         finite = wp.isfinite(x_new[0]) and wp.isfinite(x_new[1]) and wp.isfinite(new_sig[0]) and wp.isfinite(new_sig[1])
         inside = x_new[0] >= 0.0 and x_new[0] <= grid.length_x and x_new[1] >= 0.0 and x_new[1] <= grid.length_y
         if not (finite and inside):

@@ -232,8 +232,8 @@ def mohr_coulomb_return(
                     res = try_active_set(s_tr, a, b, c, 3, sin_phi, sin_psi, k_mc, t, lam_over_2g, scale)
                     if res.active > 0:
                         return res
-    # No admissible active set (should not happen; counted by the tests): fall back to the hydrostatic state
-    # at the tip of the elastic domain, which is always admissible.
+    # No admissible active set (should not happen; counted by the tests, and by the solver per scene, which
+    # reports it): fall back to the hydrostatic state at the tip of the elastic domain, always admissible.
     res.stress = wp.vec3d(t, t, t)
     res.dlam = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
     res.active = FALLBACK
@@ -242,9 +242,19 @@ def mohr_coulomb_return(
 
 @wp.func
 def plane_strain_return(
-    sig: wp.vec4, sin_phi: float, sin_psi: float, k_mc: float, t: float, lam_over_2g: float
+    sig: wp.vec4,
+    sin_phi: float,
+    sin_psi: float,
+    k_mc: float,
+    t: float,
+    lam_over_2g: float,
+    fallbacks: wp.array(dtype=int),
+    slot: int,
 ) -> wp.vec4:
-    """Return (sxx, syy, sxy, szz) keeping the principal directions (closed-form 2x2 eigen-decomposition)."""
+    """Return (sxx, syy, sxy, szz) keeping the principal directions (closed-form 2x2 eigen-decomposition).
+
+    Each apex fallback (no admissible active set) adds 1 to ``fallbacks[slot]`` (the solver: one slot per scene).
+    """
     mean = 0.5 * (sig[0] + sig[1])
     half = 0.5 * (sig[0] - sig[1])
     radius = wp.sqrt(half * half + sig[2] * sig[2])
@@ -273,6 +283,8 @@ def plane_strain_return(
     )
     if res.active == ELASTIC:
         return sig
+    if res.active == FALLBACK:
+        wp.atomic_add(fallbacks, slot, 1)
     out = res.stress
     new_a = float(out[0])
     new_b = float(out[1])
@@ -318,9 +330,10 @@ def plane_strain_return_kernel(
     t: float,
     lam_over_2g: float,
     out: wp.array(dtype=wp.vec4),
+    fallbacks: wp.array(dtype=int),
 ):
     i = wp.tid()
-    out[i] = plane_strain_return(trial[i], sin_phi, sin_psi, k_mc, t, lam_over_2g)
+    out[i] = plane_strain_return(trial[i], sin_phi, sin_psi, k_mc, t, lam_over_2g, fallbacks, 0)
 
 
 def _material_scalars(material) -> tuple[float, float, float, float, float]:
@@ -363,11 +376,12 @@ def return_plane_strain(trial: np.ndarray, material) -> np.ndarray:
     init_warp()
     trial = np.ascontiguousarray(trial, dtype=np.float32).reshape(-1, 4)
     out = wp.zeros(trial.shape[0], dtype=wp.vec4, device="cpu")
+    fallbacks = wp.zeros(1, dtype=int, device="cpu")
     wp.launch(
         plane_strain_return_kernel,
         dim=trial.shape[0],
         inputs=[wp.array(trial, dtype=wp.vec4, device="cpu"), *_material_scalars(material)],
-        outputs=[out],
+        outputs=[out, fallbacks],
         device="cpu",
     )
     return out.numpy()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
@@ -16,6 +17,8 @@ from matgns.mpm.material import MohrCoulomb, cfl_time_step
 from matgns.mpm.scene import ColumnScene
 from matgns.mpm.warp_setup import init_warp, resolve_device
 from matgns.validation import check_ranges
+
+log = logging.getLogger("matgns")
 
 SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
 TRANSFERS = ("flip", "apic")
@@ -192,6 +195,8 @@ class MPMSolver:
         self.grid_v_old = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.grid_v = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.bad = wp.array([self.num_particles], dtype=int, device=d)
+        # Return-mapping apex fallbacks (no admissible active set) per scene, point-steps since the start.
+        self.fallbacks = wp.zeros(len(self.scenes), dtype=int, device=d)
         self.step_count = 0
         # On the CPU the flag is a zero-copy read, so a failure is pinned to its step; a GPU checks per frame.
         self._check_every_step = self.device == "cpu"
@@ -231,7 +236,7 @@ class MPMSolver:
         self._g2p = wp.launch(
             PK.g2p, dim=n, device=d, record_cmd=True,
             inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), 1 - usf, self.grid_v_old,
-                    self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad],
+                    self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad, self.fallbacks],
         )  # fmt: skip
         self._usf = []
         if usf:
@@ -245,7 +250,7 @@ class MPMSolver:
                 wp.launch(
                     PK.stress_and_force, dim=n, device=d, record_cmd=True,
                     inputs=[*particles, self.dt, 1.0, self.grid_v, self.x, self.stress, self.volume, self.mass,
-                            self.grid_f],
+                            self.grid_f, self.fallbacks],
                 ),
             ]  # fmt: skip
 
@@ -347,11 +352,21 @@ class MPMSolver:
                     self._check_particles(frame, frames, f"at step {self.step_count}")
             self._check(frame, frames)
             frames.append(self.positions())
+        counts = self.return_mapping_fallbacks()
+        if counts.any():
+            log.warning("MPM return mapping: no admissible active set in %d point-steps (per scene: %s), each put at "
+                        "the apex (hydrostatic stress = the tension cutoff); recorded as return_mapping_fallbacks in "
+                        "each trajectory's scene", int(counts.sum()), counts.tolist())  # fmt: skip
         return np.stack(frames)
+
+    def return_mapping_fallbacks(self) -> np.ndarray:
+        """Per scene: the point-steps whose return mapping found no admissible active set (the apex fallback)."""
+        return self.fallbacks.numpy().astype(np.int64)
 
     def trajectories(self, frames: np.ndarray, names: Sequence[str]) -> list[Trajectory]:
         """Split the batched frames into one Trajectory per scene."""
         out = []
+        fallbacks = self.return_mapping_fallbacks()
         for k, (scene, material, name) in enumerate(zip(self.scenes, self.materials, names)):
             sl = slice(self.offsets[k], self.offsets[k + 1])
             attrs = scene.attributes() | {
@@ -364,6 +379,7 @@ class MPMSolver:
                 "transfer": self.config.transfer,
                 "damping": self.config.damping,
                 "wall_friction": self.config.wall_friction,
+                "return_mapping_fallbacks": int(fallbacks[k]),
             }
             out.append(
                 Trajectory(
