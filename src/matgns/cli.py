@@ -275,8 +275,8 @@ def sweeper_needs_value() -> bool:
     if not HydraConfig.initialized():
         return False
     hydra_cfg = HydraConfig.get()
-    return hydra_cfg.mode == RunMode.MULTIRUN and not str(hydra_cfg.sweeper.get("_target_", "")).endswith(
-        "BasicSweeper")  # fmt: skip
+    basic = str(hydra_cfg.sweeper.get("_target_", "")).endswith("BasicSweeper")  # runs jobs, reads no value
+    return hydra_cfg.mode == RunMode.MULTIRUN and not basic
 
 
 def optimized_metric(summary: dict, name: str | None, required: bool = False) -> float | None:

@@ -110,11 +110,10 @@ class SolverConfig:
         ratio = self.frame_dt / self.dt
         steps = round(ratio)
         if steps < 1 or abs(ratio - steps) > 1e-9 * ratio:
-            # The nearest divisors frame_dt / n on either side that stay under the limit (n >= 1).
+            # The nearest divisors frame_dt / n on either side that stay under the limit (the smaller one always:
+            # it is below dt).
             nearest = [(self.frame_dt / n, n) for n in sorted({max(1, math.floor(ratio)), math.ceil(ratio)})
                        if self.frame_dt / n <= limit]  # fmt: skip
-            if not nearest:
-                nearest = [(self.frame_dt / math.ceil(ratio + 1), math.ceil(ratio + 1))]
             options = " or ".join(f"{value:.6g} s ({n} steps per frame)" for value, n in reversed(nearest))
             raise ValueError(
                 f"mpm.dt={self.dt:.6g} s does not divide mpm.frame_dt={self.frame_dt:.6g} s ({ratio:.4g} steps per "
