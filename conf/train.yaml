@@ -10,7 +10,7 @@ defaults:
   - window: full
   - model: gns
   - trainer: default
-  - logger: default        # csv + wandb (offline unless WANDB_API_KEY is set and logger.wandb.offline=false)
+  - logger: default        # csv + wandb (offline unless logger.wandb.offline=false and wandb has credentials)
   - callbacks: default
   - debug: null            # fdr (fast_dev_run) | overfit | limit
   - optional experiment: null
@@ -31,7 +31,7 @@ generation:            # used only when the dataset has to be generated first (s
 progress: true
 loader:
   batch_size: ${scale.train.batch_size}
-  rollout_batch_size: 1
+  rollout_batch_size: 1    # > 1: a batch of trajectories is cut to its shortest (a warning says so when they differ)
   num_workers: ${scale.train.num_workers}
   n_per_material: ${data.n_per_material}
   rollout_max_frames: null
@@ -50,7 +50,11 @@ ablation:
   decoder: false
 # The name of this run's point in a study (experiment=paper_*; set by the sweeper, names the job folder).
 study_point: null
-# After training: a rollout of the first validation trajectory must stay finite and inside the box.
+# After training: a rollout of the first validation trajectory must stay finite and inside the box (0: no check).
 final_check_steps: 100
-# The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default.
+# A failed final check fails the run (an error, exit 1, after the checkpoints and summary are written);
+# false: it is only recorded (train_summary.json final_rollout) and warned.
+final_check_required: true
+# The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default. Required only
+# when a sweeper reads it (Optuna); otherwise a metric that was not logged is a warning.
 optimized_metric: val/rollout_mse

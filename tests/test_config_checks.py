@@ -75,6 +75,7 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["mpm.material.poisson_ratio=0.5"], "mpm.material.poisson_ratio", "0.5", "(0, 0.5)"),
     (["mpm.material.poisson_ratio=0"], "mpm.material.poisson_ratio", "0", "(0, 0.5)"),
     (["mpm.dt=0.01"], "mpm.dt", "0.01", "CFL limit dx/c_p = 0.0006464 s"),
+    (["mpm.dt=6e-4"], "mpm.dt", "0.0006", "nearest 0.0005 s (5 steps per frame)"),  # it was rounded to 5e-4
     (["mpm.courant=1.5"], "mpm.courant", "1.5", "(0, 1]"),
     (["mpm.num_frames=4"], "mpm.num_frames", "4", ">= 6 to train"),
     (["mpm.particles_per_cell=0"], "mpm.particles_per_cell", "0", ">= 1"),
@@ -86,6 +87,11 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["window=early", "window.bound=0"], "window.bound", "0", "> 0"),
     (["window=early", "window.bound=-1.5"], "window.bound", "-1.5", "> 0"),
     (["window.kind=late"], "window.kind", "late", "full, early"),
+    (["window.bound=1.0"], "window.bound", "1.0", "used only by window=early"),  # window=full ignored it
+    (["~window"], "window", "None", "window=full or window=early"),  # it fell back to full
+    (["ablation.layers=1"], "ablation.layers", "1", "used only by model=finetune"),  # a pretraining ignored it
+    (["model=film", "data=friction", "ablation.encoder=true"], "ablation.encoder", "True", "model=finetune"),
+    (["model=baseline", "data=friction", "ablation.blocks=[0]"], "ablation.blocks", "[0]", "model=finetune"),
     (["model=finetune", "ablation.layers=3"], "ablation.layers", "3", "1..2"),
     (["model=finetune", "ablation.layers=0"], "ablation.layers", "0", "1..2"),
     (["model=finetune", "ablation.blocks=[2]"], "ablation.blocks", "[2]", "0..1"),

@@ -96,13 +96,48 @@ def render_examples(dataset_dir: Path, files: dict[str, Path], count: int) -> li
     return written
 
 
-def offline_wandb(cfg: DictConfig) -> None:
-    """wandb must never hang or fail without network: offline unless a key exists and offline=false."""
+def wandb_credentials() -> str | None:
+    """Where wandb would find an API key: ``WANDB_API_KEY``, else a netrc login for the wandb host (``wandb
+    login`` writes one; ``$NETRC``, else ``~/.netrc`` or ``~/_netrc``); None without either."""
+    import netrc
+    from urllib.parse import urlsplit
+
+    if os.environ.get("WANDB_API_KEY"):
+        return "WANDB_API_KEY"
+    host = urlsplit(os.environ.get("WANDB_BASE_URL") or "https://api.wandb.ai").netloc
+    candidates = [Path(os.environ["NETRC"])] if os.environ.get("NETRC") else [Path("~/.netrc"), Path("~/_netrc")]
+    for path in (p.expanduser() for p in candidates):
+        try:
+            login = netrc.netrc(str(path)).authenticators(host)
+        except (OSError, netrc.NetrcParseError):
+            continue
+        if login and login[2]:
+            return f"the netrc login for {host} in {path}"
+    return None
+
+
+def offline_wandb(cfg: DictConfig, output_dir: Path) -> None:
+    """Decide, and log, whether this run's wandb logger is online: only with ``logger.wandb.offline=false`` and
+    credentials (``wandb_credentials``); without them it logs offline (never hangs without network). The choice
+    is this logger's ``offline`` argument (recorded in the run's config), never ``WANDB_MODE`` for the process."""
     os.environ.setdefault("WANDB_SILENT", "true")
-    if "wandb" in (cfg.get("logger") or {}):
-        if not os.environ.get("WANDB_API_KEY") or cfg.logger.wandb.get("offline", True):
-            cfg.logger.wandb.offline = True
-            os.environ["WANDB_MODE"] = "offline"
+    if not (cfg.get("logger") or {}).get("wandb"):
+        return
+    where = Path(output_dir) / "wandb"
+    mode = os.environ.get("WANDB_MODE")
+    decides = f" (WANDB_MODE={mode} in the environment decides over both)" if mode else ""
+    if cfg.logger.wandb.get("offline", True):
+        log.info("wandb: offline (logger.wandb.offline=true) into %s; `wandb sync` uploads it later%s", where,
+                 decides)  # fmt: skip
+        return
+    source = wandb_credentials()
+    if source is not None:
+        log.info("wandb: online (logger.wandb.offline=false, credentials from %s)%s", source, decides)
+        return
+    cfg.logger.wandb.offline = True
+    log.warning("wandb: logger.wandb.offline=false but no credentials (no WANDB_API_KEY and no netrc login: run "
+                "`wandb login`), so this run logs offline into %s; `wandb sync` uploads it later%s", where,
+                decides)  # fmt: skip
 
 
 def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -> str | None:
@@ -130,7 +165,10 @@ def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -
 
 
 def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None, **overrides):
-    """The GNSDataModule of a train / evaluate config (``loader``, ``window``, ``material_keys``, ``seed``)."""
+    """The GNSDataModule of a train / evaluate config (``loader``, ``window``, ``material_keys``, ``seed``).
+
+    Training configs always have a ``window`` group (``config_checks`` refuses one without); evaluate, invert and
+    analyze only roll out whole trajectories, have none and need none (``full`` is passed, unused)."""
     from matgns.data.datamodule import GNSDataModule
 
     kwargs = OmegaConf.to_container(cfg.loader, resolve=True) if "loader" in cfg else {}
@@ -187,6 +225,14 @@ def run_train(cfg: DictConfig) -> dict:
     write_json(run_dir / training.SUMMARY_FILE, summary)
     print(f"checkpoints: best {summary['best_checkpoint'] or '-'} | last {summary['last_checkpoint'] or '-'}\n"
           f"logs: {run_dir}")  # fmt: skip
+    failure = (summary.get("final_rollout") or {}).get("failure")
+    if failure is not None:
+        text = (f"final check failed: the {cfg.final_check_steps}-step rollout of the first validation trajectory "
+                f"stopped ({failure}); checkpoints and {training.SUMMARY_FILE} are written in {run_dir}")  # fmt: skip
+        if cfg.get("final_check_required", True):
+            raise training.FinalCheckError(f"{text}. final_check_required=false records it without failing the "
+                                           f"run; final_check_steps=0 skips the check")  # fmt: skip
+        log.warning("%s; final_check_required=false: the run still succeeds", text)
     return summary
 
 
@@ -221,14 +267,33 @@ def _baseline_run_dir(cfg: DictConfig) -> Path:
                      f"not ckpt_path={cfg.ckpt_path}")
 
 
-def optimized_metric(summary: dict, name: str | None) -> float | None:
-    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value."""
+def sweeper_needs_value() -> bool:
+    """Whether this job's return value is read: a multirun under a sweeper other than Hydra's basic one (Optuna)."""
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    if not HydraConfig.initialized():
+        return False
+    hydra_cfg = HydraConfig.get()
+    basic = str(hydra_cfg.sweeper.get("_target_", "")).endswith("BasicSweeper")  # runs jobs, reads no value
+    return hydra_cfg.mode == RunMode.MULTIRUN and not basic
+
+
+def optimized_metric(summary: dict, name: str | None, required: bool = False) -> float | None:
+    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value.
+
+    Only a sweeper that reads it (``required``) makes a missing metric an error; otherwise it is logged and
+    None returned, so a finished run is not turned into a failed one."""
     if not name:
         return None
     if summary.get("monitor") == name and summary.get("best_score") is not None:
         return float(summary["best_score"])
     if name not in summary.get("metrics", {}):
-        raise KeyError(f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}")
+        text = f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}"
+        if required:
+            raise KeyError(f"{text}; the sweeper needs it (set optimized_metric to a logged metric)")
+        log.warning("%s; no sweeper reads it, so none is returned", text)
+        return None
     return float(summary["metrics"][name])
 
 

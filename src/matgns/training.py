@@ -130,7 +130,7 @@ def _trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra_cal
 
     from matgns.cli import offline_wandb
 
-    offline_wandb(cfg)
+    offline_wandb(cfg, output_dir)
     loggers, callbacks = [], []
     for c in (cfg.get("logger") or {}).values():
         if c:
@@ -152,6 +152,9 @@ def _trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra_cal
         from matgns.checkpoint_io import AtomicCheckpointIO
 
         overrides["plugins"] = [AtomicCheckpointIO()]
+    from matgns.callbacks import ValidateAtEnd
+
+    callbacks.append(ValidateAtEnd())  # every fit ends validated, so its metrics and best checkpoint exist
     trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks + extra_callbacks, **overrides)
     return trainer, loggers
 
@@ -186,6 +189,7 @@ def fit_stage(cfg: DictConfig, module, datamodule, output_dir: Path, *, resume: 
         "material": datamodule.materials,
         "n_per_material": datamodule.n_per_material,
         "window": {"kind": datamodule.window_kind, "bound": datamodule.window_bound},
+        "validation_split": getattr(datamodule, "val_split", None),  # test when the data has no valid split
         **counts,
         "global_step": int(trainer.global_step),
         "epochs": int(trainer.current_epoch),
@@ -205,6 +209,10 @@ def fit_stage(cfg: DictConfig, module, datamodule, output_dir: Path, *, resume: 
     if trainer.is_global_zero:  # under DDP every rank runs this; one writes
         write_json(output_dir / SUMMARY_FILE, summary)
     return summary
+
+
+class FinalCheckError(RuntimeError):
+    """The rollout after training left the box or went non-finite (``final_check_required=true``)."""
 
 
 def final_check(module, datamodule, steps: int) -> dict:
@@ -286,9 +294,17 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     module = build_module(cfg, target, keys)
     resume = stage_resume_point(stage2_dir)
     start = stage1["best_checkpoint"] or stage1["last_checkpoint"]
+    if resume is None and not start:
+        raise RuntimeError(f"stage 1 in {stage1_dir} wrote no checkpoint to start stage 2 from (no validation and no "
+                           f"last.ckpt: scale.train.checkpoint_every_n_steps > model.stage1.max_steps?)")  # fmt: skip
     if resume is None:
         load_pretrained(module, start)
-        log.info("stage 2 starts from %s", start)
+        if stage1["best_checkpoint"]:
+            log.info("stage 2 starts from stage 1's best checkpoint %s", start)
+        else:
+            log.warning("stage 2 starts from stage 1's LAST checkpoint %s: stage 1 wrote no best one (no validation "
+                        "with the %s monitor)", start, stage1.get("monitor"))  # fmt: skip
     stage2 = fit_stage(cfg, module, target, stage2_dir, resume=resume, stage="stage2",
-                       info={"initialized_from": start})  # fmt: skip
+                       info={"initialized_from": start,
+                             "initialized_from_kind": "best" if stage1["best_checkpoint"] else "last"})  # fmt: skip
     return {"stage1": stage1, "stage2": stage2, "module": module, "datamodule": target}

@@ -17,8 +17,9 @@ from matgns.data.trajectory import SAND_TYPE, Trajectory
 FRAME_DT = 0.01
 
 
-def make_dataset(folder, splits=None, dim=2):
-    """train: 3 trajectories at 20 deg then 3 at 40 deg, then 1 more at 20 deg; valid/test: one per angle."""
+def make_dataset(folder, splits=None, dim=2, frames=None):
+    """train: 3 trajectories at 20 deg then 3 at 40 deg, then 1 more at 20 deg; valid/test: one per angle.
+    ``frames``: {split: [frames of each trajectory]} (default 16 each)."""
     splits = splits or {"train": [20.0] * 3 + [40.0] * 3 + [20.0], "valid": [20.0, 40.0], "test": [30.0]}
     rng = np.random.default_rng(0)
     all_trajs = {}
@@ -27,7 +28,7 @@ def make_dataset(folder, splits=None, dim=2):
         for k, phi in enumerate(angles):
             n = 4 + k  # graphs of different sizes
             x0 = rng.uniform(0.1, 0.4, size=(n, 2))
-            t = np.arange(16)[:, None, None]
+            t = np.arange((frames or {}).get(split, [16] * len(angles))[k])[:, None, None]
             trajs.append(Trajectory(
                 name=f"traj_{k:05d}", positions=x0[None] - 1e-4 * t**2 * np.array([0.0, 1.0]),
                 particle_type=np.full(n, SAND_TYPE), material={"friction_angle": phi, "cohesion": 100.0},
@@ -103,6 +104,24 @@ def test_material_normalization_is_fitted_on_distinct_train_values(dataset):
     dm3 = GNSDataModule(folder, num_workers=0)
     dm3.setup("fit")
     assert dm3.material_normalization is None and dm3.train_dataset[0]["material"].shape == (0,)
+
+
+def test_resuming_a_checkpoint_of_another_material_normalization_is_refused(dataset):
+    """It used to continue with this run's normalization (a warning only): the material input changed mid-run."""
+    folder, _ = dataset
+    dm = GNSDataModule(folder, num_workers=0, material_keys=("tan_phi",))
+    dm.setup("fit")
+    dm.load_state_dict(dm.state_dict())  # the same normalization: resumes
+    stored = dm.state_dict() | {"material_normalization": {"tan_phi": [0.5, 0.1]}, "materials": [20.0]}
+    with pytest.raises(ValueError, match="normalised the material as") as info:
+        dm.load_state_dict(stored)
+    text = str(info.value)
+    assert "(0.5, 0.1)" in text and str(dm.material_normalization) in text and "'materials': [20.0]" in text
+    assert "another hydra.run.dir" in text and "material_normalization=" in text  # how to go on
+    norm = {"tan_phi": [0.5, 0.1]}
+    given = GNSDataModule(folder, num_workers=0, material_keys=("tan_phi",), material_normalization=norm)
+    given.setup("fit")
+    given.load_state_dict(stored)  # the checkpoint's normalization given: resumes with it
 
 
 def test_n_per_material_keeps_the_first_n_of_each_material(dataset):
@@ -204,8 +223,24 @@ def test_validation_falls_back_to_test(tmp_path, caplog):
     dm = GNSDataModule(tmp_path, num_workers=0)
     with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
         dm.setup("fit")
-    assert "no valid split" in caplog.text
-    assert dm.val_dataset.names == ["traj_00000"] and len(dm.val_dataset) == 1
+    assert "no valid split" in caplog.text and "model selection" in caplog.text and "not held out" in caplog.text
+    assert dm.val_dataset.names == ["traj_00000"] and len(dm.val_dataset) == 1 and dm.val_split == "test"
+
+
+def test_a_rollout_batch_of_unequal_trajectories_is_cut_to_the_shortest_and_says_so(tmp_path, caplog):
+    make_dataset(tmp_path, splits={"train": [20.0, 40.0], "valid": [20.0, 40.0]}, frames={"valid": [16, 12]})
+    dm = GNSDataModule(tmp_path, num_workers=0, rollout_batch_size=2)
+    dm.setup("fit")
+    with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
+        batch = next(iter(dm.val_dataloader()))
+    assert batch["positions"].shape[0] == 12 and batch["num_frames"].tolist() == [16, 12]
+    assert "12 to 16 frames" in caplog.text and "rollout_batch_size=1 keeps every frame" in caplog.text
+    caplog.clear()
+    one = GNSDataModule(tmp_path, num_workers=0, rollout_batch_size=1)
+    one.setup("fit")
+    with caplog.at_level(logging.WARNING, logger="matgns.data.datamodule"):
+        assert [b["positions"].shape[0] for b in one.val_dataloader()] == [16, 12]
+    assert "cut to its shortest" not in caplog.text
 
 
 def test_clear_errors(tmp_path, dataset):

@@ -3,12 +3,14 @@
 ``dataset_dir`` holds ``metadata.json`` and the split files, either matgns HDF5 (``train.h5``,
 ``valid.h5``, ``test.h5``) or the reference format (``train.npz``, ...; detected by suffix, HDF5 first).
 Training uses ``OneStepDataset`` over the train split within a window (``full`` or ``early``); validation
-rolls out the ``valid`` split (the ``test`` split if there is no ``valid``), testing the ``test`` split.
+rolls out the ``valid`` split (the ``test`` split if there is no ``valid``: a warning says that model selection
+then sees the test data, and ``val_split`` records it), testing the ``test`` split.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -119,6 +121,7 @@ class GNSDataModule(L.LightningDataModule):
         self.train_dataset: OneStepDataset | None = None
         self.val_dataset: TrajectoryDataset | None = None
         self.test_dataset: TrajectoryDataset | None = None
+        self.val_split: str | None = None  # the split validation rolls out: valid, else test (set up by ``setup``)
 
     # ------------------------------------------------------------------------------------------ files
 
@@ -213,7 +216,11 @@ class GNSDataModule(L.LightningDataModule):
         if self.val_dataset is None:
             split = "valid" if "valid" in self.split_paths else "test"
             if split == "test":
-                log.warning("%s has no valid split: validating on the test split", self.dataset_dir)
+                log.warning("%s has no valid split: validation rolls out the TEST split, so model selection (the best "
+                            "checkpoint, early stopping, the optimized metric) sees the test data and its test "
+                            "metrics are not held out; generate a valid split to keep them apart",
+                            self.dataset_dir)  # fmt: skip
+            self.val_split = split
             self.val_dataset = self.trajectory_dataset(split)
             log.info("val: %d trajectories from %s", len(self.val_dataset), self.split_paths[split])
         if self.test_dataset is None and stage in (None, "test", "predict"):
@@ -270,10 +277,23 @@ class GNSDataModule(L.LightningDataModule):
         return self._loader(self._need(self.train_dataset, "train_dataloader"), self.batch_size, shuffle=True)
 
     def val_dataloader(self) -> DataLoader:
-        return self._loader(self._need(self.val_dataset, "val_dataloader"), self.rollout_batch_size, shuffle=False)
+        dataset = self._need(self.val_dataset, "val_dataloader")
+        self._report_truncation(dataset, "validation")
+        return self._loader(dataset, self.rollout_batch_size, shuffle=False)
 
     def test_dataloader(self) -> DataLoader:
-        return self._loader(self._need(self.test_dataset, "test_dataloader"), self.rollout_batch_size, shuffle=False)
+        dataset = self._need(self.test_dataset, "test_dataloader")
+        self._report_truncation(dataset, "test")
+        return self._loader(dataset, self.rollout_batch_size, shuffle=False)
+
+    def _report_truncation(self, dataset: TrajectoryDataset, what: str) -> None:
+        """A batch of trajectories is cut to its shortest (``collate_graphs``): say so when lengths differ."""
+        counts = dataset.frame_counts()
+        if self.rollout_batch_size > 1 and len(set(counts)) > 1:
+            log.warning("%s trajectories have %d to %d frames and loader.rollout_batch_size=%d: each batch of them is "
+                        "cut to its shortest, so longer ones are rolled out and scored on fewer frames; "
+                        "loader.rollout_batch_size=1 keeps every frame", what, min(counts), max(counts),
+                        self.rollout_batch_size)  # fmt: skip
 
     def state_dict(self) -> dict[str, Any]:
         """Stored in Lightning checkpoints: the material normalization and the data set-up."""
@@ -287,14 +307,32 @@ class GNSDataModule(L.LightningDataModule):
         }
 
     def load_state_dict(self, state_dict: dict[str, Any]) -> None:
-        """Resuming: Lightning calls this after ``setup``, so a stored normalization that differs is only
-        reported (pass ``material_normalization=`` to the constructor to reuse a checkpoint's)."""
+        """Resuming: Lightning calls this after ``setup``. A stored material normalization that differs from this
+        data module's is refused: the rest of the run would feed the model other material inputs than it was
+        trained on (pass the checkpoint's as ``material_normalization=`` to resume with it)."""
         norm = state_dict.get("material_normalization")
         if norm is None:
             return
         stored = {k: tuple(float(x) for x in v) for k, v in norm.items()}
         if self.material_normalization is None:
             self.material_normalization = stored
-        elif stored != self.material_normalization:
-            log.warning("checkpoint material normalization %s differs from this data module's %s",
-                        stored, self.material_normalization)  # fmt: skip
+        elif not _same_normalization(stored, self.material_normalization):
+            was = {k: state_dict.get(k) for k in ("material_keys", "materials", "n_per_material")}
+            now = {"material_keys": list(self.material_keys), "materials": self.materials,
+                   "n_per_material": self.n_per_material}  # fmt: skip
+            raise ValueError(
+                f"the checkpoint being resumed normalised the material as {stored}, this run's data gives "
+                f"{self.material_normalization} (its selection {was}, this run's {now}): resuming would change "
+                f"what the model's material input means mid-run. Resume with the data selection it was trained on "
+                f"(data, material=, data.n_per_material), or start a new run in another hydra.run.dir, from its "
+                f"weights if you like (model.pretrained=<that checkpoint>); in code, GNSDataModule("
+                f"material_normalization=<the checkpoint's>) resumes with the checkpoint's normalization"
+            )
+
+
+def _same_normalization(a: Mapping[str, Sequence[float]], b: Mapping[str, Sequence[float]]) -> bool:
+    """The same keys and (mean, std) pairs, up to float rounding."""
+    if set(a) != set(b):
+        return False
+    pairs = [(x, y) for k in a for x, y in zip(a[k], b[k], strict=True)]
+    return all(math.isclose(float(x), float(y), rel_tol=1e-9, abs_tol=1e-12) for x, y in pairs)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
@@ -16,6 +17,8 @@ from matgns.mpm.material import MohrCoulomb, cfl_time_step
 from matgns.mpm.scene import ColumnScene
 from matgns.mpm.warp_setup import init_warp, resolve_device
 from matgns.validation import check_ranges
+
+log = logging.getLogger("matgns")
 
 SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
 TRANSFERS = ("flip", "apic")
@@ -40,7 +43,8 @@ class SolverConfig:
     FLIP, Cundall damping 0.05, wall friction 0.4, frames every 0.0025 s, 400 frames), except for the walls:
     ``wall_contact="unilateral"`` lets material leave a wall and takes friction from the contact impulse, where
     CB-Geo's ``"bilateral"`` glues nodes to the wall and over-brakes sliding under FLIP (see the README).
-    ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given.
+    ``courant`` scales the CFL limit dx / c_p unless ``dt`` is given; an explicit ``dt`` must divide ``frame_dt``
+    (frame_dt / n) and is never changed (``time_step``).
     """
 
     cell_size: float = 0.025
@@ -89,19 +93,35 @@ class SolverConfig:
                 raise ValueError(f"mpm.{name}={length!r} must be a positive multiple of cell_size={self.cell_size}")
 
     def time_step(self, materials: Sequence[MohrCoulomb]) -> tuple[float, int]:
-        """(dt, steps per frame): dt divides frame_dt exactly and stays under the CFL limit of every material."""
+        """(dt, steps per frame): dt divides frame_dt and stays under the CFL limit of every material.
+
+        ``dt=None``: courant x the limit, rounded down to divide frame_dt. An explicit ``dt`` is never changed: one
+        above the limit, or one that does not divide frame_dt, is an error naming the nearest allowed values.
+        """
         limit = min(cfl_time_step(self.cell_size, m) for m in materials)
-        if self.dt is not None:
-            if self.dt > limit:
-                raise ValueError(
-                    f"mpm.dt={self.dt:.4g} s is above the CFL limit dx/c_p = {limit:.4g} s "
-                    f"(cell {self.cell_size} m, fastest material c_p = {self.cell_size / limit:.4g} m/s)"
-                )
-            target = self.dt
-        else:
-            target = self.courant * limit
-        steps = max(1, math.ceil(self.frame_dt / target - 1e-9))
-        return self.frame_dt / steps, steps
+        if self.dt is None:
+            steps = max(1, math.ceil(self.frame_dt / (self.courant * limit) - 1e-9))
+            return self.frame_dt / steps, steps
+        if self.dt > limit:
+            raise ValueError(
+                f"mpm.dt={self.dt:.4g} s is above the CFL limit dx/c_p = {limit:.4g} s "
+                f"(cell {self.cell_size} m, fastest material c_p = {self.cell_size / limit:.4g} m/s)"
+            )
+        ratio = self.frame_dt / self.dt
+        steps = round(ratio)
+        if steps < 1 or abs(ratio - steps) > 1e-9 * ratio:
+            # The nearest divisors frame_dt / n on either side that stay under the limit (the smaller one always:
+            # it is below dt).
+            nearest = [(self.frame_dt / n, n) for n in sorted({max(1, math.floor(ratio)), math.ceil(ratio)})
+                       if self.frame_dt / n <= limit]  # fmt: skip
+            options = " or ".join(f"{value:.6g} s ({n} steps per frame)" for value, n in reversed(nearest))
+            raise ValueError(
+                f"mpm.dt={self.dt:.6g} s does not divide mpm.frame_dt={self.frame_dt:.6g} s ({ratio:.4g} steps per "
+                f"frame), and an explicit dt is never changed; allowed: frame_dt / n under the CFL limit "
+                f"{limit:.4g} s, nearest {options}; or mpm.dt=null (courant x the limit, rounded down to divide "
+                f"the frame)"
+            )
+        return float(self.dt), steps
 
     def as_dict(self) -> dict:
         record = asdict(self)
@@ -174,6 +194,8 @@ class MPMSolver:
         self.grid_v_old = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.grid_v = wp.zeros(num_nodes, dtype=wp.vec2, device=d)
         self.bad = wp.array([self.num_particles], dtype=int, device=d)
+        # Return-mapping apex fallbacks (no admissible active set) per scene, point-steps since the start.
+        self.fallbacks = wp.zeros(len(self.scenes), dtype=int, device=d)
         self.step_count = 0
         # On the CPU the flag is a zero-copy read, so a failure is pinned to its step; a GPU checks per frame.
         self._check_every_step = self.device == "cpu"
@@ -213,7 +235,7 @@ class MPMSolver:
         self._g2p = wp.launch(
             PK.g2p, dim=n, device=d, record_cmd=True,
             inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), 1 - usf, self.grid_v_old,
-                    self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad],
+                    self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad, self.fallbacks],
         )  # fmt: skip
         self._usf = []
         if usf:
@@ -227,7 +249,7 @@ class MPMSolver:
                 wp.launch(
                     PK.stress_and_force, dim=n, device=d, record_cmd=True,
                     inputs=[*particles, self.dt, 1.0, self.grid_v, self.x, self.stress, self.volume, self.mass,
-                            self.grid_f],
+                            self.grid_f, self.fallbacks],
                 ),
             ]  # fmt: skip
 
@@ -329,11 +351,21 @@ class MPMSolver:
                     self._check_particles(frame, frames, f"at step {self.step_count}")
             self._check(frame, frames)
             frames.append(self.positions())
+        counts = self.return_mapping_fallbacks()
+        if counts.any():
+            log.warning("MPM return mapping: no admissible active set in %d point-steps (per scene: %s), each put at "
+                        "the apex (hydrostatic stress = the tension cutoff); recorded as return_mapping_fallbacks in "
+                        "each trajectory's scene", int(counts.sum()), counts.tolist())  # fmt: skip
         return np.stack(frames)
+
+    def return_mapping_fallbacks(self) -> np.ndarray:
+        """Per scene: the point-steps whose return mapping found no admissible active set (the apex fallback)."""
+        return self.fallbacks.numpy().astype(np.int64)
 
     def trajectories(self, frames: np.ndarray, names: Sequence[str]) -> list[Trajectory]:
         """Split the batched frames into one Trajectory per scene."""
         out = []
+        fallbacks = self.return_mapping_fallbacks()
         for k, (scene, material, name) in enumerate(zip(self.scenes, self.materials, names)):
             sl = slice(self.offsets[k], self.offsets[k + 1])
             attrs = scene.attributes() | {
@@ -346,6 +378,7 @@ class MPMSolver:
                 "transfer": self.config.transfer,
                 "damping": self.config.damping,
                 "wall_friction": self.config.wall_friction,
+                "return_mapping_fallbacks": int(fallbacks[k]),
             }
             out.append(
                 Trajectory(
