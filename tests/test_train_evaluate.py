@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -62,15 +64,41 @@ def test_reloaded_checkpoint_predicts_identically(trained):
     torch.testing.assert_close(a.bounds, torch.tensor([[0.0, 1.0], [0.0, 1.0]]))
 
 
-def test_wandb_logger_runs_offline_without_network(tmp_path):
+def test_wandb_logger_runs_offline_without_network(tmp_path, monkeypatch):
+    """The default loggers (csv + wandb) train with no key, no login and no network. Nothing here says offline:
+    conftest's ``WANDB_MODE=offline`` is removed, no netrc holds a key, wandb's server and every proxy point at a
+    closed local port, and this process may not resolve or connect to anything but this machine."""
+    for key in ("WANDB_MODE", "WANDB_API_KEY", "WANDB_DISABLED", "WANDB_OFFLINE"):
+        monkeypatch.delenv(key, raising=False)
+    (tmp_path / "netrc").write_text("")
+    monkeypatch.setenv("NETRC", str(tmp_path / "netrc"))
+    monkeypatch.setenv("WANDB_CONFIG_DIR", str(tmp_path / "wandb_config"))
+    closed = "http://127.0.0.1:9"  # the discard port: nothing listens there
+    for key in ("WANDB_BASE_URL", "HTTP_PROXY", "HTTPS_PROXY", "http_proxy", "https_proxy"):
+        monkeypatch.setenv(key, closed)
+    attempts: list = []
+    local = {"localhost", "127.0.0.1", "::1", "", None}
+    real_connect, real_getaddrinfo = socket.socket.connect, socket.getaddrinfo
+
+    def connect(sock, address):
+        if sock.family != socket.AF_UNIX and address[0] not in local:
+            attempts.append(address)
+            raise OSError(errno.ENETUNREACH, f"test: no network ({address})")
+        return real_connect(sock, address)
+
+    def getaddrinfo(host, *args, **kwargs):
+        if host not in local:
+            attempts.append(host)
+            raise socket.gaierror(socket.EAI_NONAME, f"test: no network ({host})")
+        return real_getaddrinfo(host, *args, **kwargs)
+
+    monkeypatch.setattr(socket.socket, "connect", connect)
+    monkeypatch.setattr(socket, "getaddrinfo", getaddrinfo)
     cfg = compose_train(tmp_path, "logger=default", "scale.train.max_steps=2", "scale.train.val_check_interval=2")
-    env = {k: os.environ.pop(k) for k in ("WANDB_API_KEY",) if k in os.environ}
-    try:
-        result = run_train(cfg)
-    finally:
-        os.environ.update(env)
+    result = run_train(cfg)
     assert Path(result["last_checkpoint"]).exists()
-    assert list((tmp_path / "logs" / "train" / "run" / "wandb").glob("offline-run-*"))
+    assert list((tmp_path / "logs" / "train" / "run" / "wandb").glob("offline-run-*/run-*.wandb"))
+    assert attempts == []
 
 
 def test_evaluate_script_writes_metrics_rollouts_plots_and_gifs(trained, tmp_path):
@@ -155,7 +183,22 @@ def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
                                              f"analysis.finetuned={tuned['last_checkpoint']}",
                                              f"paths.output_dir={tmp_path / 'analysis'}"])  # fmt: skip
     result = run_analyze(acfg)
-    assert 0 < result["fraction_for_share"] <= 0.85
+    # The reported fraction, recomputed here from the two checkpoints over the network's parameters (not its
+    # normalisation buffers): the fewest parameters whose |delta theta|, largest first, add up to 85 % of the total
+    # update. Exact: the same float64 sums of the same numbers, and k / n is a ratio of two counts.
+    net = GNSModule.load_from_checkpoint(pre["last_checkpoint"], map_location="cpu").gns
+    names = [f"gns.{name}" for name, _ in net.named_parameters()]
+    before = torch.load(pre["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    after = torch.load(tuned["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    delta = torch.cat([(after[k].double() - before[k].double()).abs().flatten() for k in names])
+    ordered = delta.sort(descending=True).values.cumsum(0)
+    needed = int((ordered < 0.85 * ordered[-1]).sum()) + 1
+    assert result["parameters"] == len(delta) == sum(p.numel() for p in net.parameters())
+    assert result["total_update"] == pytest.approx(float(ordered[-1]), rel=1e-12)
+    assert result["fraction_for_share"] == needed / len(delta)
+    # Six Adam steps move most parameters by a similar amount, so 85 % of the update takes well over a few
+    # parameters but fewer than 85 % of them (measured: 0.46); a uniform update would need exactly 0.85.
+    assert 0.1 < result["fraction_for_share"] < 0.85
     assert set(result["components"]) >= {"encoder.node", "block0.edge", "block1.node", "decoder"}
     assert (tmp_path / "analysis" / "sensitivity_cdf.png").exists()
 
