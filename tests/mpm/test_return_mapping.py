@@ -141,8 +141,6 @@ def test_no_fallback(phi, c, psi_kind, k):
         (60.0, 60.0, 1000.0, 305.0, (8052.08, -9.02, -9.02), None),
         # c = 0: the edge s2 = s3 of the cone (planes 0 and 1).
         (60.0, 60.0, 0.0, 5.0, (993.46893, 16.770214, 16.770214), (-27.32513, -380.58995, -380.58995)),
-        # Non-associated (psi = phi / 4): the float64 active-set solution on planes {0, 1, 3}.
-        (60.0, 15.0, 100.0, 35.0, (453.263, -210.065, -258.084), (35.0, -258.923, -258.923)),
     ],
 )
 def test_vertex_return_reproducer(phi, psi, c, t, trial, expected):
@@ -155,6 +153,68 @@ def test_vertex_return_reproducer(phi, psi, c, t, trial, expected):
     scale = float(np.abs(trial).max())
     assert active[0] != FALLBACK
     np.testing.assert_allclose(stress[0], expected, atol=REL_TOL * scale)
+
+
+def elasticity(material: MohrCoulomb) -> np.ndarray:
+    """The plane-strain isotropic stiffness in principal space, D = 2G I + lambda 1 1^T, from E and nu."""
+    e, nu = material.youngs_modulus, material.poisson_ratio
+    shear, lame = e / (2.0 * (1.0 + nu)), e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
+    return 2.0 * shear * np.eye(3) + lame * np.ones((3, 3))
+
+
+def by_hand_normal(plane: int, sin_a: float) -> np.ndarray:
+    """The yield (sin phi) or potential (sin psi) gradient of one plane, written out again from the module
+    docstring: 0 main plane, 1 edge s2 = s3, 3 tension cutoff on s1."""
+    return {0: np.array([1.0 + sin_a, 0.0, -(1.0 - sin_a)]), 1: np.array([1.0 + sin_a, -(1.0 - sin_a), 0.0]),
+            3: np.array([1.0, 0.0, 0.0])}[plane]  # fmt: skip
+
+
+def test_non_associated_main_plane_return_matches_its_closed_form():
+    """phi = 30, psi = 7.5 deg: one active plane, so s = s_tr - dl D b with dl = f(s_tr) / (a . D b) (a the yield
+    gradient, b the potential's). Trial (-2, -5, -12) kPa: f = 10 - 7 - 1.732 = 1.268 kPa; the returned stress
+    (-2.723, -5.107, -11.633) kPa stays sorted, inside both edges and far from the cutoff, so plane 0 alone is the
+    consistent return. Tolerance 1e-9 of the stress scale: both sides are float64."""
+    material = MohrCoulomb(friction_angle=30.0, dilatancy_angle=7.5, cohesion=1000.0, tension_cutoff=1000.0)
+    sin_phi, sin_psi = math.sin(math.radians(30.0)), math.sin(math.radians(7.5))
+    d = elasticity(material)
+    trial = np.array([-2000.0, -5000.0, -12000.0])
+    a, b = by_hand_normal(0, sin_phi), by_hand_normal(0, sin_psi)
+    f = a @ trial - 2.0 * 1000.0 * math.cos(math.radians(30.0))
+    dl = f / (a @ d @ b)
+    expected = trial - dl * (d @ b)
+    assert f > 1000.0 and expected[0] > expected[1] > expected[2]
+    np.testing.assert_allclose(expected, [-2722.90, -5106.71, -11632.81], atol=0.01)  # the numbers in the docstring
+    stress, dlam, active = return_principal(trial[None], material)
+    assert active[0] == 0b1
+    np.testing.assert_allclose(stress[0], expected, rtol=0, atol=1e-9 * 12000.0)
+    # The kernel's multiplier is dl x 2G (its directions are D g / 2G); psi < phi shows as less dilation than
+    # an associated return: the mean stress falls by dl (D b) . 1 / 3 = dl (2G + 3 lambda) 2 sin(psi) / 3.
+    assert dlam[0, 0] == pytest.approx(dl * 2.0 * material.shear_modulus, rel=1e-9)
+    assert stress[0].mean() - trial.mean() == pytest.approx(-dl * (d @ b).sum() / 3.0, rel=1e-9)
+
+
+def test_non_associated_tension_vertex_return_matches_its_closed_form():
+    """phi = 60, psi = 15 deg, c = 100 Pa, t = 35 Pa; the once-failing trial (453.263, -210.065, -258.084) Pa
+    returns to the vertex where the edge s2 = s3 meets the cutoff s1 = t (planes 0, 1, 3). That point is the
+    intersection of the three planes: s1 = t and (t - x) + (t + x) sin(phi) = 2 c cos(phi), so
+    x = (t (1 + sin phi) - 2 c cos phi) / (1 - sin phi) = -258.92 Pa. It is the consistent return because the
+    multipliers that carry the trial there, solved here from s_tr - s = sum dl_a D g_a, are all positive."""
+    phi, psi, c, t = 60.0, 15.0, 100.0, 35.0
+    material = MohrCoulomb(friction_angle=phi, cohesion=c, tension_cutoff=t, dilatancy_angle=psi)
+    sin_phi, cos_phi, sin_psi = math.sin(math.radians(phi)), math.cos(math.radians(phi)), math.sin(math.radians(psi))
+    x = (t * (1.0 + sin_phi) - 2.0 * c * cos_phi) / (1.0 - sin_phi)
+    expected = np.array([t, x, x])
+    assert x == pytest.approx(-258.923, abs=1e-3)
+    trial = np.array([453.263, -210.065, -258.084], dtype=np.float32)
+    directions = np.stack([elasticity(material) @ by_hand_normal(k, sin_psi) for k in (0, 1, 3)], axis=1)
+    dl = np.linalg.solve(directions, trial.astype(np.float64) - expected)
+    assert np.all(dl > 0), dl
+    # Admissible: on planes 0, 1 and 3, inside plane 2 (2 x sin phi < 2 c cos phi) and the other cutoffs.
+    assert np.all(mc_value(expected[None], material) <= 1e-9) and expected[1] < t
+    stress, dlam, active = return_principal(trial[None], material)
+    assert active[0] == 0b1011
+    np.testing.assert_allclose(stress[0], expected, rtol=0, atol=1e-9 * 453.263)
+    np.testing.assert_allclose(dlam[0], dl * 2.0 * material.shear_modulus, rtol=1e-6)
 
 
 @pytest.mark.parametrize("phi", [70.0, 80.0, 89.0])
