@@ -5,7 +5,7 @@ Each assertion states its tolerance and why. Reference facts: ../shared/REFERENC
 
 from __future__ import annotations
 
-import math
+import re
 
 import numpy as np
 import pytest
@@ -295,22 +295,34 @@ def test_numerical_options_finish(options):
     assert_sane(solver, frames)
 
 
-def test_explicit_dt_at_0_9_of_the_cfl_limit_finishes_or_stops_clearly():
-    """An explicit dt is never changed: it finishes while the limit holds, else stops naming the limit.
+def test_explicit_dt_is_kept_until_the_flow_breaches_the_cfl_limit_then_stops_clearly():
+    """An explicit dt is never changed: an elastic column finishes with it, a collapse stops naming the limit.
 
-    The limit uses each point's current density and speed; tension-cutoff opening at the free surface of a
-    collapse lowers densities, so a dt rounded to 0.77 of the initial limit is breached at frame ~83.
+    dt = 5e-4 s = frame_dt / 5 (0.77 of the initial limit dx / c_p = 6.46e-4 s; a divisor of the frame, so no
+    rounding is involved). The limit uses each point's current density and speed; tension-cutoff opening at the
+    free surface of a collapse lowers densities until dx / max(c_p + |v|) falls below dt (measured: at frame 95,
+    step 470, limit 4.91e-4 s). The limit at the stop is recomputed here from E, nu, each point's volume, mass
+    and velocity.
     """
-    dt = 0.9 * cfl_time_step(0.025, MohrCoulomb())
+    dt = SolverConfig().frame_dt / 5
+    material = MohrCoulomb()
+    assert 0.7 * cfl_time_step(0.025, material) < dt < 0.8 * cfl_time_step(0.025, material)
     strong = MohrCoulomb(cohesion=1e6, tension_cutoff=1e6)
     solver = MPMSolver([ColumnScene()], [strong], SolverConfig(dt=dt))
-    assert solver.dt <= dt and solver.steps_per_frame == math.ceil(solver.config.frame_dt / dt)
+    assert solver.dt == dt and solver.steps_per_frame == 5
     assert_sane(solver, solver.run(200))  # an elastic column never approaches the limit
-    collapse = MPMSolver([ColumnScene()], [MohrCoulomb()], SolverConfig(dt=dt))
-    try:
-        frames = collapse.run(400)
-    except SimulationError as err:
-        assert "CFL limit has fallen" in str(err) and "mpm.dt=null" in str(err)
-        assert len(err.frames) > 10 and np.all(np.isfinite(np.stack(err.frames)))
-    else:
-        assert_sane(collapse, frames)
+    assert solver.dt == dt
+    collapse = MPMSolver([ColumnScene()], [material], SolverConfig(dt=dt))
+    with pytest.raises(SimulationError, match="CFL limit has fallen") as err:
+        collapse.run(400)
+    message = str(err.value)
+    found = re.search(r"at frame (\d+) \(step (\d+)\) the CFL limit has fallen to ([0-9.e-]+) s", message)
+    assert found and "mpm.dt=null" in message and f"mpm.dt={dt:.4g}" in message, message
+    frame, step = int(found.group(1)), int(found.group(2))
+    # It stops before stepping that frame: no step ran with dt above the limit, and dt was never changed.
+    assert 10 < frame < 400 and step == collapse.step_count == 5 * (frame - 1) and collapse.dt == dt
+    assert len(err.value.frames) == frame and np.all(np.isfinite(np.stack(err.value.frames)))
+    modulus = material.bulk_modulus + 4.0 * material.shear_modulus / 3.0
+    c_p = np.sqrt(modulus * collapse.volume.numpy().astype(np.float64) / collapse.particle_mass)
+    limit = 0.025 / (c_p + np.linalg.norm(collapse.velocities().astype(np.float64), axis=1)).max()
+    assert limit < dt and limit == pytest.approx(float(found.group(3)), rel=1e-3)
