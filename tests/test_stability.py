@@ -24,7 +24,7 @@ from matgns.data.samples import TrajectoryDataset, fit_material_normalization, m
 from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
 from matgns.lit import GNSModule, build_network
 from matgns.models.gns import GNS, GNSConfig
-from matgns.rollout import FAILURE_KINDS, LEFT_DOMAIN, NON_FINITE, RUNAWAY, rollout
+from matgns.rollout import LEFT_DOMAIN, NON_FINITE, RUNAWAY, rollout
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = [*tiny(logger="csv"), "trainer.log_every_n_steps=1"]
@@ -83,29 +83,32 @@ def expected_failure(model: GNS, positions, types, batch, steps: int, material=N
 
 # ------------------------------------------------------------------------------------------ long rollouts
 def test_trained_model_rolls_out_three_times_its_data_length(trained, valid):
-    """3 x the training sequence length, past the ground truth: every frame is finite, and the rollout either
-    completes or names the step and kind where it stopped; up to the data's end it equals the ordinary rollout."""
+    """3 x the training sequence length, past the ground truth. With the checks off, the model drives every
+    particle for all 60 steps and every frame is finite (it drifts; it does not blow up). With the checks on, the
+    rollout stops exactly where an independent check of those unchecked frames finds the first violation, and
+    only after it has run past the data (measured on this 6-step model: it leaves the box at step 55). Up to the
+    data's end it equals the ordinary rollout."""
     model = trained["model"]
     positions, types, batch = valid
     length = model.config.input_sequence_length
     sequence_length = positions.shape[0] - 1  # the smoke data: 20 frames after the initial one
     steps = 3 * sequence_length
+    free = rollout(model, positions, types, batch, num_steps=steps, escape_margin=math.inf, max_displacement=math.inf)
+    assert free.failure is None and free.num_frames == length + steps and torch.isfinite(free.positions).all()
     out = rollout(model, positions, types, batch, num_steps=steps)
     assert torch.isfinite(out.positions).all()
-    if out.failure is None:
-        assert out.num_frames == length + steps
+    assert torch.equal(out.positions, free.positions[: out.num_frames])  # the checks only stop; they change nothing
+    step, kind = violations(free.positions, model, types)
+    if step is None:
+        assert out.failure is None and out.num_frames == length + steps
     else:
-        failure = out.failure
-        assert failure["reason"] in FAILURE_KINDS and 1 <= failure["step"] <= steps
-        assert out.num_frames == length + failure["step"] - 1 and failure["frame"] == out.num_frames
+        assert out.failure is not None and (out.failure["step"], out.failure["reason"]) == (step, kind)
+        assert out.num_frames == length + step - 1 and out.failure["frame"] == out.num_frames
+    assert out.num_frames - length > sequence_length  # it ran past the ground truth before any check fired
     # Deterministic: the first T frames of the long rollout are the ordinary rollout's.
     short = rollout(model, positions, types, batch)
     n = min(short.num_frames, out.num_frames)
     assert torch.equal(out.positions[:n], short.positions[:n])
-    # An independent check of the unchecked rollout's frames finds the same outcome as the rollout's own.
-    assert expected_failure(model, positions, types, batch, steps) == (
-        (None, None) if out.failure is None else (out.failure["step"], out.failure["reason"])
-    )
 
 
 class Constant(GNS):
@@ -256,34 +259,50 @@ def with_metadata(trained):
 @pytest.mark.parametrize(
     "key, values",
     [
-        pytest.param("tan_phi", (5.0, 60.0, 89.0), id="friction-5-60-89deg"),
-        pytest.param("cohesion", (0.0, 3000.0, 10000.0), id="cohesion-0-3-10kPa"),
+        pytest.param("tan_phi", (5.0, 60.0, 89.0, 89.99), id="friction-5-60-89-89.99deg"),
+        pytest.param("cohesion", (0.0, 3000.0, 10000.0, 1.0e6), id="cohesion-0-3-10-1000kPa"),
     ],
 )
 def test_film_far_outside_its_sources_stays_finite(with_metadata, valid, key, values):
-    """kappa at phi = 5 / 60 / 89 deg (normalised: -2.7 / 6.1 / 302) and c = 0 / 3 / 10 kPa (-3.1 / 7.6 / 32.6):
-    one-step predictions and a 20-step rollout stay finite, and the conditioner does act there. Why it holds:
-    FiLM modulates layers 2 and 3 of MLPs that end in LayerNorm, so however large gamma and beta grow, each
-    block adds a normalised update (measured on this model: finite and bounded up to |kappa| = 1e5, i.e. phi =
-    89.99 deg; NaN at 1e6, where float32 overflows inside the modulated layers)."""
+    """kappa at phi = 5 / 60 / 89 / 89.99 deg (normalised: -2.7 / 6.1 / 302 / 3.1e4) and c = 0 / 3 / 10 / 1000 kPa
+    (-3.1 / 7.6 / 32.6 / 3.6e3): one-step predictions are finite, the conditioner does act there, and a 20-step
+    rollout completes with every check on (finite, inside the box, no runaway; measured: all of them). Why it
+    holds: FiLM modulates layers 2 and 3 of MLPs that end in LayerNorm, so however large gamma and beta grow, each
+    block adds a normalised update (see the next test for where float32 gives out)."""
     positions, types, batch = valid
-    length = 6
     model, norm = film_model(with_metadata, key, seed=0)
     source = "friction_angle" if key == "tan_phi" else "cohesion"
-    inside = torch.zeros(1, 1)
     for value in values:
         kappa = torch.as_tensor(material_features({source: value}, [key], norm))[None]
         assert abs(float(kappa)) > 2.5  # far outside the sources' range [-1.3, 1.3]
-        with torch.inference_mode():
-            for t in (length, positions.shape[0] - 1):
-                seq = positions[t - length : t].transpose(0, 1)
-                acc = model(seq, types, batch, kappa)
-                assert torch.isfinite(acc).all(), (key, value, t)
-                assert not torch.allclose(acc, model(seq, types, batch, inside))  # FiLM is not a no-op here
-        out = rollout(model, positions, types, batch, kappa, num_steps=20)
-        assert torch.isfinite(out.positions).all()
-        assert out.failure is None or out.failure["reason"] in (LEFT_DOMAIN, RUNAWAY), out.failure
-        print("film", key, value, float(kappa), out.failure and (out.failure["step"], out.failure["reason"]))
+        assert_film_stays_finite(model, valid, kappa, (key, value))
+    assert abs(float(kappa)) > 3000.0
+
+
+def assert_film_stays_finite(model: GNS, valid, kappa: torch.Tensor, what) -> None:
+    positions, types, batch = valid
+    length, inside = 6, torch.zeros(1, 1)
+    with torch.inference_mode():
+        for t in (length, positions.shape[0] - 1):
+            seq = positions[t - length : t].transpose(0, 1)
+            acc = model(seq, types, batch, kappa)
+            assert torch.isfinite(acc).all(), (what, t)
+            assert not torch.allclose(acc, model(seq, types, batch, inside))  # FiLM is not a no-op here
+    out = rollout(model, positions, types, batch, kappa, num_steps=20)
+    assert out.failure is None and out.num_frames == length + 20, (what, out.failure)
+
+
+@pytest.mark.parametrize("kappa", [1.0e5, -1.0e5])
+def test_film_stays_finite_up_to_kappa_1e5_and_reports_float32_overflow_beyond(with_metadata, valid, kappa):
+    """The bound the README states: |kappa| = 1e5 (phi = 89.997 deg) still gives finite predictions and a complete
+    20-step rollout; at 1e6 float32 overflows inside the modulated layers (gamma x pre-activation), and the
+    rollout reports it as non-finite at step 1 instead of returning NaN frames."""
+    model, _ = film_model(with_metadata, "tan_phi", seed=0)
+    assert_film_stays_finite(model, valid, torch.tensor([[kappa]]), kappa)
+    positions, types, batch = valid
+    beyond = rollout(model, positions, types, batch, torch.tensor([[10.0 * kappa]]), num_steps=20)
+    assert beyond.failure is not None and beyond.failure["reason"] == NON_FINITE and beyond.failure["step"] == 1
+    assert torch.isfinite(beyond.positions).all()
 
 
 # ------------------------------------------------------------------------------------------ bf16
