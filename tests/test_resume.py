@@ -89,16 +89,34 @@ def test_sigkill_mid_epoch_then_rerun_continues_the_same_loss_curve(dataset):
     assert sorted(reference) == list(range(STEPS))
     after = [s for s in reference if s >= at_kill]
     assert after and set(after) <= set(resumed)
-    for step in after:  # the same samples, noise, optimizer and schedule: the same loss, to float rounding
-        assert resumed[step] == pytest.approx(reference[step], rel=1e-5, abs=1e-7), step
+    for step in after:  # the same samples, noise, optimizer and schedule on one CPU thread: the same float32 loss
+        assert resumed[step] == reference[step], step
     a = torch.load(tmp / "whole" / "checkpoints" / "last.ckpt", map_location="cpu", weights_only=False)
     b = torch.load(last, map_location="cpu", weights_only=False)
     assert a["global_step"] == b["global_step"] == STEPS
-    for key, value in a["state_dict"].items():
-        torch.testing.assert_close(b["state_dict"][key], value, rtol=1e-5, atol=1e-7)
-    opt_a, opt_b = a["optimizer_states"][0]["state"], b["optimizer_states"][0]["state"]
-    torch.testing.assert_close(opt_b[0]["exp_avg_sq"], opt_a[0]["exp_avg_sq"], rtol=1e-5, atol=1e-12)
-    assert a["lr_schedulers"][0]["last_epoch"] == b["lr_schedulers"][0]["last_epoch"]
+    # Bit for bit: the weights, every optimizer state entry (Adam's step, exp_avg and exp_avg_sq of every
+    # parameter, and the param groups' lr, betas, eps, ...) and the learning-rate schedule.
+    assert_identical(b["state_dict"], a["state_dict"], "state_dict")
+    assert_identical(b["optimizer_states"], a["optimizer_states"], "optimizer_states")
+    assert len(a["optimizer_states"][0]["state"]) == len(a["state_dict"]) - 5  # every parameter; not the 5 buffers
+    assert all(set(v) == {"step", "exp_avg", "exp_avg_sq"} for v in a["optimizer_states"][0]["state"].values())
+    assert_identical(b["lr_schedulers"], a["lr_schedulers"], "lr_schedulers")
+
+
+def assert_identical(got, want, where: str) -> None:
+    """``got`` equals ``want`` exactly, recursing through dicts and lists; tensors by dtype, shape and bits."""
+    if isinstance(want, torch.Tensor):
+        assert isinstance(got, torch.Tensor) and got.dtype == want.dtype and torch.equal(got, want), where
+    elif isinstance(want, dict):
+        assert isinstance(got, dict) and set(got) == set(want), (where, set(got) ^ set(want))
+        for key in want:
+            assert_identical(got[key], want[key], f"{where}[{key!r}]")
+    elif isinstance(want, (list, tuple)):
+        assert type(got) is type(want) and len(got) == len(want), where
+        for k, (g, w) in enumerate(zip(got, want)):
+            assert_identical(g, w, f"{where}[{k}]")
+    else:
+        assert got == want, (where, got, want)
 
 
 def test_a_reused_run_folder_resumes_unless_auto_resume_is_off(tmp_path):
