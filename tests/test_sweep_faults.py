@@ -4,15 +4,19 @@ again, and the study ends with ``n_trials`` complete trials."""
 
 from __future__ import annotations
 
+import csv
+import json
 import os
 import signal
 import sqlite3
 import subprocess
 import sys
-import time
 from pathlib import Path
 
+import faults
 import optuna
+import pytest
+import torch
 from optuna.trial import TrialState
 from tiny import tiny
 
@@ -32,32 +36,35 @@ def trial_states(db: Path) -> dict[int, str]:
         return {}
 
 
+KILL_STEP = 4  # trial 1's job dies at the start of step 5, after its step-4 last.ckpt
+
+
 def test_optuna_sweep_killed_mid_trial_resumes_without_repeating_finished_trials(tmp_path):
+    """Trial 1's job SIGKILLs the whole sweep right after its step-4 last.ckpt is written (tests/faults.py): the
+    rerun of the same command keeps trial 0, marks trial 1 failed and retries its parameters in its folder, where
+    training resumes from that checkpoint (steps 4 and 5 only) instead of starting again."""
     db, sweep = tmp_path / "study.db", tmp_path / "sweep"
     cmd = [sys.executable, str(ROOT / "train.py"), "-m", "hydra/sweeper=matgns_optuna", "hydra.sweeper.n_trials=3",
            f"hydra.sweeper.storage=sqlite:///{db}", "hydra.sweeper.study_name=killed",
            "model.optimizer.lr=tag(log, interval(1e-4, 1e-2))", *tiny(steps=6, val_every=3, rollout=6),
-           f"paths.data_dir={tmp_path / 'data'}", f"paths.log_dir={tmp_path / 'logs'}", f"hydra.sweep.dir={sweep}"]
-    env = os.environ | {"PROJECT_ROOT": str(ROOT)}
+           "scale.train.checkpoint_every_n_steps=2", "trainer.log_every_n_steps=1",
+           "+callbacks.kill._target_=faults.KillAfterCheckpoint",
+           f"+callbacks.kill.step={KILL_STEP}", f"paths.data_dir={tmp_path / 'data'}",
+           f"paths.log_dir={tmp_path / 'logs'}", f"hydra.sweep.dir={sweep}"]  # fmt: skip
+    env = os.environ | {"PROJECT_ROOT": str(ROOT), "PYTHONPATH": str(ROOT / "tests")}
+    last = sweep / "1" / "checkpoints" / "last.ckpt"
     with open(tmp_path / "first.log", "w") as out:
-        proc = subprocess.Popen(cmd, cwd=tmp_path, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                start_new_session=True)  # fmt: skip
-        deadline = time.monotonic() + 300
+        proc = subprocess.Popen(cmd, cwd=tmp_path, env=env | {faults.KILL_IN: str(sweep / "1")}, stdout=out,
+                                stderr=subprocess.STDOUT, start_new_session=True)  # fmt: skip
         try:
-            while True:  # trial 0 done and trial 1's job running: its Hydra log has begun
-                states = trial_states(db)
-                if states.get(1) == "RUNNING" and "Seed set" in _read(sweep / "1" / "train.log"):
-                    break
-                assert states.get(1) != "COMPLETE", "trial 1 finished before it could be killed"
-                assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "first.log").read_text()
-                time.sleep(0.05)
-            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=300)
         finally:
             if proc.poll() is None:
                 os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
-    assert proc.returncode == -signal.SIGKILL
+                proc.wait()
+    assert proc.returncode == -signal.SIGKILL, (tmp_path / "first.log").read_text()[-3000:]
     assert trial_states(db) == {0: "COMPLETE", 1: "RUNNING"}  # what the killed sweep left behind
+    assert torch.load(last, map_location="cpu", weights_only=False)["global_step"] == KILL_STEP
     first_summary = (sweep / "0" / "train_summary.json").stat().st_mtime_ns
     assert not (sweep / "1" / "train_summary.json").exists()
 
@@ -74,10 +81,29 @@ def test_optuna_sweep_killed_mid_trial_resumes_without_repeating_finished_trials
     (retry,) = [t for t in complete if t.user_attrs.get("retry_of") == 1]
     assert retry.params == trials[1].params and retry.number == 2
     assert (sweep / "0" / "train_summary.json").stat().st_mtime_ns == first_summary, "trial 0 ran again"
-    # the retry ran in the killed trial's folder (where train.py resumes from its last.ckpt), the next trial in its own
+    # the retry ran in the killed trial's folder, the next trial in its own
     assert [sweeps.job_number(t) for t in complete] == [0, 1, 3]
     assert all((sweep / str(sweeps.job_number(t)) / "train_summary.json").is_file() for t in complete)
     assert not (sweep / "2").exists()
+    # ... and resumed there from the killed job's checkpoint: the retry trained steps 4 and 5 only (its own csv
+    # version beside the killed job's steps 0-3), and its value is the best validation of the whole run, the one
+    # before the kill (step 3) included.
+    summary = json.loads((sweep / "1" / "train_summary.json").read_text())
+    assert summary["resumed_from"] == str(last) and summary["global_step"] == 6
+    assert f"resuming from {last}" in (sweep / "1" / "train.log").read_text()
+    assert set(logged(sweep / "1", 0, "train/loss")) == set(range(KILL_STEP))
+    assert set(logged(sweep / "1", 1, "train/loss")) == {4, 5}
+    before, after = logged(sweep / "1", 0, "val/rollout_mse"), logged(sweep / "1", 1, "val/rollout_mse")
+    assert len(before) == len(after) == 1  # one validation on each side of the kill
+    assert retry.value == pytest.approx(min(*before.values(), *after.values()), rel=1e-6)
+
+
+
+def logged(run: Path, version: int, key: str) -> dict[int, float]:
+    """``key`` per step in one csv version of a run folder."""
+    with open(run / "csv" / f"version_{version}" / "metrics.csv") as f:
+        return {int(r["step"]): float(r[key]) for r in csv.DictReader(f) if r.get(key)}
+
 
 
 def _read(path: Path) -> str:
