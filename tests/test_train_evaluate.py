@@ -5,11 +5,13 @@ from __future__ import annotations
 import errno
 import json
 import os
+import signal
 import socket
 import subprocess
 import sys
 from pathlib import Path
 
+import faults
 import numpy as np
 import pytest
 import torch
@@ -209,24 +211,43 @@ SMALL_STAGE1 = ["model.stage1.data.splits.train.per_value=2", "model.stage1.data
 
 def test_baseline_trains_two_stages_and_resumes_without_redoing_them(tmp_path):
     """model=baseline: stage 1 on phi = 30 (pretraining data), stage 2 on the friction sources, material as a node
-    input normalised on the sources; a rerun in the same folder skips stage 1 and resumes stage 2."""
-    cfg = compose_train(tmp_path, "model=baseline", "data=friction", "logger=csv", "model.stage1.max_steps=3",
-                        *SMALL_STAGE1)  # fmt: skip
-    result = run_train(cfg)
+    input normalised on the sources. A second run, SIGKILLed in stage 2 right after its step-4 checkpoint
+    (tests/faults.py), is rerun in its folder: stage 1 is not run again, stage 2 resumes from that checkpoint and
+    ends with the uninterrupted run's weights, bit for bit."""
+    overrides = ["model=baseline", "data=friction", "logger=csv", "model.stage1.max_steps=3", *SMALL_STAGE1,
+                 "scale.train.checkpoint_every_n_steps=2", "+callbacks.kill._target_=faults.KillAfterCheckpoint",
+                 "+callbacks.kill.step=4"]  # fmt: skip
+    result = run_train(compose_train(tmp_path, *overrides))
     run = Path(result["output_dir"])
     stage1 = json.loads((run / "stage1" / "train_summary.json").read_text())
     assert stage1["global_step"] == 3 and "pretrain_cpu" in stage1["data"] and stage1["converged"] is False
     assert result["stage"] == "stage2" and result["global_step"] == 6 and "smoke_cpu" in result["data"]
     assert result["initialized_from"] == stage1["best_checkpoint"] and Path(result["last_checkpoint"]).exists()
+    assert result["resumed_from"] is None
     module = GNSModule.load_from_checkpoint(result["last_checkpoint"], map_location="cpu")
     assert module.gns.config.material_dim == 1
     mean, std = module.hparams["material"]["normalization"]["tan_phi"]
     tans = np.tan(np.radians([20.0, 25.0, 35.0, 40.0]))
     assert mean == pytest.approx(tans.mean()) and std == pytest.approx(tans.std(), rel=0.2)
-    again = run_train(compose_train(tmp_path, "model=baseline", "data=friction", "logger=csv",
-                                    "model.stage1.max_steps=3", *SMALL_STAGE1))  # fmt: skip
-    assert json.loads((run / "stage1" / "train_summary.json").read_text()) == stage1  # not rerun
-    assert again["resumed_from"] == str(run / "stage2" / "checkpoints" / "last.ckpt") and again["global_step"] == 6
+
+    killed = tmp_path / "logs" / "train" / "killed"
+    cmd = [sys.executable, str(ROOT / "train.py"), *TINY, *overrides, f"paths.data_dir={tmp_path / 'data'}",
+           f"paths.log_dir={tmp_path / 'logs'}", f"hydra.run.dir={killed}", "generate_if_missing=false"]  # fmt: skip
+    env = os.environ | {"PROJECT_ROOT": str(ROOT), "PYTHONPATH": str(ROOT / "tests"),
+                        faults.KILL_IN: str(killed / "stage2")}  # fmt: skip
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env, start_new_session=True)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr[-3000:]
+    last = killed / "stage2" / "checkpoints" / "last.ckpt"
+    assert torch.load(last, map_location="cpu", weights_only=False)["global_step"] == 4
+    assert not (killed / "stage2" / "train_summary.json").exists()
+    stage1_before = (killed / "stage1" / "train_summary.json").read_text()
+
+    again = run_train(tiny_compose(tmp_path, TINY, *overrides, run="train/killed"))
+    assert (killed / "stage1" / "train_summary.json").read_text() == stage1_before  # not rerun
+    assert again["resumed_from"] == str(last) and again["global_step"] == 6
+    whole = torch.load(result["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    resumed = torch.load(again["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    assert set(resumed) == set(whole) and all(torch.equal(resumed[k], whole[k]) for k in whole)
 
 
 def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_path):
