@@ -29,8 +29,10 @@ from matgns.inverse import (
     check_target,
     differentiable_rollout,
     gradient_optimize,
+    load_target,
     make_parameter,
 )
+from matgns.lit import load_module
 from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig
 from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
@@ -312,11 +314,34 @@ def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path
     for method, evaluations in (("bo", 3), ("gradient", 2)):
         r = report[method]
         assert r["evaluations"] == evaluations == len(r["trace"])
-        assert 500.0 <= r["estimate"] <= 1375.0 and r["abs_error"] == pytest.approx(abs(r["estimate"] - 1125.0))
+        best = min(r["trace"], key=lambda t: t["loss"])  # the estimate is the evaluated value with the lowest loss
+        assert r["estimate"] == best["value"] and r["loss"] == best["loss"]
+        assert r["abs_error"] == pytest.approx(abs(r["estimate"] - 1125.0))
         assert r["rel_error"] == pytest.approx(r["abs_error"] / 1125.0) and r["wall_time_s"] > 0
-        assert r["loss"] == min(t["loss"] for t in r["trace"])
-    assert report["gradient"]["trace"][0]["value"] == pytest.approx(937.5)  # the prior's midpoint
+    first, second = report["gradient"]["trace"]
+    assert first["value"] == pytest.approx(937.5)  # the prior's midpoint
+    # Adam's first update, by hand: lr (0.05) prior widths (875 Pa) times g / (|g| + eps), against the gradient g
+    # of loss / loss(init) in prior widths; ~43.75 Pa, less where g is as small as eps = 1e-8 (this flat, 6-step
+    # model: g ~ 1e-4, a 43.747 Pa step).
+    g = first["grad"] * 875.0 / first["loss"]
+    assert g != 0.0
+    assert second["value"] == pytest.approx(937.5 - 0.05 * 875.0 * g / (abs(g) + 1e-8), rel=1e-9)
     assert report["landscape"]["values"] == [500.0, 937.5, 1375.0]
+    # The gradient's loss at the midpoint (a differentiable, checkpointed rollout) equals the landscape's MPED
+    # there (the no-grad inference rollout): the same rollout and objective by two paths, to float32 rounding.
+    assert first["loss"] == pytest.approx(report["landscape"]["losses"]["mped"][1], rel=1e-5)
+    # ... and the reported gradient is d MPED / d c of that target, recomputed here by autograd (un-checkpointed).
+    module = load_module(checkpoints["film"])
+    cfg = compose_invert(checkpoints["data"], tmp_path / "check", "data=cohesion", "material=1125")
+    target = load_target(cfg, module.hparams["material"], None)
+    parameter = make_parameter(module.hparams["material"], None, target["material"])
+    problem = InverseProblem(module.gns.eval(), target["positions"], target["particle_type"], parameter, "mped",
+                             checkpoint=False)  # fmt: skip
+    value = torch.tensor(937.5, dtype=torch.float64, requires_grad=True)
+    loss = problem.loss(value)
+    loss.backward()
+    assert float(loss) == pytest.approx(first["loss"], rel=1e-6)
+    assert float(value.grad) == pytest.approx(first["grad"], rel=1e-4) and float(value.grad) != 0.0
     assert all(len(v) == 3 for v in report["landscape"]["losses"].values())
     assert set(report["at_truth"]) == {"mped", "mean_distance", "chamfer", "runout_height"}
     assert any("MPED" in note for note in report["notes"])
