@@ -214,7 +214,7 @@ def test_non_associated_tension_vertex_return_matches_its_closed_form():
     stress, dlam, active = return_principal(trial[None], material)
     assert active[0] == 0b1011
     np.testing.assert_allclose(stress[0], expected, rtol=0, atol=1e-9 * 453.263)
-    np.testing.assert_allclose(dlam[0], dl * 2.0 * material.shear_modulus, rtol=1e-6)
+    np.testing.assert_allclose(dlam[0], dl * 2.0 * material.shear_modulus, rtol=1e-9)
 
 
 @pytest.mark.parametrize("phi", [70.0, 80.0, 89.0])
