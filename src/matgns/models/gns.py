@@ -120,8 +120,10 @@ class InteractionBlock(MessagePassing):
         modulate = None if film is None else film.modulator(cond, "node")
         return x + self.node_mlp.from_first_layer(h, modulate=modulate), e + e_new
 
-    def edge_update(self, receiver_part_i: torch.Tensor, sender_part_j: torch.Tensor, e: torch.Tensor,
-                    w_edge: torch.Tensor, film=None, edge_cond: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+    def edge_update(
+        self, receiver_part_i: torch.Tensor, sender_part_j: torch.Tensor, e: torch.Tensor, w_edge: torch.Tensor,
+        film=None, edge_cond: torch.Tensor | None = None,
+    ) -> torch.Tensor:  # fmt: skip
         """f([x_i, x_j, e_ij]) with layer 1 as ``(W_i x)_i + (W_j x)_j + W_e e_ij + b``."""
         h = torch.addmm(self.edge_mlp.linears[0].bias, e, w_edge.t())
         h += receiver_part_i
