@@ -1,12 +1,24 @@
-"""GNS speed: training samples/s and rollout ms/frame at cpu scale and paper size, the neighbour-search and
-feature share of a step, and the cost per step against the particle count (it must grow linearly).
+"""GNS speed per mode: training samples/s, rollout ms/frame, achieved matrix-product GFLOP/s and its share of
+this machine's measured matrix-product peak, at cpu scale and paper size; then the cost per step against the
+particle count (it must grow linearly).
 
-    python benchmarks/gns_speed.py            # ~3 min on 2 CPU cores; --quick for a smoke run
+Modes (same parameters and function; bf16 differs by its rounding only):
+
+* ``before``: the interaction block as concatenations (``matgns.models.reference``), Adam unfused, float32:
+  the code before the factorised block, for the speed-up column;
+* ``float32``: the factorised block, fused Adam;
+* ``bf16``: the same under ``torch.autocast("cpu", bfloat16)`` (node encoder and decoder stay float32);
+* ``compiled``: float32 with every interaction block under ``torch.compile(dynamic=True)``;
+* ``compiled-bf16``: both.
+
+    python benchmarks/gns_speed.py            # ~10 min on 2 CPU cores; --quick for a smoke run
+    python benchmarks/gns_speed.py --scales cpu --modes before,float32,bf16
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import platform
 import time
@@ -18,13 +30,15 @@ import torch
 from matgns.atomic import atomic_write
 from matgns.data.trajectory import SAND_TYPE
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
+from matgns.models.reference import concatenated_block_forward
 from matgns.rollout import rollout
 
 SCALES = {
-    # name: (point spacing m, connectivity radius m, latent, blocks)
-    "cpu": (0.0125, 0.0225, 64, 10),
-    "paper": (0.00625, 0.020, 128, 10),
+    # name: (point spacing m, connectivity radius m, latent, blocks, particles per graph)
+    "cpu": (0.0125, 0.0225, 64, 10, 576),
+    "paper": (0.00625, 0.020, 128, 10, 2304),
 }
+MODES = ("before", "float32", "bf16", "compiled", "compiled-bf16")
 # A box large enough for the biggest column at a fixed spacing, so the neighbour count stays that of the scale.
 META = {
     "dim": 2,
@@ -48,126 +62,194 @@ def column(n: int, spacing: float, seed: int = 0) -> torch.Tensor:
     return torch.tensor(np.stack([pts + k * v for k in range(6)], 1), dtype=torch.float32)
 
 
+def matmul_peak(dtype: torch.dtype, repeats: int = 20) -> float:
+    """The best matrix-product rate (FLOP/s) of this machine in ``dtype`` over the model's shapes and a square one."""
+    best = 0.0
+    for m, k, n in ((138_000, 128, 128), (10_000, 64, 64), (4_608, 256, 128), (2_048, 2_048, 2_048)):
+        a, b = torch.randn(m, k, dtype=dtype), torch.randn(k, n, dtype=dtype)
+        seconds = time_it(lambda a=a, b=b: a @ b, repeats if m * k * n < 1e10 else 3)
+        best = max(best, 2.0 * m * k * n / seconds)
+    return best
+
+
+def matmul_flops(c: GNSConfig, nodes: int, edges: int, concatenated: bool) -> float:
+    """Matrix-product FLOPs of one forward pass (2 per multiply-add), as the block computes them."""
+    def mlp(rows: int, first_in: int, out: int) -> int:
+        return rows * (first_in * c.hidden_dim + (c.mlp_hidden_layers - 1) * c.hidden_dim**2 + c.hidden_dim * out)
+
+    L, H = c.latent_dim, c.hidden_dim  # noqa: N806
+    macs = mlp(nodes, c.node_in_dim, L) + mlp(edges, c.edge_in_dim, L) + mlp(nodes, L, c.dim)
+    if concatenated:
+        block = mlp(edges, 3 * L, L) + mlp(nodes, 2 * L, L)
+    else:  # nodes projected twice (receiver and sender parts), edges see only W_e e; the node MLP's two parts
+        block = 2 * nodes * L * H + mlp(edges, L, L) + mlp(nodes, 2 * L, L)
+    return 2.0 * (macs + c.num_message_passing * block)
+
+
 def time_it(fn, repeats: int) -> float:
     fn()
-    best = []
+    times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
         fn()
-        best.append(time.perf_counter() - t0)
-    return float(np.median(best))
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))
 
 
-def train_step_timing(model: GNS, seq: torch.Tensor, batch: torch.Tensor, repeats: int) -> dict[str, float]:
+@contextlib.contextmanager
+def mode_context(model: GNS, mode: str):
+    """Switch the blocks to the mode's implementation (and back), and autocast for the bf16 modes."""
+    originals = [block.forward for block in model.processor]
+    for block in model.processor:
+        if mode == "before":
+            block.forward = lambda *a, block=block, **k: concatenated_block_forward(block, *a, **k)
+        elif mode.startswith("compiled"):
+            block.forward = torch.compile(block.forward, dynamic=True)
+    autocast = torch.autocast("cpu", dtype=torch.bfloat16, enabled=mode.endswith("bf16"))
+    try:
+        with autocast:
+            yield
+    finally:
+        for block, forward in zip(model.processor, originals):
+            block.forward = forward
+        torch._dynamo.reset()
+
+
+def measure(model: GNS, seq: torch.Tensor, batch: torch.Tensor, mode: str, repeats: int, frames: int) -> dict:
     types = torch.full((seq.shape[0],), SAND_TYPE)
     target = seq[:, -1] + (seq[:, -1] - seq[:, -2])
-    opt = torch.optim.Adam(model.parameters(), lr=1e-4)
+    optimizer = torch.optim.Adam(model.parameters(), lr=1e-4, fused=mode != "before")
+    model.train()
 
     def step():
         noisy, acc = noisy_training_pair(model, seq, target, types)
-        loss = ((model(noisy, types, batch) - acc) ** 2).mean()
-        opt.zero_grad()
+        loss = ((model(noisy, types, batch).float() - acc) ** 2).mean()
+        optimizer.zero_grad()
         loss.backward()
-        opt.step()
+        optimizer.step()
 
-    def graph():
-        return model.build_graph(seq[:, -1], batch)
-
-    edges = graph()
-
-    def features():
-        model.node_features(seq, types, batch)
-        model.edge_features(seq[:, -1], edges)
-
-    total = time_it(step, repeats)
-    t_graph = time_it(graph, repeats)
-    t_feat = time_it(features, repeats)
-    return {
-        "step_ms": total * 1e3,
-        "graph_ms": t_graph * 1e3,
-        "features_ms": t_feat * 1e3,
-        "edges": int(edges.shape[1]),
-        "share": (t_graph + t_feat) / total,
-    }
+    first = seq[batch == 0]
+    truth = torch.cat([first.transpose(0, 1)] * (1 + frames // 6))[: 6 + frames]
+    one_type = torch.full((first.shape[0],), SAND_TYPE)
+    one_graph = torch.zeros(first.shape[0], dtype=torch.long)
+    with mode_context(model, mode):
+        t0 = time.perf_counter()
+        step()  # the first step compiles (compiled modes); not timed below
+        warmup = time.perf_counter() - t0
+        step_s = time_it(step, repeats)
+        model.eval()
+        roll_s = time_it(lambda: rollout(model, truth, one_type, one_graph, escape_margin=1e9), 1) / frames
+        model.train()
+    return {"step_ms": step_s * 1e3, "samples_per_s": 2.0 / step_s, "rollout_ms_per_frame": roll_s * 1e3,
+            "first_step_s": warmup}  # fmt: skip
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--out", default="outputs/benchmarks")
-    args = ap.parse_args()
-    torch.manual_seed(0)
-    repeats = 2 if args.quick else args.repeats
+def scale_rows(args, peaks: dict[str, float], record: dict) -> list[str]:
     lines = [
-        f"# GNS speed ({platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads, "
-        f"torch {torch.__version__}, device cpu)",
-        "",
+        "| scale | mode | particles | edges | train step ms (batch 2) | samples/s | speed-up | rollout ms/frame | "
+        "matmul GFLOP/s | share of peak | first step s |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    record: dict = {"scales": {}, "scaling": []}
-
-    lines += [
-        "| scale | particles | latent x blocks | edges | train step ms (batch 2) | samples/s | graph ms | "
-        "features ms | graph + features share | rollout ms/frame |",
-        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for name, (spacing, radius, latent, blocks) in SCALES.items():
-        n = 576 if name == "cpu" else 2304
-        model = GNS(
-            GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius),
-            META,
-        )
+    for name in args.scales:
+        spacing, radius, latent, blocks, n = SCALES[name]
+        torch.manual_seed(0)
+        config = GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius)
+        model = GNS(config, META)
         a, b = column(n, spacing, 0), column(n, spacing, 1)
         seq = torch.cat([a, b])
         batch = torch.repeat_interleave(torch.arange(2), torch.tensor([len(a), len(b)]))
-        n = len(a)
-        t = train_step_timing(model, seq, batch, repeats)
-        truth = torch.cat([column(n, spacing, 0).transpose(0, 1)] * 4)[: 6 + (5 if args.quick else 20)]
-        one = torch.zeros(n, dtype=torch.long)
-        types = torch.full((n,), SAND_TYPE)
-        frames = truth.shape[0] - 6
+        edges = int(model.build_graph(seq[:, -1], batch).shape[1])
+        repeats = args.repeats if name == "cpu" else max(2, args.repeats // 3)
+        frames = 5 if args.quick else (20 if name == "cpu" else 8)
+        before = None
+        for mode in args.modes:
+            state = {k: v.clone() for k, v in model.state_dict().items()}
+            r = measure(model, seq, batch, mode, repeats, frames)
+            model.load_state_dict(state)  # every mode starts from the same weights
+            flops = 3.0 * matmul_flops(config, seq.shape[0], edges, concatenated=mode == "before")
+            achieved = flops / (r["step_ms"] / 1e3)
+            peak = peaks["bf16" if mode.endswith("bf16") else "float32"]
+            before = r["step_ms"] if mode == "before" else before
+            speedup = f"{before / r['step_ms']:.2f}x" if before else "-"
+            r |= {"particles": int(seq.shape[0]), "edges": edges, "matmul_gflops": achieved / 1e9,
+                  "share_of_peak": achieved / peak}  # fmt: skip
+            r["speedup"] = None if before is None else before / r["step_ms"]
+            record.setdefault(name, {})[mode] = r
+            lines.append(
+                f"| {name} | {mode} | {seq.shape[0]} | {edges} | {r['step_ms']:.0f} | {r['samples_per_s']:.2f} | "
+                f"{speedup} | {r['rollout_ms_per_frame']:.1f} | {achieved / 1e9:.0f} | "
+                f"{100 * achieved / peak:.0f} % | {r['first_step_s']:.1f} |"
+            )
+            print(lines[-1], flush=True)
+    return lines
 
-        def roll_once(model=model, truth=truth, types=types, one=one):
-            return rollout(model.eval(), truth, types, one, escape_margin=1e9)
 
-        roll = time_it(roll_once, 1) / frames
-        model.train()
-        record["scales"][name] = t | {"particles": n, "rollout_ms_per_frame": roll * 1e3}
-        lines.append(
-            f"| {name} | {n} | {latent} x {blocks} | {t['edges']} | {t['step_ms']:.0f} | {2e3 / t['step_ms']:.1f} | "
-            f"{t['graph_ms']:.1f} | {t['features_ms']:.1f} | {100 * t['share']:.1f} % | {roll * 1e3:.0f} |"
-        )
-
-    lines += [
-        "",
-        "Cost per step against the particle count (cpu-scale model, one graph):",
-        "",
-        "| particles | edges | train step ms | us per particle | forward ms |",
-        "|---:|---:|---:|---:|---:|",
-    ]
-    spacing, radius, latent, blocks = SCALES["cpu"]
-    model = GNS(
-        GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius), META
-    )
+def scaling_rows(args, record: list) -> list[str]:
+    lines = ["", "Cost per step against the particle count (cpu-scale model, one graph, float32):", ""]
+    lines += ["| particles | edges | train step ms | us per particle | forward ms |", "|---:|---:|---:|---:|---:|"]
+    spacing, radius, latent, blocks, _ = SCALES["cpu"]
+    model = GNS(GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks,
+                          connectivity_radius=radius), META)  # fmt: skip
     sizes = (500, 1000, 2000) if args.quick else (500, 1000, 2000, 5000, 10000)
     for n in sizes:
         seq = column(n, spacing)
         batch = torch.zeros(seq.shape[0], dtype=torch.long)
-        t = train_step_timing(model, seq, batch, max(1, repeats // 2))
         types = torch.full((seq.shape[0],), SAND_TYPE)
+        target = seq[:, -1] + (seq[:, -1] - seq[:, -2])
+        optimizer = torch.optim.Adam(model.parameters(), lr=1e-4, fused=True)
+
+        def step(seq=seq, batch=batch, types=types, target=target, optimizer=optimizer):
+            noisy, acc = noisy_training_pair(model, seq, target, types)
+            loss = ((model(noisy, types, batch) - acc) ** 2).mean()
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+
+        step_ms = time_it(step, max(1, args.repeats // 2)) * 1e3
         with torch.no_grad():
-            fwd = time_it(lambda seq=seq, types=types, batch=batch: model(seq, types, batch), max(1, repeats // 2))
-        record["scaling"].append(t | {"particles": int(seq.shape[0]), "forward_ms": fwd * 1e3})
-        lines.append(
-            f"| {seq.shape[0]} | {t['edges']} | {t['step_ms']:.0f} | {1e3 * t['step_ms'] / seq.shape[0]:.0f} | "
-            f"{fwd * 1e3:.0f} |"
-        )
-    per = [r["step_ms"] / r["particles"] for r in record["scaling"]]
-    lines += [
+            fwd = time_it(lambda seq=seq, types=types, batch=batch: model(seq, types, batch), max(1, args.repeats // 2))
+        edges = int(model.build_graph(seq[:, -1], batch).shape[1])
+        record.append({"particles": int(seq.shape[0]), "edges": edges, "step_ms": step_ms, "forward_ms": fwd * 1e3})
+        lines.append(f"| {seq.shape[0]} | {edges} | {step_ms:.0f} | {1e3 * step_ms / seq.shape[0]:.0f} | "
+                     f"{fwd * 1e3:.0f} |")  # fmt: skip
+    per = [r["step_ms"] / r["particles"] for r in record]
+    lines += ["", f"- step cost per particle varies {min(per) * 1e3:.0f}-{max(per) * 1e3:.0f} us over "
+              f"{sizes[0]}-{sizes[-1]} particles: linear growth (the model holds only the scene's particles and "
+              "contacts)."]  # fmt: skip
+    return lines
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="few repeats and frames: a smoke run, not a measurement")
+    ap.add_argument("--repeats", type=int, default=9, help="timed training steps per mode at cpu scale (paper: /3)")
+    ap.add_argument("--scales", default="cpu,paper")
+    ap.add_argument("--modes", default=",".join(MODES))
+    ap.add_argument("--no-scaling", action="store_true", help="skip the cost-per-particle table")
+    ap.add_argument("--out", default="outputs/benchmarks")
+    args = ap.parse_args()
+    args.scales = [s for s in args.scales.split(",") if s]
+    args.modes = [m for m in args.modes.split(",") if m]
+    bad = [s for s in args.scales if s not in SCALES] + [m for m in args.modes if m not in MODES]
+    if bad:
+        ap.error(f"unknown scale(s) / mode(s) {bad}; allowed scales {list(SCALES)}, modes {list(MODES)}")
+    if args.quick:
+        args.repeats = 2
+    torch.manual_seed(0)
+    peaks = {"float32": matmul_peak(torch.float32), "bf16": matmul_peak(torch.bfloat16)}
+    lines = [
+        f"# GNS speed ({platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads, "
+        f"torch {torch.__version__}, device cpu)",
         "",
-        f"- step cost per particle varies {min(per) * 1e3:.0f}-{max(per) * 1e3:.0f} us over "
-        f"{sizes[0]}-{sizes[-1]} particles: linear growth (the model holds only the scene's particles and contacts).",
+        f"Measured matrix-product peak on this machine: float32 {peaks['float32'] / 1e12:.2f} TFLOP/s, "
+        f"bfloat16 {peaks['bf16'] / 1e12:.2f} TFLOP/s (best over the model's shapes and a 2048^3 product).",
+        "",
     ]
+    print("\n".join(lines), flush=True)
+    record: dict = {"peaks_flops": peaks, "scales": {}, "scaling": []}
+    lines += scale_rows(args, peaks, record["scales"])
+    if not args.no_scaling:
+        lines += scaling_rows(args, record["scaling"])
     report = "\n".join(lines) + "\n"
     print(report)
     out = Path(args.out)

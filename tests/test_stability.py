@@ -317,7 +317,8 @@ BF16_ROLLOUT_M = 5e-5
 
 def test_bf16_autocast_stays_close_to_float32(trained, valid):
     """``torch.autocast("cpu", dtype=torch.bfloat16)`` around the GNS: the blocks run in bf16, the node encoder
-    in float32 (velocity differences carry the acceleration; bf16 inputs round them away), and one-step
+    and the decoder in float32 (velocity differences carry the acceleration; bf16 inputs round them away, and a
+    bf16 output would round the acceleration itself), and one-step
     predictions and a rollout stay within the stated bounds of float32."""
     model = trained["model"]
     positions, types, batch = valid
@@ -326,8 +327,9 @@ def test_bf16_autocast_stays_close_to_float32(trained, valid):
     hooks = [
         model.node_encoder.register_forward_hook(lambda m, i, o: seen.__setitem__("node encoder", o.dtype)),
         model.processor[0]
-        .edge_mlp.linears[0]
+        .edge_mlp.linears[1]
         .register_forward_hook(lambda m, i, o: seen.__setitem__("block", o.dtype)),
+        model.decoder.register_forward_hook(lambda m, i, o: seen.__setitem__("decoder", o.dtype)),
     ]
     try:
         with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16):
@@ -335,7 +337,7 @@ def test_bf16_autocast_stays_close_to_float32(trained, valid):
     finally:
         for hook in hooks:
             hook.remove()
-    assert seen == {"node encoder": torch.float32, "block": torch.bfloat16}
+    assert seen == {"node encoder": torch.float32, "block": torch.bfloat16, "decoder": torch.float32}
     rel = []
     with torch.inference_mode():
         for t in range(length, positions.shape[0]):
@@ -343,8 +345,8 @@ def test_bf16_autocast_stays_close_to_float32(trained, valid):
             a32 = model(seq, types, batch)
             with torch.autocast("cpu", dtype=torch.bfloat16):
                 a16 = model(seq, types, batch)
-            assert a16.dtype == torch.bfloat16  # autocast really ran the network in bf16
-            rel.append(float((a16.float() - a32).norm() / a32.norm()))
+            assert a16.dtype == torch.float32  # the decoder's output: the acceleration is not rounded to bf16
+            rel.append(float((a16 - a32).norm() / a32.norm()))
     r32 = rollout(model, positions, types, batch)
     with torch.autocast("cpu", dtype=torch.bfloat16):
         r16 = rollout(model, positions, types, batch)
@@ -352,7 +354,7 @@ def test_bf16_autocast_stays_close_to_float32(trained, valid):
     # position resolution; only the network's prediction is bf16.
     assert r16.positions.dtype == torch.float32 and r16.failure is None and r32.failure is None
     gap = float((r16.positions - r32.positions).norm(dim=-1).max())
-    assert max(rel) < BF16_ONE_STEP, rel
+    assert 0 < min(rel) and max(rel) < BF16_ONE_STEP, rel  # > 0: the blocks really ran in bf16
     assert 0 < gap < BF16_ROLLOUT_M
 
 

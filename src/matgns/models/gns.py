@@ -113,10 +113,11 @@ class InteractionBlock(MessagePassing):
         edge_cond = None if film is None else cond[edge_index[1]]
         e_new = self.edge_updater(edge_index, receiver_part=receiver_part, sender_part=sender_part, e=e,
                                   w_edge=w_edge, film=film, edge_cond=edge_cond)  # fmt: skip
-        aggregated = self.propagate(edge_index, e=e_new, size=(x.shape[0], x.shape[0]))
+        # Summed in the node stream's dtype (float32 under bf16 autocast: each receiver adds ~9-30 edges).
+        aggregated = self.propagate(edge_index, e=e_new.to(x.dtype), size=(x.shape[0], x.shape[0]))
         w_node, w_sum = self.node_mlp.first_layer_blocks((latent, latent))
         h = torch.addmm(self.node_mlp.linears[0].bias, x, w_node.t())
-        h += aggregated.to(x.dtype) @ w_sum.t()
+        h += aggregated @ w_sum.t()
         modulate = None if film is None else film.modulator(cond, "node")
         return x + self.node_mlp.from_first_layer(h, modulate=modulate), e + e_new
 
@@ -224,7 +225,11 @@ class GNS(nn.Module):
         with torch.autocast(features.device.type, enabled=False):
             x = self.node_encoder(features.float())
         e = self.edge_encoder(self.edge_features(last, edge_index))
-        return self.decoder(self.process(x, edge_index, e, batch, material))
+        latent = self.process(x, edge_index, e, batch, material)
+        # The decoder stays float32 as well: its output is the acceleration itself, which bf16 (3 significant
+        # digits) would round; it works on nodes only, so this costs nothing measurable.
+        with torch.autocast(features.device.type, enabled=False):
+            return self.decoder(latent.float())
 
     def process(self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor, batch: torch.Tensor,
                 material: torch.Tensor | None) -> torch.Tensor:  # fmt: skip
