@@ -375,3 +375,31 @@ def test_bf16_mixed_training_runs_with_finite_losses_close_to_float32(trained):
     # Measured: at most 0.05 % apart over the 6 steps (1.1925 vs 1.1921 at step 1); 2 % leaves ample margin.
     np.testing.assert_allclose(bf16, fp32, rtol=0.02)
     assert all(math.isfinite(float(v)) for k, v in result["metrics"].items() if k.startswith("val/"))
+
+
+def test_cpu_speed_mode_compiled_bf16_training_is_close_to_float32(trained, caplog):
+    """The scale=cpu default (``scale.precision=bf16-mixed``, ``scale.compile=true``; the smoke preset pins float32
+    eager): the compiled bf16 run trains on the same seed and data with finite losses within 2 % of float32."""
+    tmp = trained["tmp"]
+    with caplog.at_level("INFO", logger="matgns"):
+        result = run_train(compose_train(tmp, "bf16c", "scale.precision=bf16-mixed", "scale.compile=true"))
+    assert "model.compile=true" in caplog.text  # the blocks really were compiled
+    fast, fp32 = read_losses(tmp / "logs" / "bf16c"), read_losses(tmp / "logs" / "fp32")
+    assert len(fast) == len(fp32) == 6 and all(math.isfinite(v) for v in fast)
+    assert fast != fp32
+    np.testing.assert_allclose(fast, fp32, rtol=0.02)
+    assert all(math.isfinite(float(v)) for k, v in result["metrics"].items() if k.startswith("val/"))
+
+
+def test_speed_modes_compose_per_scale():
+    """scale=cpu trains in bf16 with compiled blocks, scale=paper in float32 eager (the reference), smoke runs
+    in float32 eager (seconds long: compiling would dominate them)."""
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(Path(__file__).resolve().parents[1] / "conf"), version_base="1.3"):
+        modes = {name: compose("train", overrides=overrides) for name, overrides in
+                 {"cpu": [], "paper": ["scale=paper"], "smoke": ["experiment=smoke"],
+                  "film": ["model=film", "data=cohesion"]}.items()}  # fmt: skip
+    got = {name: (c.trainer.precision, c.model.compile) for name, c in modes.items()}
+    assert got == {"cpu": ("bf16-mixed", True), "paper": ("32-true", False), "smoke": ("32-true", False),
+                   "film": ("bf16-mixed", True)}  # fmt: skip

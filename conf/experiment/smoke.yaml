@@ -9,3 +9,7 @@ data:
     valid: {per_value: 1}
     test: {per_value: 1}
 workers: 1
+# A smoke run lasts seconds: compiling (~10 s) would dominate it, and it checks the plumbing, not bf16 numerics.
+scale:
+  precision: 32-true
+  compile: false

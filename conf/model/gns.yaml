@@ -3,6 +3,8 @@
 method: pretrain
 pretrained: null
 max_steps: ${scale.train.max_steps}
+# torch.compile every interaction block (GNS.compile_blocks); scale=cpu: true
+compile: ${scale.compile}
 net:
   dim: 2
   latent_dim: ${scale.model.latent_dim}

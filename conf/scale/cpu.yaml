@@ -4,6 +4,11 @@ particles_per_cell: 2
 # 1.8 point spacings (0.0125 m): the 8 nearest lattice neighbours plus self, clear of the 2-spacing shell where
 # float rounding would flip 4 more neighbours in and out.
 connectivity_radius: 0.0225
+# Training speed mode (README "Training speed", benchmarks/gns_speed.py): bfloat16 autocast (node encoder and
+# decoder stay float32) and every interaction block under torch.compile: 2x the float32 concatenated block here.
+# Rollouts (evaluate.py) stay float32 and eager: there bf16 and compile gain nothing at this size.
+precision: bf16-mixed   # trainer.precision
+compile: true           # model.compile
 # GNS sizes and the training budget at this scale (model/gns.yaml and trainer/default.yaml read them).
 model:
   latent_dim: 64

@@ -2,6 +2,9 @@
 name: paper
 particles_per_cell: 4
 connectivity_radius: 0.020
+# The reference numerics: float32, eager (on this CPU bf16 + compile train 5x faster; README "Training speed").
+precision: 32-true      # trainer.precision
+compile: false          # model.compile
 # GNS sizes and the training budget at this scale (model/gns.yaml and trainer/default.yaml read them).
 model:
   latent_dim: 128

@@ -13,6 +13,6 @@ deterministic: false
 enable_progress_bar: ${progress}
 num_sanity_val_steps: 0
 # 32-true; bf16-mixed trains (and validates) under bfloat16 autocast, on CPU too (tests/test_stability.py).
-precision: 32-true
+precision: ${scale.precision}   # scale=cpu: bf16-mixed, scale=paper: 32-true
 # Our samplers shard and resume the data themselves (matgns.data.sampling); Lightning must not replace them.
 use_distributed_sampler: false

@@ -82,12 +82,17 @@ def build_module(cfg: DictConfig, datamodule, keys: list[str]):
     for dataset in (datamodule.train_dataset, datamodule.val_dataset):
         if dataset is not None:
             dataset.check_particle_types(int(net.get("num_particle_types", 9)))
-    return GNSModule(
+    module = GNSModule(
         model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
         validation=OmegaConf.to_container(cfg.model.validation, resolve=True),
         material={"keys": keys, "normalization": {k: list(v) for k, v in norm.items()}},
         adaptation=adaptation(cfg), seed=int(cfg.get("seed", 0)),
     )  # fmt: skip
+    if cfg.model.get("compile", False):
+        module.gns.compile_blocks()
+        log.info("model.compile=true: every interaction block runs under torch.compile (the first step compiles, "
+                 "~10 s)")
+    return module
 
 
 def parameter_counts(module) -> dict[str, int]:

@@ -119,3 +119,18 @@ def test_checkpoint_written_before_the_factorised_block_predicts_the_same(method
     for name, p in module.named_parameters():
         scale = float(record["gradients"][name].abs().max())
         torch.testing.assert_close(p.grad, record["gradients"][name], rtol=0, atol=1e-5 * scale + 1e-12, msg=name)
+
+
+def test_compiled_film_block_agrees_with_eager():
+    """FiLM training compiles its conditioned blocks too (``model.compile``): same outputs and gradients."""
+    torch.manual_seed(6)
+    block = InteractionBlock(8, 8, 2)
+    film = FiLMConditioner(8, FiLMConfig(cond_hidden=6, film_hidden=6))
+    with torch.no_grad():
+        for p in film.parameters():
+            p.add_(0.3 * torch.randn_like(p))
+    x, edge_index, e = random_graph(20, 110, 8, torch.float32, seed=7)
+    cond = film.gates(torch.rand(20, 1)).detach()
+    compiled = torch.compile(block.forward, dynamic=True)
+    assert_same(forward_and_gradients(block, compiled, x, edge_index, e, film=film, cond=cond),
+                forward_and_gradients(block, block, x, edge_index, e, film=film, cond=cond), 1e-5)  # fmt: skip

@@ -231,6 +231,16 @@ class GNS(nn.Module):
         with torch.autocast(features.device.type, enabled=False):
             return self.decoder(latent.float())
 
+    def compile_blocks(self) -> None:
+        """Run every interaction block under ``torch.compile`` (dynamic shapes: the edge count changes every step).
+
+        Inductor fuses the blocks' element-wise work (bias, ReLU, casts, LayerNorm, residuals); it pays with
+        bfloat16 autocast (cpu scale 1.6x -> 2x the concatenated float32 block, benchmarks/gns_speed.py) and costs
+        ~10 s of compilation at the first step. Parameters and state_dict keys are unchanged (``Module.compile``).
+        """
+        for block in self.processor:
+            block.compile(dynamic=True)
+
     def process(self, x: torch.Tensor, edge_index: torch.Tensor, e: torch.Tensor, batch: torch.Tensor,
                 material: torch.Tensor | None) -> torch.Tensor:  # fmt: skip
         """The message-passing blocks (subclasses condition some of them, e.g. FiLM)."""
