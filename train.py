@@ -1,7 +1,9 @@
 """Train a GNS: `python train.py [model=gns|finetune|film|baseline]` (see conf/train.yaml); generates the dataset
-first if it is missing. Returns the `optimized_metric` (if set) so Hydra sweepers (Optuna) can optimise it."""
+first if it is missing. `python train.py -m ablation.layers=1,2,10`: the paper's layer ablation (conf/ablation).
+Returns the `optimized_metric` (if set) so Hydra sweepers (Optuna) can optimise it."""
 
 import os
+import sys
 from pathlib import Path
 
 import hydra
@@ -18,4 +20,7 @@ def main(cfg: DictConfig) -> float | None:
 
 
 if __name__ == "__main__":
+    from matgns.tasks.overrides import implied_overrides
+
+    sys.argv[1:] = implied_overrides(sys.argv[1:])  # ablation.layers=... alone: the layer ablation (fine-tuning)
     main()

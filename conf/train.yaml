@@ -9,6 +9,7 @@ defaults:
   - data: pretrain
   - window: full
   - model: gns
+  - ablation: none         # layers: the paper's layer ablation (fine-tuning); implied by `ablation.*` without model=
   - trainer: default
   - logger: default        # csv + wandb (offline unless logger.wandb.offline=false and wandb has credentials)
   - callbacks: default
@@ -42,12 +43,6 @@ loader:
 material: null
 # Material parameters the model sees: kappa for FiLM (normalised tan phi or c), from the data preset.
 material_keys: ${data.material_keys}
-# Layer-restricted fine-tuning (model=finetune): train the first `layers` blocks, or exactly `blocks` (0-based).
-ablation:
-  layers: null
-  blocks: null
-  encoder: false
-  decoder: false
 # The name of this run's point in a study (experiment=paper_*; set by the sweeper, names the job folder).
 study_point: null
 # After training: a rollout of the first validation trajectory must stay finite and inside the box (0: no check).

@@ -200,3 +200,22 @@ def test_paper_study_runs_as_a_resumable_grid(pretrained):
     assert (study_dir / "finetune_l2_phi20" / "train_summary.json").is_file()
     rows = list(csv.DictReader((study_dir / "trials.csv").open()))
     assert [r["study_point"] for r in rows] == ["pretrain", "finetune_l1_phi20", "finetune_l2_phi20"]
+
+
+def test_the_documented_layer_ablation_command_fine_tunes_and_says_so(pretrained):
+    """`python train.py -m ablation.layers=1,2` (no model=): fine-tuning runs in outputs/finetune/multiruns, each
+    training its first N blocks from the pretrained model, the first log line naming the layer ablation. (The
+    smoke data of the pretraining keeps it short: `data=pretrain`; the option's own data=friction is composed in
+    tests/test_ablation.py.)"""
+    tmp, paths, ckpt = pretrained
+    run("train.py", "-m", *TINY, *paths, "ablation.layers=1,2", f"model.pretrained={ckpt}", "data=pretrain", cwd=tmp)
+    jobs = sorted((tmp / "logs" / "finetune" / "multiruns").glob("*/[0-9]"))
+    assert [j.name for j in jobs] == ["0", "1"] and not (tmp / "logs" / "pretrain").exists()
+    summaries = [json.loads((j / "train_summary.json").read_text()) for j in jobs]
+    assert all(s["method"] == "finetune" and s["global_step"] == 4 for s in summaries)
+    assert summaries[1]["trainable_parameters"] == 2 * summaries[0]["trainable_parameters"]
+    for job, layers in zip(jobs, (1, 2), strict=True):
+        first = (job / "train.log").read_text().splitlines()[0]
+        assert "layer ablation (ablation=layers): fine-tuning from the pretrained model" in first, first
+        assert "on a new material" in first and f"ablation.layers={layers}" in first
+        assert "ablation=layers" in (job / ".hydra" / "overrides.yaml").read_text()

@@ -1,5 +1,5 @@
 # Layer-restricted fine-tuning of a pretrained GNS: only the blocks chosen by `ablation` train
-# (`python train.py -m model=finetune data=friction ablation.layers=1,2,10`).
+# (`python train.py -m ablation.layers=1,2,10`: conf/ablation/layers.yaml selects this model and data=friction).
 defaults:
   - gns
 method: finetune

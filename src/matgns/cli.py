@@ -191,6 +191,7 @@ def run_train(cfg: DictConfig) -> dict:
     from matgns import training
 
     validate_config(cfg, "train")
+    log.info("%s", describe_run(cfg))  # the first line of the run's log: what it runs
     training.check_ddp_launch(cfg)
     preflight(cfg, "train")  # every output folder writable, room on its disk
     L.seed_everything(int(cfg.seed), workers=True)
@@ -234,6 +235,32 @@ def run_train(cfg: DictConfig) -> dict:
                                            f"run; final_check_steps=0 skips the check")  # fmt: skip
         log.warning("%s; final_check_required=false: the run still succeeds", text)
     return summary
+
+
+def describe_run(cfg: DictConfig) -> str:
+    """One line of what a training run does: its method, where it starts from, its data and what it trains."""
+    method = str(cfg.model.method)
+    material = cfg.get("material")
+    data = f"data={cfg.data.name} ({'all its materials' if material is None else f'material={material}'})"
+    if method == "pretrain":
+        return f"pretrain: a GNS from scratch on {data}"
+    if method == "baseline":
+        return f"baseline: the multi-task GNS from scratch, stage 1 on {cfg.model.stage1.data.name}, stage 2 on {data}"
+    start = f"the pretrained model {cfg.model.pretrained} (model.pretrained)"
+    if method == "film":
+        return f"film: FiLM conditioning of {start} on a new material, {data}, blocks 1..{cfg.model.film.blocks}"
+    ablation = {k: v for k, v in OmegaConf.to_container(cfg.ablation).items() if v not in (None, False)}
+    trains = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items())
+    choice = _group_choice("ablation")
+    what = "layer ablation (ablation=layers): fine-tuning" if choice == "layers" else "layer-restricted fine-tuning"
+    return f"finetune: {what} from {start} on a new material, {data}, training {trains}"
+
+
+def _group_choice(group: str) -> str | None:
+    """The chosen option of a config group in this Hydra run (None outside one)."""
+    from hydra.core.hydra_config import HydraConfig
+
+    return HydraConfig.get().runtime.choices.get(group) if HydraConfig.initialized() else None
 
 
 def _resume_point(cfg: DictConfig, run_dir: Path) -> str | None:

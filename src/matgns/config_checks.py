@@ -449,7 +449,8 @@ def _check_ablation(cfg: DictConfig, method: str) -> None:
         settings = ", ".join(f"ablation.{k}={v!r}" for k, v in used.items())
         raise ConfigError(f"{settings}: used only by model=finetune (layer-restricted fine-tuning of a pretrained "
                           f"GNS), but this run is model={method}, which ignores it; allowed: model=finetune (with "
-                          f"model.pretrained), or leave ablation.* unset")  # fmt: skip
+                          f"model.pretrained), or leave ablation.* unset (`python train.py ablation.layers=N` without "
+                          f"model= runs the layer ablation: ablation=layers)")  # fmt: skip
 
 
 def _adaptation(cfg: DictConfig, method: str, num_blocks: int) -> dict:
