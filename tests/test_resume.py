@@ -139,7 +139,7 @@ def test_a_checkpoint_save_that_fails_midway_keeps_the_previous_checkpoint(tmp_p
     old last.ckpt stays whole and no temp file is left (Lightning's own IO: tests/test_preflight.py)."""
     import errno
 
-    from matgns.checkpoint_io import AtomicCheckpointIO
+    from matgns.lit.checkpoints import AtomicCheckpointIO
 
     io, path = AtomicCheckpointIO(), tmp_path / "checkpoints" / "last.ckpt"
     io.save_checkpoint({"state_dict": {"w": torch.zeros(1000)}, "global_step": 1}, path)
@@ -162,7 +162,7 @@ def test_a_checkpoint_save_that_fails_midway_keeps_the_previous_checkpoint(tmp_p
 
 
 def test_training_uses_the_atomic_checkpoint_io(dataset):
-    from matgns.checkpoint_io import AtomicCheckpointIO
+    from matgns.lit.checkpoints import AtomicCheckpointIO
     from matgns.training import _trainer
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):

@@ -14,18 +14,18 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.lit.checkpoints import find_checkpoint
+
 log = logging.getLogger("matgns")
 
 
 def resolve_checkpoint(spec: str, cfg: DictConfig) -> str:
     """``task:best`` / ``task:last`` (newest run of that method), a run folder or a checkpoint file."""
-    from matgns.cli import _resolve_ckpt
-
     spec = str(spec)
     task, sep, which = spec.partition(":")
     if sep and which in ("best", "last") and "/" not in task:
-        return str(_resolve_ckpt(which, cfg, task))
-    return str(_resolve_ckpt(spec, cfg))
+        return str(find_checkpoint(which, cfg.paths.log_dir, task))
+    return str(find_checkpoint(spec, cfg.paths.log_dir))
 
 
 class Checkpoints:

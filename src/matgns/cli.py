@@ -10,6 +10,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
 from matgns.config_checks import validate_config
+from matgns.lit.checkpoints import find_checkpoint, newest_run, resume_point
 from matgns.preflight import preflight
 
 log = logging.getLogger("matgns")
@@ -141,27 +142,8 @@ def offline_wandb(cfg: DictConfig, output_dir: Path) -> None:
 
 
 def _resolve_ckpt(ckpt_path: str | None, cfg: DictConfig, task: str = "train") -> str | None:
-    """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task``;
-    a run folder: its best checkpoint (else its last); a file: itself."""
-    if ckpt_path in (None, "", "null"):
-        return None
-    if ckpt_path in ("last", "best"):
-        root = Path(cfg.paths.log_dir, task)
-        pattern = "last.ckpt" if ckpt_path == "last" else "best-*.ckpt"
-        runs = sorted(root.glob(f"**/checkpoints/{pattern}"), key=os.path.getmtime)
-        if not runs:
-            raise FileNotFoundError(f"ckpt_path={ckpt_path}: no {pattern} under {root}; train first or give a path")
-        return str(runs[-1])
-    path = Path(ckpt_path)
-    if path.is_dir():  # a run folder: its best checkpoint, else its last
-        found = sorted(path.glob("**/best-*.ckpt"), key=os.path.getmtime) or sorted(path.glob("**/last.ckpt"),
-                                                                                  key=os.path.getmtime)  # fmt: skip
-        if not found:
-            raise FileNotFoundError(f"{ckpt_path} is a folder without best-*.ckpt or last.ckpt")
-        return str(found[-1])
-    if not path.exists():
-        raise FileNotFoundError(f"ckpt_path={ckpt_path} does not exist")
-    return str(ckpt_path)
+    """``checkpoints.find_checkpoint`` under this config's ``paths.log_dir``."""
+    return find_checkpoint(ckpt_path, cfg.paths.log_dir, task)
 
 
 def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=None, **overrides):
@@ -209,7 +191,7 @@ def run_train(cfg: DictConfig) -> dict:
         datamodule.setup("fit")
         module = training.build_module(cfg, datamodule, keys)
         if method != "pretrain":
-            from matgns.lit import load_pretrained
+            from matgns.lit.checkpoints import load_pretrained
 
             pretrained = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
             if pretrained is None:
@@ -264,20 +246,14 @@ def _group_choice(group: str) -> str | None:
 
 
 def _resume_point(cfg: DictConfig, run_dir: Path) -> str | None:
-    """``ckpt_path`` if given; else, with ``auto_resume``, this run folder's own ``checkpoints/last.ckpt`` (a rerun
-    in the same ``hydra.run.dir``, or a sweep job retried in its folder, continues where it was killed)."""
-    from matgns.training import stage_resume_point
-
-    given = _resolve_ckpt(cfg.ckpt_path, cfg, cfg.task_name)
-    if given is not None:
-        return given
-    own = stage_resume_point(run_dir)
-    if own is not None:
-        if not cfg.get("auto_resume", True):
-            raise FileExistsError(f"{run_dir} already holds {own} and auto_resume=false: resume it with "
-                                  "ckpt_path=last (or auto_resume=true), or choose another hydra.run.dir")  # fmt: skip
-        log.info("resuming from %s (this run folder's last checkpoint; auto_resume=true)", own)
-    return own
+    """What this training run resumes (``checkpoints.resume_point``): ``ckpt_path``, else with ``auto_resume`` this
+    run folder's own ``checkpoints/last.ckpt``."""
+    found = resume_point(cfg.ckpt_path, run_dir, cfg.paths.log_dir, cfg.task_name, cfg.get("auto_resume", True))
+    if found is None:
+        return None
+    if found[0] != "ckpt_path":
+        log.info("resuming from %s (this run folder's last checkpoint; auto_resume=true)", found[1])
+    return found[1]
 
 
 def _baseline_run_dir(cfg: DictConfig) -> Path:
@@ -285,11 +261,11 @@ def _baseline_run_dir(cfg: DictConfig) -> Path:
     if cfg.ckpt_path in (None, "", "null"):
         return Path(cfg.paths.output_dir)
     if cfg.ckpt_path == "last":
-        runs = sorted(Path(cfg.paths.log_dir, cfg.task_name).glob("**/stage*/checkpoints/last.ckpt"),
-                      key=lambda p: p.stat().st_mtime)  # fmt: skip
-        if not runs:
-            raise FileNotFoundError(f"ckpt_path=last: no baseline run under {Path(cfg.paths.log_dir, cfg.task_name)}")
-        return runs[-1].parents[2]
+        root = Path(cfg.paths.log_dir, cfg.task_name)
+        last = newest_run(root, "**/stage*/checkpoints/last.ckpt")
+        if last is None:
+            raise FileNotFoundError(f"ckpt_path=last: no baseline run under {root}")
+        return last.parents[2]
     raise ValueError(f"model=baseline resumes a whole run: ckpt_path=last (or the same hydra.run.dir), "
                      f"not ckpt_path={cfg.ckpt_path}")
 
@@ -329,7 +305,7 @@ def run_evaluate(cfg: DictConfig) -> dict:
     import torch
 
     from matgns.evaluation import evaluate_split
-    from matgns.lit import load_module
+    from matgns.lit.checkpoints import load_module
 
     validate_config(cfg, "evaluate")
     preflight(cfg, "evaluate")  # every output folder writable, room on its disk
@@ -362,7 +338,8 @@ def run_analyze(cfg: DictConfig) -> dict:
     validate_config(cfg, "analyze")
     name = cfg.analysis.name
     if name == "sensitivity":
-        from matgns.sensitivity import analyse, load_state, write_report
+        from matgns.lit.checkpoints import load_state
+        from matgns.sensitivity import analyse, write_report
 
         pre = _resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain")
         tuned = _resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune")

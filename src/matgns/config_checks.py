@@ -22,6 +22,8 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
+
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
 PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
 ANALYSES = ("sensitivity", "collect", "materials", "film_pca", "timing")
@@ -99,16 +101,10 @@ def _rekey(err: Exception, old: str, new: str) -> ConfigError:
 
 
 def _load_hparams(path: str, key: str) -> dict:
-    from matgns.lit import load_checkpoint
-
     try:
-        hparams = load_checkpoint(path).get("hyper_parameters") or {}
-    except ValueError as err:  # refused (pickled objects) or unreadable: the message names the file
+        return read_hparams(path)
+    except ValueError as err:  # refused (pickled objects), unreadable or not ours: the message names the file
         raise ConfigError(f"{key}: {err}") from err
-    if not isinstance(hparams.get("model"), Mapping) or not isinstance(hparams.get("metadata"), Mapping):
-        raise ConfigError(f"checkpoint {path} holds no GNS hyperparameters (hyper_parameters.model / metadata): "
-                          f"not a matgns checkpoint")  # fmt: skip
-    return hparams
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -128,10 +124,8 @@ def _require_match(what: str, path: str, pairs: Iterable[tuple[str, Any, Any]], 
 
 
 def _resolve_ckpt(spec: Any, cfg: DictConfig, task: str, key: str) -> str | None:
-    from matgns.cli import _resolve_ckpt
-
     try:
-        return _resolve_ckpt(None if spec is None else str(spec), cfg, task)
+        return find_checkpoint(None if spec is None else str(spec), cfg.paths.log_dir, task)
     except FileNotFoundError as err:
         raise FileNotFoundError(f"{key}: {err}") from err
 
@@ -490,19 +484,18 @@ def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, An
 
 
 def _resume_checkpoint(cfg: DictConfig) -> tuple[str, str] | None:
-    """(config key, checkpoint) a training run resumes: ``ckpt_path``, else with ``auto_resume`` this run
-    folder's own ``checkpoints/last.ckpt`` (as ``cli._resume_point`` picks it)."""
-    if cfg.ckpt_path not in (None, "", "null"):
-        path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.task_name), "ckpt_path")
-        return ("ckpt_path", path) if path else None
-    if not cfg.get("auto_resume", False):
-        return None
+    """(config key, checkpoint) a training run resumes (``checkpoints.resume_point``, as ``cli._resume_point``
+    picks it); with ``auto_resume=false`` only ``ckpt_path`` (the run itself refuses a folder it would overwrite)."""
+    run_dir = None
+    if cfg.get("auto_resume", False):
+        try:
+            run_dir = Path(cfg.paths.output_dir)
+        except (OmegaConfBaseException, ValueError):  # ${hydra:runtime.output_dir} outside a Hydra run: no folder
+            run_dir = None
     try:
-        run_dir = Path(cfg.paths.output_dir)
-    except (OmegaConfBaseException, ValueError):  # ${hydra:runtime.output_dir} outside a Hydra run: no run folder
-        return None
-    own = run_dir / "checkpoints" / "last.ckpt"
-    return ("auto_resume (this run folder's checkpoints/last.ckpt)", str(own)) if own.is_file() else None
+        return resume_point(cfg.ckpt_path, run_dir, cfg.paths.log_dir, str(cfg.task_name))
+    except FileNotFoundError as err:
+        raise FileNotFoundError(f"ckpt_path: {err}") from err
 
 
 def _train(cfg: DictConfig) -> None:

@@ -33,6 +33,7 @@ from tqdm.auto import tqdm
 from matgns.atomic import atomic_path, atomic_write, write_json
 from matgns.data.samples import MATERIAL_FEATURES, material_features
 from matgns.data.trajectory import KINEMATIC_TYPE
+from matgns.lit.checkpoints import find_checkpoint
 from matgns.models.film import FiLMGNS
 from matgns.objectives import OBJECTIVES, make_objective
 
@@ -677,7 +678,6 @@ def check_settings(cfg: DictConfig) -> None:
 def run_invert(cfg: DictConfig) -> dict[str, Any]:
     """Infer the material parameter of a target trajectory with a conditioned checkpoint (Bayesian optimisation
     and / or gradient descent); writes ``inverse.json``, ``inverse.md`` and plots into the run folder."""
-    from matgns.cli import _resolve_ckpt
     from matgns.config_checks import validate_config
     from matgns.lit import load_module
     from matgns.preflight import preflight
@@ -685,7 +685,7 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     validate_config(cfg, "invert")
     preflight(cfg, "invert")  # the run folder writable, room on its disk
     check_settings(cfg)
-    ckpt = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
+    ckpt = find_checkpoint(cfg.ckpt_path, cfg.paths.log_dir, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
     module = load_module(ckpt)

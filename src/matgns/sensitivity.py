@@ -18,6 +18,7 @@ import numpy as np
 import torch
 
 from matgns.atomic import atomic_path, atomic_write
+from matgns.lit.checkpoints import load_state  # noqa: F401  (the checkpoints' weights, as the notebooks load them)
 
 
 def component_of(name: str) -> str:
@@ -122,8 +123,3 @@ def write_report(result: Mapping[str, Any], out_dir: str | Path) -> dict[str, Pa
     with atomic_path(paths["png"], keep_suffix=True) as tmp:
         fig.savefig(tmp, dpi=120)
     return paths
-
-
-def load_state(checkpoint: str | Path) -> dict[str, torch.Tensor]:
-    """The network parameters of a Lightning checkpoint (weights only: nothing executable is unpickled)."""
-    return torch.load(checkpoint, map_location="cpu", weights_only=True)["state_dict"]

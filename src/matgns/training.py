@@ -17,6 +17,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
+from matgns.lit.checkpoints import AtomicCheckpointIO, load_pretrained, stage_checkpoint
 
 log = logging.getLogger("matgns")
 
@@ -148,9 +149,7 @@ def _trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra_cal
     overrides: dict[str, Any] = {"default_root_dir": str(output_dir)}
     if max_steps is not None:
         overrides["max_steps"] = int(max_steps)
-    if not cfg.trainer.get("plugins"):  # checkpoints written atomically (matgns.checkpoint_io)
-        from matgns.checkpoint_io import AtomicCheckpointIO
-
+    if not cfg.trainer.get("plugins"):  # checkpoints written atomically (matgns.lit.checkpoints)
         overrides["plugins"] = [AtomicCheckpointIO()]
     from matgns.callbacks import ValidateAtEnd
 
@@ -244,11 +243,6 @@ def finished(stage_dir: Path) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def stage_resume_point(stage_dir: Path) -> str | None:
-    last = stage_dir / "checkpoints" / "last.ckpt"
-    return str(last) if last.is_file() else None
-
-
 def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     """The paper's sequential multi-task baseline: stage 1 on the pretraining material, stage 2 on all source
     materials, material appended to the node input in both (normalised on the stage-2 source values).
@@ -257,8 +251,6 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     stage 1, resumes an interrupted stage from its ``last.ckpt``, and starts stage 2 from stage 1's best weights.
     """
     from lightning.pytorch.callbacks import EarlyStopping
-
-    from matgns.lit import load_pretrained
 
     keys = material_keys(cfg)
     if not keys:
@@ -282,7 +274,7 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
         module = build_module(cfg, target, keys)
         stop = EarlyStopping(monitor="val/rollout_mse", mode="min", patience=int(cfg.model.stage1.patience),
                              min_delta=float(cfg.model.stage1.min_delta), check_on_train_epoch_end=False)  # fmt: skip
-        stage1 = fit_stage(cfg, module, source, stage1_dir, resume=stage_resume_point(stage1_dir), stage="stage1",
+        stage1 = fit_stage(cfg, module, source, stage1_dir, resume=stage_checkpoint(stage1_dir), stage="stage1",
                            max_steps=int(cfg.model.stage1.max_steps), extra_callbacks=[stop])  # fmt: skip
         stage1["converged"] = stop.wait_count >= stop.patience  # early-stopped, not out of steps
         if stage1["global_rank"] == 0:
@@ -292,7 +284,7 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     else:
         log.info("stage 1 already finished (%d steps): %s", stage1["global_step"], stage1_dir)
     module = build_module(cfg, target, keys)
-    resume = stage_resume_point(stage2_dir)
+    resume = stage_checkpoint(stage2_dir)
     start = stage1["best_checkpoint"] or stage1["last_checkpoint"]
     if resume is None and not start:
         raise RuntimeError(f"stage 1 in {stage1_dir} wrote no checkpoint to start stage 2 from (no validation and no "

@@ -45,19 +45,6 @@ def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Ma
     return net
 
 
-def load_pretrained(module: GNSModule, checkpoint: str) -> None:
-    """Copy a pretraining checkpoint's network into ``module`` (FiLM's conditioner keeps its identity init)."""
-    state = load_checkpoint(checkpoint)["state_dict"]
-    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
-    try:
-        missing, unexpected = module.gns.load_state_dict(weights, strict=False)
-    except RuntimeError as err:  # shape mismatches
-        raise ValueError(f"pretrained={checkpoint} does not match this architecture: {err}") from err
-    if unexpected or any(not k.startswith("film.") for k in missing):
-        raise ValueError(f"pretrained={checkpoint} does not match this architecture: missing {missing[:5]}, "
-                         f"unexpected {unexpected[:5]} (same model sizes and dataset dimensions are required)")
-
-
 def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -> float:
     """The reference schedule as a factor of ``lr``: lr * 0.1^(step / decay_steps), never below ``lr_min``."""
     return max(lr_min / lr, 0.1 ** (step / decay_steps))
@@ -184,36 +171,3 @@ class GNSModule(L.LightningModule):
         self.val_pos_mse.reset()
         self.val_rollout.reset()
         self.rollout_failures = []
-
-
-class UnsafeCheckpointError(ValueError):
-    """A checkpoint that holds pickled Python objects beyond tensors and plain containers (refused unopened)."""
-
-
-def load_checkpoint(path: str) -> dict[str, Any]:
-    """A checkpoint's contents, unpickled with ``weights_only=True``: tensors and plain containers only, so a
-    foreign file cannot run code while it loads (our checkpoints hold nothing else)."""
-    import pickle
-
-    try:
-        checkpoint = torch.load(path, map_location="cpu", weights_only=True)
-    except pickle.UnpicklingError as err:
-        detail = next((line.strip() for line in str(err).splitlines() if "GLOBAL" in line), str(err).splitlines()[0])
-        raise UnsafeCheckpointError(
-            f"checkpoint {path} holds pickled Python objects that are not tensors or plain containers ({detail}); "
-            f"refused: unpickling them could run arbitrary code. Only if you trust its origin, load it yourself with "
-            f"torch.load(path, weights_only=False) and re-save the state_dict and hyper_parameters"
-        ) from err
-    except RuntimeError as err:  # not a torch zip file (truncated, or something else)
-        raise ValueError(f"checkpoint {path} is not a readable torch checkpoint (truncated or another format): "
-                         f"{err}") from err  # fmt: skip
-    if not isinstance(checkpoint, dict) or "state_dict" not in checkpoint:
-        raise ValueError(f"checkpoint {path} is not a Lightning checkpoint (no state_dict)")
-    return checkpoint
-
-
-def load_module(path: str, map_location: str = "cpu") -> GNSModule:
-    """``GNSModule.load_from_checkpoint`` with ``weights_only=True`` (the one way matgns opens a checkpoint to
-    use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
-    load_checkpoint(path)  # the clear refusal, before Lightning's own load
-    return GNSModule.load_from_checkpoint(path, map_location=map_location, weights_only=True)

@@ -1,0 +1,173 @@
+"""Every way matgns finds, opens, resumes and writes a checkpoint (the one module that touches checkpoint files).
+
+- find: ``find_checkpoint`` (``best`` / ``last`` of a task's newest run, a run folder, a file), ``find_spec``
+  (``task:best``), ``newest_run`` (the baseline's run folder), ``resume_point`` (what a training run resumes);
+- load, always with ``weights_only=True`` (tensors and plain containers: a foreign file cannot run code):
+  ``load_checkpoint`` (the raw dict), ``read_hparams``, ``load_state``, ``load_module`` (the LightningModule of the
+  method the checkpoint records), ``load_pretrained`` (a pretraining's network into another method's module);
+- write: ``AtomicCheckpointIO``, whole or not at all.
+
+Lightning's ``TorchCheckpointIO`` goes through fsspec, which stages the file in the *system* temp folder and moves
+it into place: where that folder is on another file system (node-local /tmp on clusters) the move copies into
+the final path itself, so a disk that fills or a job killed during the copy destroys the previous ``last.ckpt``
+(tests/test_preflight.py shows it). Local paths here go through ``matgns.atomic.atomic_path`` instead: a temp file
+next to the target, fsync, ``os.replace``. Remote URLs (``s3://``...) keep Lightning's path.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import pickle
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import torch
+from lightning.fabric.plugins.io.torch_io import TorchCheckpointIO
+
+from matgns.atomic import atomic_path
+
+log = logging.getLogger("matgns")
+
+LAST = "last.ckpt"
+BEST = "best-*.ckpt"
+
+
+class UnsafeCheckpointError(ValueError):
+    """A checkpoint that holds pickled Python objects beyond tensors and plain containers (refused unopened)."""
+
+
+# ------------------------------------------------------------------------------------------------------ find
+def _unset(spec: Any) -> bool:
+    return spec in (None, "", "null")
+
+
+def find_checkpoint(spec: str | None, log_dir: str | Path, task: str = "train") -> str | None:
+    """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task`` under
+    ``log_dir``; a run folder: its best checkpoint (else its last); a file: itself; None / ``null``: None."""
+    if _unset(spec):
+        return None
+    spec = str(spec)
+    if spec in ("last", "best"):
+        root = Path(log_dir, task)
+        pattern = LAST if spec == "last" else BEST
+        runs = sorted(root.glob(f"**/checkpoints/{pattern}"), key=os.path.getmtime)
+        if not runs:
+            raise FileNotFoundError(f"ckpt_path={spec}: no {pattern} under {root}; train first or give a path")
+        return str(runs[-1])
+    path = Path(spec)
+    if path.is_dir():  # a run folder: its best checkpoint, else its last
+        found = sorted(path.glob(f"**/{BEST}"), key=os.path.getmtime) or sorted(path.glob(f"**/{LAST}"),
+                                                                               key=os.path.getmtime)  # fmt: skip
+        if not found:
+            raise FileNotFoundError(f"{spec} is a folder without best-*.ckpt or last.ckpt")
+        return str(found[-1])
+    if not path.exists():
+        raise FileNotFoundError(f"ckpt_path={spec} does not exist")
+    return spec
+
+
+def find_spec(spec: str, log_dir: str | Path) -> str:
+    """``task:best`` / ``task:last`` (the newest run of that method), a run folder or a checkpoint file."""
+    if ":" in spec and not Path(spec).exists():
+        task, which = spec.split(":", 1)
+        return str(find_checkpoint(which, log_dir, task))
+    return str(find_checkpoint(spec, log_dir))
+
+
+def newest_run(root: str | Path, pattern: str) -> Path | None:
+    """The newest file matching ``pattern`` under ``root`` (None without one)."""
+    found = sorted(Path(root).glob(pattern), key=lambda p: p.stat().st_mtime)
+    return found[-1] if found else None
+
+
+def stage_checkpoint(stage_dir: str | Path) -> str | None:
+    """A run (or stage) folder's own ``checkpoints/last.ckpt``, if it has one."""
+    last = Path(stage_dir) / "checkpoints" / LAST
+    return str(last) if last.is_file() else None
+
+
+def resume_point(ckpt_path: str | None, run_dir: Path | None, log_dir: str | Path, task: str,
+                 auto_resume: bool = True) -> tuple[str, str] | None:  # fmt: skip
+    """(what chose it, checkpoint) a training run resumes: ``ckpt_path`` if given; else, with ``auto_resume``,
+    ``run_dir``'s own ``checkpoints/last.ckpt`` (a rerun in the same ``hydra.run.dir``, or a sweep job retried in
+    its folder, continues where it was killed). Its own last checkpoint with ``auto_resume=false`` is an error."""
+    given = find_checkpoint(ckpt_path, log_dir, task)
+    if given is not None:
+        return "ckpt_path", given
+    own = stage_checkpoint(run_dir) if run_dir is not None else None
+    if own is None:
+        return None
+    if not auto_resume:
+        raise FileExistsError(f"{run_dir} already holds {own} and auto_resume=false: resume it with "
+                              "ckpt_path=last (or auto_resume=true), or choose another hydra.run.dir")  # fmt: skip
+    return "auto_resume (this run folder's checkpoints/last.ckpt)", own
+
+
+# ------------------------------------------------------------------------------------------------------ load
+def load_checkpoint(path: str | Path) -> dict[str, Any]:
+    """A checkpoint's contents, unpickled with ``weights_only=True``: tensors and plain containers only, so a
+    foreign file cannot run code while it loads (our checkpoints hold nothing else)."""
+    try:
+        checkpoint = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as err:
+        detail = next((line.strip() for line in str(err).splitlines() if "GLOBAL" in line), str(err).splitlines()[0])
+        raise UnsafeCheckpointError(
+            f"checkpoint {path} holds pickled Python objects that are not tensors or plain containers ({detail}); "
+            f"refused: unpickling them could run arbitrary code. Only if you trust its origin, load it yourself with "
+            f"torch.load(path, weights_only=False) and re-save the state_dict and hyper_parameters"
+        ) from err
+    except RuntimeError as err:  # not a torch zip file (truncated, or something else)
+        raise ValueError(f"checkpoint {path} is not a readable torch checkpoint (truncated or another format): "
+                         f"{err}") from err  # fmt: skip
+    if not isinstance(checkpoint, dict) or "state_dict" not in checkpoint:
+        raise ValueError(f"checkpoint {path} is not a Lightning checkpoint (no state_dict)")
+    return checkpoint
+
+
+def read_hparams(path: str | Path) -> dict[str, Any]:
+    """A matgns checkpoint's hyperparameters (``model`` and ``metadata`` at least); ValueError otherwise."""
+    hparams = load_checkpoint(path).get("hyper_parameters") or {}
+    if not isinstance(hparams.get("model"), Mapping) or not isinstance(hparams.get("metadata"), Mapping):
+        raise ValueError(f"checkpoint {path} holds no GNS hyperparameters (hyper_parameters.model / metadata): "
+                         f"not a matgns checkpoint")  # fmt: skip
+    return hparams
+
+
+def load_state(path: str | Path) -> dict[str, torch.Tensor]:
+    """The network parameters of a Lightning checkpoint (weights only: nothing executable is unpickled)."""
+    return load_checkpoint(path)["state_dict"]
+
+
+def load_module(path: str | Path, map_location: str = "cpu"):
+    """The LightningModule of a checkpoint, with ``weights_only=True`` (the one way matgns opens a checkpoint to
+    use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
+    from matgns.lit.module import GNSModule
+
+    load_checkpoint(path)  # the clear refusal, before Lightning's own load
+    return GNSModule.load_from_checkpoint(str(path), map_location=map_location, weights_only=True)
+
+
+def load_pretrained(module, checkpoint: str | Path) -> None:
+    """Copy a pretraining checkpoint's network into ``module`` (FiLM's conditioner keeps its identity init)."""
+    state = load_state(checkpoint)
+    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
+    try:
+        missing, unexpected = module.gns.load_state_dict(weights, strict=False)
+    except RuntimeError as err:  # shape mismatches
+        raise ValueError(f"pretrained={checkpoint} does not match this architecture: {err}") from err
+    if unexpected or any(not k.startswith("film.") for k in missing):
+        raise ValueError(f"pretrained={checkpoint} does not match this architecture: missing {missing[:5]}, "
+                         f"unexpected {unexpected[:5]} (same model sizes and dataset dimensions are required)")
+
+
+# ----------------------------------------------------------------------------------------------------- write
+class AtomicCheckpointIO(TorchCheckpointIO):
+    """``TorchCheckpointIO`` whose local saves replace the old file only once the new one is complete."""
+
+    def save_checkpoint(self, checkpoint: dict[str, Any], path: Any, storage_options: Any | None = None) -> None:
+        if "://" in str(path) or storage_options is not None:
+            return super().save_checkpoint(checkpoint, path, storage_options)
+        with atomic_path(path) as tmp:
+            torch.save(checkpoint, tmp)
