@@ -365,6 +365,7 @@ def test_our_real_checkpoints_load_weights_only_and_validate_for_resume_and_eval
     assert {"state_dict", "optimizer_states", "callbacks", "loops", "hyper_parameters"} <= set(raw)
     module = load_module(ckpt)
     assert module.gns.config.latent_dim == 16 and module.gns.config.num_message_passing == 2
+    assert raw["matgns_method"] == "pretrain" and type(module).__name__ == "PretrainModule"  # the recorded method
     validate_config(compose_cfg("train", tmp, *TINY, f"ckpt_path={ckpt}"), "train")
     validate_config(compose_cfg("evaluate", tmp, "experiment=smoke", f"ckpt_path={ckpt}"), "evaluate")
     text = message(compose_cfg("train", tmp, *TINY, "scale.model.latent_dim=32", f"ckpt_path={ckpt}"), "train")

@@ -178,7 +178,8 @@ def run_train(cfg: DictConfig) -> dict:
     preflight(cfg, "train")  # every output folder writable, room on its disk
     L.seed_everything(int(cfg.seed), workers=True)
     method = str(cfg.model.method)
-    if method == "baseline":
+    cls = training.method_of(cfg)  # what the method trains and which inputs it needs
+    if cls.stages > 1:  # the baseline: a staged run, resumed as a whole
         run_dir = _baseline_run_dir(cfg)
         stages = training.train_baseline(cfg, run_dir, build_datamodule)
         module, datamodule, summary = stages["module"], stages["datamodule"], dict(stages["stage2"])
@@ -190,7 +191,7 @@ def run_train(cfg: DictConfig) -> dict:
         datamodule = build_datamodule(cfg, dataset_dir, material_keys=keys)
         datamodule.setup("fit")
         module = training.build_module(cfg, datamodule, keys)
-        if method != "pretrain":
+        if cls.from_pretrained:
             from matgns.lit.checkpoints import load_pretrained
 
             pretrained = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")

@@ -22,6 +22,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from matgns.lit import METHODS, method_class
 from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
 
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
@@ -382,7 +383,6 @@ def _generate(cfg: DictConfig) -> None:
 
 def _train_scalars(cfg: DictConfig, method: str) -> None:
     from matgns.data.samples import MATERIAL_FEATURES, check_window
-    from matgns.lit import METHODS
 
     if method not in METHODS:
         raise ConfigError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
@@ -419,7 +419,8 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         if key not in MATERIAL_FEATURES:
             raise ConfigError(f"material_keys: {key!r} is not a material feature; allowed: "
                               f"{', '.join(MATERIAL_FEATURES)}")  # fmt: skip
-    if method in ("film", "baseline") and not list(cfg.material_keys or []):
+    cls = METHODS[method]
+    if cls.sees_material and not list(cfg.material_keys or []):
         raise ConfigError(f"model={method} needs material_keys=[...] (from the data preset: data=friction, "
                           f"data=cohesion or data=friction_cohesion; data={cfg.data.name} varies none)")  # fmt: skip
     if method == "baseline":
@@ -428,7 +429,7 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         if cfg.ckpt_path not in (None, "", "null", "last"):
             raise ConfigError(f"ckpt_path={cfg.ckpt_path!r}: model=baseline resumes a whole run; allowed: last "
                               f"(or null with the same hydra.run.dir)")  # fmt: skip
-    elif method != "pretrain" and cfg.model.get("pretrained") in (None, "", "null"):
+    elif cls.from_pretrained and cfg.model.get("pretrained") in (None, "", "null"):
         raise ConfigError(f"model.pretrained=None: model={method} starts from a pretrained checkpoint; allowed: a "
                           f"checkpoint path, a run folder, best or last")  # fmt: skip
 
@@ -516,10 +517,10 @@ def _train(cfg: DictConfig) -> None:
         check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), ["train", rollout_split],
                                  cfg.data.name)  # fmt: skip
     facts = _expected_facts(cfg, cfg.data, dataset_dir)
-    material_dim = len(cfg.material_keys) if method == "baseline" else 0
-    net = build_net_config(cfg, facts, material_dim)
+    cls = method_class(method)  # what the method trains and which inputs it needs
+    net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
     ours = _adaptation(cfg, method, net.num_message_passing)
-    if method in ("finetune", "film"):
+    if cls.from_pretrained:
         path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained")
         hparams = _load_hparams(path, "model.pretrained")
         pairs = _net_pairs(net, hparams, facts)
@@ -530,7 +531,7 @@ def _train(cfg: DictConfig) -> None:
                 pairs += [(f"model.film.{k}", ours["film"][k], theirs["film"][k]) for k in FILM_KEYS]
         _require_match("model.pretrained", path, pairs, "a checkpoint of the same model sizes, trained on a dataset "
                        "of the same dim and connectivity radius (the scale's connectivity_radius)")  # fmt: skip
-    resume = _resume_checkpoint(cfg) if method != "baseline" else None
+    resume = _resume_checkpoint(cfg) if cls.stages == 1 else None  # a staged run resumes as a whole
     if resume is not None:
         key, path = resume
         hparams = _load_hparams(path, key)
@@ -539,7 +540,7 @@ def _train(cfg: DictConfig) -> None:
         pairs += [(f"adaptation {k}" if k != "method" else "model.method", ours.get(k), theirs.get(k))
                   for k in sorted(set(ours) | set(theirs))]  # fmt: skip
         ckpt_keys = list((hparams.get("material") or {}).get("keys") or [])
-        keys = list(cfg.material_keys) if method in ("film", "baseline") else []
+        keys = cls.training_keys(list(cfg.material_keys or []))
         pairs.append(("material_keys", keys, ckpt_keys))
         _require_match(key, path, pairs, "resume a checkpoint of this run's method, ablation, model sizes and "
                        "dataset (or choose another hydra.run.dir)")  # fmt: skip

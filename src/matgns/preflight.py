@@ -116,15 +116,20 @@ def dataset_bytes(data: Mapping[str, Any], mpm: Mapping[str, Any], copies: float
     return int(copies * frames * particles * dim * 4)
 
 
+def _method(cfg: DictConfig):
+    from matgns.lit import method_class
+
+    return method_class(str(cfg.model.method))
+
+
 def parameter_count(cfg: DictConfig) -> int:
     """The parameters of the network ``cfg.model`` builds (metadata stand-ins: sizes do not depend on them)."""
     from matgns.lit import build_network
     from matgns.models.gns import GNSConfig
-    from matgns.training import adaptation, material_keys
+    from matgns.training import adaptation, material_keys, method_of
 
     keys = material_keys(cfg)
-    net = OmegaConf.to_container(cfg.model.net, resolve=True) | {
-        "material_dim": len(keys) if cfg.model.method == "baseline" else 0}  # fmt: skip
+    net = OmegaConf.to_container(cfg.model.net, resolve=True) | {"material_dim": method_of(cfg).material_dim(keys)}
     dim = int(net.get("dim", 2))
     stats = {k: [1.0] * dim for k in ("vel_mean", "vel_std", "acc_mean", "acc_std")}
     meta = {"dim": dim, "bounds": [[0.0, 1.0]] * dim, **stats}
@@ -140,7 +145,7 @@ def checkpoint_bytes(cfg: DictConfig) -> int:
     if top_k < 0:
         interval = cfg.trainer.get("val_check_interval") or 1
         top_k = int(cfg.trainer.max_steps) // max(1, int(interval)) + 1 if isinstance(interval, int) else 100
-    stages = 2 if cfg.model.method == "baseline" else 1
+    stages = _method(cfg).stages
     return int((3 * 4 * parameter_count(cfg) + CKPT_OVERHEAD) * (top_k + 1) * stages)
 
 
@@ -207,11 +212,12 @@ def targets_for(cfg: DictConfig, task: str) -> list[Target]:
     # train: checkpoints and logs in the run folder, and the dataset(s) it generates first when missing
     from matgns.generation import dataset_is_current
 
-    ckpt_dir = run_dir if cfg.model.method == "baseline" else run_dir / "checkpoints"  # baseline: stage*/checkpoints
+    staged = _method(cfg).stages > 1
+    ckpt_dir = run_dir if staged else run_dir / "checkpoints"  # the baseline: stage*/checkpoints
     out = [Target(run_dir, run_key, LOG_MARGIN, "run folder"),
            Target(ckpt_dir, f"{run_key} (checkpoints go to its checkpoints/)", checkpoint_bytes(cfg), "checkpoints")]
     datasets = [(cfg.data, dataset_dir)]
-    if cfg.model.method == "baseline" and "stage1" in cfg.model:
+    if staged and "stage1" in cfg.model:
         source = cfg.model.stage1.data
         datasets.append((source, Path(cfg.paths.data_dir) / f"{source.name}_{cfg.scale.name}"))
     if cfg.get("generate_if_missing", True):

@@ -17,12 +17,12 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
+from matgns.lit import method_class
 from matgns.lit.checkpoints import AtomicCheckpointIO, load_pretrained, stage_checkpoint
 
 log = logging.getLogger("matgns")
 
 SUMMARY_FILE = "train_summary.json"
-MATERIAL_METHODS = ("film", "baseline")  # the methods that see the material (kappa, or a node input)
 
 
 def dataset_lock(dataset_dir: Path):
@@ -53,37 +53,36 @@ def ensure_dataset(cfg: DictConfig, data: DictConfig, dataset_dir: Path) -> None
         generate_from_config(cfg, data, dataset_dir, int(cfg.generation.workers), int(cfg.generation.batch_size))
 
 
+def method_of(cfg: DictConfig):
+    """The LightningModule class of ``cfg.model.method`` (what it trains and which inputs it needs)."""
+    return method_class(str(cfg.model.get("method", "pretrain")))
+
+
 def material_keys(cfg: DictConfig) -> list[str]:
-    """Only FiLM (kappa) and the baseline (node input) see the material; the others train without it."""
-    return list(cfg.material_keys) if cfg.model.method in MATERIAL_METHODS else []
+    """The material keys this run trains with (only the methods that see the material have any)."""
+    return method_of(cfg).training_keys(list(cfg.material_keys or []))
 
 
 def adaptation(cfg: DictConfig) -> dict:
-    """The ``adaptation`` hyperparameters of ``GNSModule`` (what is trained, FiLM's sizes)."""
-    method = str(cfg.model.get("method", "pretrain"))
-    out: dict = {"method": method}
-    if method == "finetune":
-        out["ablation"] = OmegaConf.to_container(cfg.ablation, resolve=True)
-    if method == "film":
-        out["film"] = OmegaConf.to_container(cfg.model.film, resolve=True) | {"kappa_dim": len(cfg.material_keys)}
-    return out
+    """The ``adaptation`` hyperparameters of the run's module (what is trained, FiLM's sizes)."""
+    ablation = OmegaConf.to_container(cfg.ablation, resolve=True) if "ablation" in cfg else {}
+    return method_of(cfg).adaptation_hparams(ablation, cfg.model, list(cfg.material_keys or []))
 
 
 def build_module(cfg: DictConfig, datamodule, keys: list[str]):
-    """The GNSModule of ``cfg.model`` on the data module's metadata and material normalisation."""
-    from matgns.lit import GNSModule
-
+    """The LightningModule of ``cfg.model.method`` on the data module's metadata and material normalisation."""
+    cls = method_of(cfg)
     meta = datamodule.metadata
     net = OmegaConf.to_container(cfg.model.net, resolve=True) | {
         "dim": int(meta["dim"]),
         "connectivity_radius": float(meta["default_connectivity_radius"]),
-        "material_dim": len(keys) if cfg.model.method == "baseline" else 0,
+        "material_dim": cls.material_dim(keys),
     }
     norm = datamodule.material_normalization or {}
     for dataset in (datamodule.train_dataset, datamodule.val_dataset):
         if dataset is not None:
             dataset.check_particle_types(int(net.get("num_particle_types", 9)))
-    return GNSModule(
+    return cls(
         model=net, metadata=meta, optimizer=OmegaConf.to_container(cfg.model.optimizer, resolve=True),
         validation=OmegaConf.to_container(cfg.model.validation, resolve=True),
         material={"keys": keys, "normalization": {k: list(v) for k, v in norm.items()}},

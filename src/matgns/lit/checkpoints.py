@@ -143,10 +143,22 @@ def load_state(path: str | Path) -> dict[str, torch.Tensor]:
 def load_module(path: str | Path, map_location: str = "cpu"):
     """The LightningModule of a checkpoint, with ``weights_only=True`` (the one way matgns opens a checkpoint to
     use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
+    from matgns.lit.module import method_class
+
+    checkpoint = load_checkpoint(path)  # the clear refusal, before Lightning's own load
+    return method_class(recorded_method(checkpoint)).load_from_checkpoint(str(path), map_location=map_location,
+                                                                          weights_only=True)  # fmt: skip
+
+
+def recorded_method(checkpoint: Mapping[str, Any]) -> str:
+    """The method a checkpoint was trained with: its own record (``GNSModule.METHOD_KEY``), else (older files)
+    its ``adaptation`` hyperparameters, else ``pretrain``."""
     from matgns.lit.module import GNSModule
 
-    load_checkpoint(path)  # the clear refusal, before Lightning's own load
-    return GNSModule.load_from_checkpoint(str(path), map_location=map_location, weights_only=True)
+    if checkpoint.get(GNSModule.METHOD_KEY):
+        return str(checkpoint[GNSModule.METHOD_KEY])
+    adaptation = (checkpoint.get("hyper_parameters") or {}).get("adaptation") or {}
+    return str(adaptation.get("method", "pretrain"))
 
 
 def load_pretrained(module, checkpoint: str | Path) -> None:

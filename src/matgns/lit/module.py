@@ -1,9 +1,11 @@
-"""Lightning wrapper of the GNS: noisy one-step training, rollout validation, exponential learning-rate decay."""
+"""The shared backbone LightningModule of every method: noisy one-step training, rollout validation, exponential
+learning-rate decay. Each method (``matgns.lit.methods``) is a subclass that says what it trains and what it needs
+(``build_net``, ``adaptation_hparams``, ``sees_material``, ``material_input``, ``from_pretrained``, ``stages``)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar
 
 import lightning as L
 import numpy as np
@@ -11,38 +13,26 @@ import torch
 
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.metrics import MaskedMSE, RolloutMSE
-from matgns.models.adaptation import restrict_training, trainable_block_ids
-from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair, random_walk_noise
 from matgns.physics import EnergyError
 from matgns.rollout import RolloutResult, rollout
 
-METHODS = ("pretrain", "finetune", "film", "baseline")
+# method name -> its LightningModule class (each class registers itself: ``matgns.lit.methods``).
+METHODS: dict[str, type[GNSModule]] = {}
+
+
+def method_class(method: str) -> type[GNSModule]:
+    """The LightningModule class of ``model.method``."""
+    if method not in METHODS:
+        raise ValueError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
+    return METHODS[method]
 
 
 def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Mapping[str, Any]) -> GNS:
-    """The network of an adaptation method, with its frozen parameters already frozen.
-
-    ``pretrain`` / ``baseline``: a plain GNS, all trainable (the baseline's material is a node input,
-    ``config.material_dim``). ``finetune``: a GNS training only the blocks chosen by
-    ``ablation`` (``layers`` = first N, or ``blocks`` = a list; encoder / decoder if asked). ``film``: a FiLM GNS
-    training only its conditioner. Pretrained weights are loaded by the caller (``load_pretrained``), so a
-    checkpoint of any method reloads without the pretraining run.
-    """
-    method = adaptation.get("method", "pretrain")
-    if method not in METHODS:
-        raise ValueError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
-    if method == "film":
-        film = FiLMConfig(**dict(adaptation.get("film") or {}))
-        net = FiLMGNS(config, metadata, film)
-        net.freeze_backbone()
-        return net
-    net = GNS(config, metadata)
-    if method == "finetune":
-        ablation = dict(adaptation.get("ablation") or {})
-        ids = trainable_block_ids(config.num_message_passing, ablation.get("layers"), ablation.get("blocks"))
-        restrict_training(net, ids, bool(ablation.get("encoder", False)), bool(ablation.get("decoder", False)))
-    return net
+    """The network of an adaptation method (``adaptation["method"]``), with its frozen parameters already frozen:
+    that method's ``build_net``. Pretrained weights are loaded by the caller (``checkpoints.load_pretrained``),
+    so a checkpoint of any method reloads without the pretraining run."""
+    return method_class(str(adaptation.get("method", "pretrain"))).build_net(config, metadata, adaptation)
 
 
 def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -> float:
@@ -51,11 +41,52 @@ def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -
 
 
 class GNSModule(L.LightningModule):
-    """Pretrains a GNS on one-step samples; validates with full rollouts of the validation trajectories.
+    """Trains a GNS on noisy one-step samples; validates with full rollouts of the validation trajectories.
 
-    Everything needed to rebuild the network (sizes, dataset statistics and bounds, material normalisation)
-    is in the hyperparameters, so ``GNSModule.load_from_checkpoint(path)`` needs nothing else.
+    Everything needed to rebuild the network (sizes, dataset statistics and bounds, material normalisation, the
+    method) is in the hyperparameters, so ``load_from_checkpoint(path)`` needs nothing else; the checkpoint also
+    records the method (``METHOD_KEY``) so ``checkpoints.load_module`` picks its class. ``GNSModule`` itself builds
+    the network of ``adaptation["method"]`` (older code and checkpoints); a method's subclass builds its own.
     """
+
+    METHOD_KEY: ClassVar[str] = "matgns_method"
+    method: ClassVar[str | None] = None  # the ``model.method`` a subclass implements (registered in METHODS)
+    sees_material: ClassVar[bool] = False  # trains with the data preset's material_keys (kappa or a node input)
+    material_input: ClassVar[bool] = False  # the material is appended to every node's input (material_dim)
+    from_pretrained: ClassVar[bool] = False  # starts from model.pretrained (finetune, film)
+    stages: ClassVar[int] = 1  # training stages of one run (the baseline: 2; it resumes as a whole run)
+    order: ClassVar[int] = 100  # where the method is listed (``allowed: ...`` messages)
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "method" in cls.__dict__ and cls.method is not None:
+            METHODS[cls.method] = cls
+            ranked = sorted(METHODS.items(), key=lambda item: item[1].order)
+            METHODS.clear()
+            METHODS.update(ranked)
+
+    # ------------------------------------------------------------------ what a method trains and needs
+    @classmethod
+    def build_net(cls, config: GNSConfig, metadata: Mapping[str, Any], adaptation: Mapping[str, Any]) -> GNS:
+        """This method's network, its frozen parameters frozen (default: a plain GNS, all trainable)."""
+        return GNS(config, metadata)
+
+    @classmethod
+    def adaptation_hparams(cls, ablation: Mapping[str, Any], model: Mapping[str, Any],
+                           material_keys: Sequence[str]) -> dict[str, Any]:  # fmt: skip
+        """The ``adaptation`` hyperparameters of a run (what is trained) from the config's ``ablation``, ``model``
+        and ``material_keys`` (plain containers)."""
+        return {"method": cls.method}
+
+    @classmethod
+    def training_keys(cls, material_keys: Sequence[str]) -> list[str]:
+        """The material keys this method trains with (none for the methods that do not see the material)."""
+        return list(material_keys) if cls.sees_material else []
+
+    @classmethod
+    def material_dim(cls, material_keys: Sequence[str]) -> int:
+        """``GNSConfig.material_dim``: the node-input width of the material."""
+        return len(material_keys) if cls.material_input else 0
 
     def __init__(
         self,
@@ -69,7 +100,12 @@ class GNSModule(L.LightningModule):
     ):
         super().__init__()
         self.save_hyperparameters()
-        self.gns = build_network(GNSConfig.from_dict(model), metadata, adaptation or {"method": "pretrain"})
+        adaptation = dict(adaptation or {"method": type(self).method or "pretrain"})
+        own = type(self).method
+        if own is not None and adaptation.get("method", "pretrain") != own:
+            raise ValueError(f"{type(self).__name__} trains model.method={own}, not {adaptation.get('method')!r}")
+        self.hparams["adaptation"] = adaptation
+        self.gns = build_network(GNSConfig.from_dict(model), metadata, adaptation)
         self.opt = {"lr": 1e-4, "decay_steps": 5e6, "lr_min": 1e-6} | dict(optimizer or {})
         self.val = {"rollout_steps": 100, "one_step_frames": 16} | dict(validation or {})
         self.val_acc_mse = MaskedMSE()
@@ -79,6 +115,9 @@ class GNSModule(L.LightningModule):
         self.last_rollout: dict[str, torch.Tensor] | None = None
         self.rollout_failures: list[dict] = []
         self.noise_seed = int(seed)
+
+    def on_save_checkpoint(self, checkpoint: dict[str, Any]) -> None:
+        checkpoint[self.METHOD_KEY] = str(self.hparams["adaptation"].get("method", "pretrain"))
 
     # ------------------------------------------------------------------ training
     def forward(self, position_seq, particle_type, batch, material=None):
