@@ -12,7 +12,7 @@ os.environ.setdefault("PROJECT_ROOT", str(Path(__file__).resolve().parent))
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="invert")
 def main(cfg: DictConfig) -> None:
-    from matgns.inverse import run_invert
+    from matgns.tasks.invert import run_invert
 
     run_invert(cfg)
 

@@ -14,7 +14,7 @@ os.environ.setdefault("PROJECT_ROOT", str(Path(__file__).resolve().parent))
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="train")
 def main(cfg: DictConfig) -> float | None:
-    from matgns.cli import optimized_metric, run_train, sweeper_needs_value
+    from matgns.tasks.train import optimized_metric, run_train, sweeper_needs_value
 
     return optimized_metric(run_train(cfg), cfg.get("optimized_metric"), required=sweeper_needs_value())
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from hydra import compose, initialize_config_dir
 
-from matgns.config_checks import ConfigError, validate_config
+from matgns.tasks.config_checks import ConfigError, validate_config
 from matgns.tasks.overrides import implied_overrides
 
 CONF = str(Path(__file__).resolve().parents[1] / "conf")

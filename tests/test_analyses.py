@@ -12,11 +12,12 @@ import torch
 from hydra import compose, initialize_config_dir
 from tiny import tiny
 
-from matgns.cli import run_analyze, run_train
 from matgns.data.trajectory import SAND_TYPE
-from matgns.film_pca import analyse, collect_modulations, pca
 from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNSConfig
+from matgns.tasks.analyze import run_analyze
+from matgns.tasks.train import run_train
+from matgns.workflows.film_pca import analyse, collect_modulations, pca
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = tiny(steps=4, val_every=2, rollout=6)

@@ -1,4 +1,4 @@
-"""Start-up validation (matgns.config_checks) and safe checkpoint loading (matgns.lit.load_checkpoint/load_module):
+"""Start-up validation (matgns.tasks.config_checks) and safe checkpoint loading (matgns.lit.checkpoints):
 every bad value fails before any work with its key, its value and what is allowed; our own presets pass; a
 checkpoint with pickled objects is refused without running them."""
 
@@ -20,8 +20,8 @@ from hydra.errors import MissingConfigException
 from omegaconf import OmegaConf
 from tiny import tiny
 
-from matgns.config_checks import ConfigError, validate_config
 from matgns.lit import GNSModule, UnsafeCheckpointError, load_checkpoint, load_module
+from matgns.tasks.config_checks import ConfigError, validate_config
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = tiny(logger=None)  # 16-wide, 2 message-passing blocks, smoke data (connectivity radius 0.0225)
@@ -260,7 +260,8 @@ def test_resuming_a_checkpoint_of_another_architecture_or_ablation_is_refused(tm
 
 
 def test_a_reused_run_folder_with_another_architecture_is_refused_unless_auto_resume_is_off(tmp_path):
-    """auto_resume: the run folder's own checkpoints/last.ckpt is what training would resume (cli._resume_point)."""
+    """auto_resume: the run folder's own checkpoints/last.ckpt is what training would resume
+    (tasks.train._resume_point)."""
     fake_checkpoint(tmp_path / "logs" / "run" / "checkpoints" / "last.ckpt", latent=32)
     text = message(compose_cfg("train", tmp_path, *TINY), "train")
     assert "auto_resume" in text and "model.net.latent_dim = 16 here, 32 in the checkpoint" in text
@@ -352,7 +353,7 @@ def test_a_truncated_checkpoint_is_a_clear_error(tmp_path):
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory):
     """A real tiny training run: its Lightning checkpoint holds optimizer, loop and callback states too."""
-    from matgns.cli import run_train
+    from matgns.tasks.train import run_train
 
     tmp = tmp_path_factory.mktemp("trained")
     result = run_train(compose_cfg("train", tmp, *tiny(steps=2, val_every=2, logger="csv")))

@@ -15,10 +15,10 @@ import pytest
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-from matgns import generation
 from matgns.data.npz_format import load_npz
 from matgns.data.store import DatasetError, TrajectoryStore
 from matgns.data.trajectory import SAND_TYPE
+from matgns.workflows import generation
 
 ROOT = Path(__file__).resolve().parents[1]
 

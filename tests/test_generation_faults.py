@@ -20,10 +20,10 @@ import pytest
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-from matgns import generation
-from matgns.cli import run_generate
 from matgns.data.datamodule import GNSDataModule
 from matgns.data.store import DatasetError, TrajectoryStore, part_problem
+from matgns.tasks.generate import run_generate
+from matgns.workflows import generation
 
 pytestmark = pytest.mark.skipif(not hasattr(signal, "SIGKILL"), reason="needs POSIX SIGKILL")
 

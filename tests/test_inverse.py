@@ -19,7 +19,12 @@ from tiny import tiny
 
 from matgns.data.samples import MATERIAL_FEATURES
 from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
-from matgns.inverse import (
+from matgns.lit import load_module
+from matgns.models.film import FiLMConfig, FiLMGNS
+from matgns.models.gns import GNS, GNSConfig
+from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
+from matgns.rollout import rollout
+from matgns.workflows.inverse import (
     TORCH_FEATURES,
     InverseProblem,
     Parameter,
@@ -32,11 +37,6 @@ from matgns.inverse import (
     load_target,
     make_parameter,
 )
-from matgns.lit import load_module
-from matgns.models.film import FiLMConfig, FiLMGNS
-from matgns.models.gns import GNS, GNSConfig
-from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
-from matgns.rollout import rollout
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -286,7 +286,7 @@ def compose_invert(data_dir: Path, out: Path, *overrides: str):
 @pytest.fixture(scope="module")
 def checkpoints(tmp_path_factory):
     """A tiny pretraining, then a tiny FiLM on the smoke cohesion data (one test trajectory at 1125 Pa)."""
-    from matgns.cli import run_train
+    from matgns.tasks.train import run_train
 
     tmp = tmp_path_factory.mktemp("invert")
     pre = run_train(compose_train(tmp / "pre"))
@@ -355,7 +355,7 @@ def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path
 @pytest.mark.parametrize("suffix", ["h5", "npz"])
 def test_invert_from_a_target_file_with_a_horizon(checkpoints, tmp_path, suffix):
     from matgns.data.convert import hdf5_to_npz
-    from matgns.inverse import run_invert
+    from matgns.tasks.invert import run_invert
 
     folder = checkpoints["data"] / "smoke_cpu"
     if suffix == "npz":  # the reference format (pickled tuples, cohesion stored in kPa)
@@ -372,7 +372,7 @@ def test_invert_from_a_target_file_with_a_horizon(checkpoints, tmp_path, suffix)
 
 
 def test_invert_refuses_a_checkpoint_without_material_input_and_bad_settings(checkpoints, tmp_path):
-    from matgns.inverse import run_invert
+    from matgns.tasks.invert import run_invert
 
     cfg = compose_invert(checkpoints["data"], tmp_path, "data=cohesion", f"ckpt_path={checkpoints['pretrain']}")
     with pytest.raises(ValueError, match="has no material input"):

@@ -15,7 +15,7 @@ from hydra import compose, initialize_config_dir
 from nbclient import NotebookClient
 from tiny import tiny
 
-from matgns.cli import run_train
+from matgns.tasks.train import run_train
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))

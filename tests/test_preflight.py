@@ -18,11 +18,12 @@ import torch
 from hydra import compose, initialize_config_dir
 from tiny import tiny
 
-from matgns import preflight as pf
 from matgns.atomic import write_json
-from matgns.cli import run_generate, run_train
 from matgns.data.store import TrajectoryStore, assemble_split, part_exists, write_part
 from matgns.data.trajectory import Trajectory
+from matgns.tasks import preflight as pf
+from matgns.tasks.generate import run_generate
+from matgns.tasks.train import run_train
 
 ROOT = Path(__file__).resolve().parents[1]
 Usage = namedtuple("Usage", "total used free")
@@ -82,7 +83,7 @@ def test_an_unwritable_folder_stops_train_and_generate_before_any_work(which, tm
 
 
 def test_a_full_disk_stops_training_before_the_dataset_is_generated(tmp_path, monkeypatch):
-    monkeypatch.setattr(pf.shutil, "disk_usage", lambda path: Usage(2**40, 2**40 - 2**20, 2**20))  # 1 MiB free
+    monkeypatch.setattr(shutil, "disk_usage", lambda path: Usage(2**40, 2**40 - 2**20, 2**20))  # 1 MiB free
     with pytest.raises(pf.PreflightError) as err:
         run_train(compose_cfg(tmp_path))
     message = str(err.value)
@@ -210,7 +211,7 @@ import errno, json, os, subprocess, sys
 from pathlib import Path
 import numpy as np, torch
 from hydra import compose, initialize_config_dir
-from matgns import preflight as pf
+from matgns.tasks import preflight as pf
 from matgns.atomic import write_json
 from matgns.data.store import part_exists, write_part
 from matgns.data.trajectory import Trajectory

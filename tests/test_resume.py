@@ -20,7 +20,7 @@ import torch
 from hydra import compose, initialize_config_dir
 from tiny import tiny
 
-from matgns.cli import run_generate
+from matgns.tasks.generate import run_generate
 
 ROOT = Path(__file__).resolve().parents[1]
 STEPS, EVERY = 30, 5
@@ -120,7 +120,7 @@ def assert_identical(got, want, where: str) -> None:
 
 
 def test_a_reused_run_folder_resumes_unless_auto_resume_is_off(tmp_path):
-    from matgns.cli import _resume_point
+    from matgns.tasks.train import _resume_point
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[*tiny(), f"paths.log_dir={tmp_path / 'logs'}"])
@@ -163,7 +163,7 @@ def test_a_checkpoint_save_that_fails_midway_keeps_the_previous_checkpoint(tmp_p
 
 def test_training_uses_the_atomic_checkpoint_io(dataset):
     from matgns.lit.checkpoints import AtomicCheckpointIO
-    from matgns.training import _trainer
+    from matgns.workflows.training import _trainer
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[*tiny(), f"paths.log_dir={dataset / 'logs'}",
@@ -175,7 +175,7 @@ def test_training_uses_the_atomic_checkpoint_io(dataset):
 def test_parallel_jobs_that_miss_a_dataset_generate_it_once(tmp_path, monkeypatch):
     import threading
 
-    from matgns import cli, generation, training
+    from matgns.workflows import generation, training
 
     generated: list[str] = []
     done = threading.Event()
@@ -186,7 +186,7 @@ def test_parallel_jobs_that_miss_a_dataset_generate_it_once(tmp_path, monkeypatc
         done.set()
 
     monkeypatch.setattr(generation, "dataset_is_current", lambda data, mpm, folder: done.is_set())
-    monkeypatch.setattr(cli, "generate_from_config", slow_generate)
+    monkeypatch.setattr(generation, "generate_from_config", slow_generate)
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[*tiny(), f"paths.data_dir={tmp_path}"])
     args = (cfg, cfg.data, tmp_path / "smoke_cpu")

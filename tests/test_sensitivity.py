@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from matgns.models.gns import GNS, GNSConfig
-from matgns.sensitivity import analyse, component_of, concentration, write_report
+from matgns.workflows.sensitivity import analyse, component_of, concentration, write_report
 
 META = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [1e-3, 1e-3],
         "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4]}  # fmt: skip

@@ -19,12 +19,12 @@ import torch
 from tiny import compose_train as tiny_compose
 from tiny import tiny
 
-from matgns.cli import run_train
 from matgns.data.samples import TrajectoryDataset, fit_material_normalization, material_features
 from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
 from matgns.lit import GNSModule, build_network
 from matgns.models.gns import GNS, GNSConfig
 from matgns.rollout import LEFT_DOMAIN, NON_FINITE, RUNAWAY, rollout
+from matgns.tasks.train import run_train
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = [*tiny(logger="csv"), "trainer.log_every_n_steps=1"]

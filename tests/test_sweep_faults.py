@@ -20,7 +20,7 @@ import torch
 from optuna.trial import TrialState
 from tiny import tiny
 
-from matgns import sweeps
+from matgns.workflows import sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -18,7 +18,7 @@ from optuna.distributions import CategoricalDistribution, FloatDistribution
 from optuna.trial import TrialState
 from tiny import tiny
 
-from matgns import sweeps
+from matgns.workflows import sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = tiny(steps=4, val_every=2, rollout=6)

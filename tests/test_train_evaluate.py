@@ -19,9 +19,9 @@ from hydra import compose, initialize_config_dir
 from tiny import compose_train as tiny_compose
 from tiny import tiny
 
-from matgns.cli import run_train
 from matgns.data.store import TrajectoryStore
 from matgns.lit import GNSModule
+from matgns.tasks.train import run_train
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = [*tiny(final_check=10, logger=None), "trainer.log_every_n_steps=1"]
@@ -174,7 +174,7 @@ def test_film_conditions_on_a_vector_kappa(trained, tmp_path):
 
 
 def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
-    from matgns.cli import run_analyze
+    from matgns.tasks.analyze import run_analyze
 
     _, pre = trained
     full = ["ablation.layers=2", "ablation.encoder=true", "ablation.decoder=true"]
@@ -269,8 +269,8 @@ def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_p
 
 
 def test_evaluate_in_bf16_stays_close_to_float32(trained, tmp_path):
-    from matgns.cli import run_evaluate
-    from matgns.config_checks import ConfigError
+    from matgns.tasks.config_checks import ConfigError
+    from matgns.tasks.evaluate import run_evaluate
 
     tmp, result = trained
 

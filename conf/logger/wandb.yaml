@@ -6,7 +6,7 @@ wandb:
   project: matgns
   name: ${task_name}-${data.name}-${scale.name}
   offline: true
-  # null: one id per run folder (matgns.training.wandb_run_id), resumed with the run
+  # null: one id per run folder (matgns.workflows.training.wandb_run_id), resumed with the run
   id: null
   log_model: false
   tags:

@@ -1,7 +1,15 @@
 """matgns: material-conditioned graph network simulators for granular flow.
 
-Sub-packages: ``mpm`` (ground-truth Material Point Method generator), ``data`` (trajectory storage and the
-reference GNS ``.npz`` format), ``viz`` (animations and snapshot figures).
+Layers, top to bottom, each importing only the ones below it (tests/test_layers.py checks it):
+
+- ``tasks``: what each entry script runs (one module per ``generate`` / ``train`` / ``evaluate`` / ``analyze`` /
+  ``invert``), the start-up checks of its config (``config_checks``, ``preflight``);
+- ``workflows``: training stages, dataset generation, evaluation, analyses, inversion, sweeps;
+- ``lit``: one LightningModule per method over the shared backbone module, and ``checkpoints``;
+- ``models`` (GNS, FiLM), ``data`` (trajectories, HDF5 store, the reference ``.npz`` format), ``mpm`` (the
+  ground-truth Material Point Method), ``graph`` (radius graphs), ``viz`` (animations, snapshot figures), and
+  ``rollout``, ``metrics``, ``physics``, ``objectives``;
+- small utilities: ``atomic`` (whole-or-nothing writes), ``diskcheck``, ``validation``.
 """
 
 __version__ = "0.1.0"

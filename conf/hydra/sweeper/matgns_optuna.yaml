@@ -1,4 +1,4 @@
-# Optuna sweeper of our own (src/hydra_plugins/matgns_sweeper, logic in matgns.sweeps): ask-and-tell on current
+# Optuna sweeper of our own (src/hydra_plugins/matgns_sweeper, logic in matgns.workflows.sweeps): ask-and-tell on current
 # Optuna, sqlite storage so an interrupted study resumes. Search space in Hydra's grammar:
 # choice(a, b) | range(a, b) | interval(a, b) | tag(log, interval(a, b)).
 _target_: hydra_plugins.matgns_sweeper.OptunaSweeper

@@ -1,7 +1,7 @@
 """Hydra sweeper plugin ``hydra/sweeper=matgns_optuna``: Optuna studies (ask-and-tell, sqlite, resumable).
 
 Hydra only instantiates plugins from the ``hydra_plugins`` namespace package, so this thin class lives here;
-the logic is ``matgns.sweeps``.
+the logic is ``matgns.workflows.sweeps``.
 """
 
 from __future__ import annotations
@@ -64,8 +64,8 @@ class OptunaSweeper(Sweeper):
                         "trial; set hydra.sweeper.n_jobs=N to run N trials in parallel", parallel or "several")
 
     def sweep(self, arguments: list[str]) -> Any:
-        from matgns import sweeps
-        from matgns.preflight import SMALL, Target, check_targets
+        from matgns.diskcheck import SMALL, Target, check_targets
+        from matgns.workflows import sweeps
 
         parser = OverridesParser.create(config_loader=self.hydra_context.config_loader)
         swept = {}

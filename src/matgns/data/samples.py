@@ -32,7 +32,7 @@ from torch.utils.data import Dataset
 
 from matgns.data.npz_format import iter_npz, load_metadata_json
 from matgns.data.store import DatasetError, TrajectoryStore, _read_attr
-from matgns.data.trajectory import Trajectory
+from matgns.data.trajectory import MATERIAL_KEYS, Trajectory
 
 __all__ = [
     "INPUT_SEQUENCE_LENGTH",
@@ -327,7 +327,6 @@ _SCENE_NUMBERS = ("H0", "L0", "g", "frame_dt")
 
 def _check_attributes(where: str, material: Mapping[str, Any], scene: Mapping[str, Any]) -> None:
     """Material values and the scene numbers the windows use must be finite numbers (foreign files, hand edits)."""
-    from matgns.data.trajectory import MATERIAL_KEYS
 
     for group, values, keys in (("material", material, MATERIAL_KEYS), ("scene", scene, _SCENE_NUMBERS)):
         for key in keys:

@@ -27,6 +27,7 @@ import torch
 from lightning.fabric.plugins.io.torch_io import TorchCheckpointIO
 
 from matgns.atomic import atomic_path
+from matgns.lit.module import GNSModule, method_class
 
 log = logging.getLogger("matgns")
 
@@ -143,7 +144,6 @@ def load_state(path: str | Path) -> dict[str, torch.Tensor]:
 def load_module(path: str | Path, map_location: str = "cpu"):
     """The LightningModule of a checkpoint, with ``weights_only=True`` (the one way matgns opens a checkpoint to
     use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
-    from matgns.lit.module import method_class
 
     checkpoint = load_checkpoint(path)  # the clear refusal, before Lightning's own load
     return method_class(recorded_method(checkpoint)).load_from_checkpoint(str(path), map_location=map_location,
@@ -153,7 +153,6 @@ def load_module(path: str | Path, map_location: str = "cpu"):
 def recorded_method(checkpoint: Mapping[str, Any]) -> str:
     """The method a checkpoint was trained with: its own record (``GNSModule.METHOD_KEY``), else (older files)
     its ``adaptation`` hyperparameters, else ``pretrain``."""
-    from matgns.lit.module import GNSModule
 
     if checkpoint.get(GNSModule.METHOD_KEY):
         return str(checkpoint[GNSModule.METHOD_KEY])

@@ -21,9 +21,9 @@ import torch
 
 from matgns.atomic import atomic_path, atomic_write, write_json
 from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
-from matgns.evaluation import one_step_errors, runout_and_height, trajectory_metrics
 from matgns.physics import energy_errors
 from matgns.rollout import rollout
+from matgns.workflows.evaluation import one_step_errors, runout_and_height, trajectory_metrics
 
 log = logging.getLogger("matgns")
 

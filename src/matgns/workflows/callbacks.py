@@ -1,6 +1,6 @@
 """Lightning callbacks: validation rollouts as pictures (PNG snapshots, optional GIF), also sent to wandb;
 parameter-update magnitudes during training (where a fine-tuning moves the network); a validation at the end of
-every fit (``ValidateAtEnd``, always attached by ``matgns.training``)."""
+every fit (``ValidateAtEnd``, always attached by ``matgns.workflows.training``)."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ import lightning as L
 import numpy as np
 
 from matgns.data.trajectory import Trajectory
+from matgns.workflows.sensitivity import analyse
 
 log = logging.getLogger("matgns")
 
@@ -113,7 +114,6 @@ class UpdateMagnitude(L.Callback):
     def on_train_batch_end(self, trainer: L.Trainer, pl_module: L.LightningModule, *args) -> None:
         if not self.every or self.reference is None or trainer.global_step % self.every:
             return
-        from matgns.sensitivity import analyse
 
         result = analyse(self.reference, self._state(pl_module), self.share)
         parts: dict[str, float] = {}

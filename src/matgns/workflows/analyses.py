@@ -14,7 +14,19 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.atomic import atomic_write, write_json
+from matgns.data.datamodule import material_id, vary_keys
+from matgns.data.samples import material_features
+from matgns.lit import load_module
 from matgns.lit.checkpoints import find_checkpoint
+from matgns.models.film import FiLMGNS
+from matgns.rollout import rollout
+from matgns.workflows.datamodules import build_datamodule
+from matgns.workflows.film_pca import analyse, collect_modulations
+from matgns.workflows.film_pca import write_report as write_pca_report
+from matgns.workflows.generation import plan_dataset, solver_config
+from matgns.workflows.per_material import categorise, evaluate_trajectory
+from matgns.workflows.per_material import write_report as write_materials_report
 
 log = logging.getLogger("matgns")
 
@@ -37,7 +49,6 @@ class Checkpoints:
         self.datasets: dict[tuple, Any] = {}
 
     def module(self, path: str):
-        from matgns.lit import load_module
 
         if path not in self.modules:
             self.modules[path] = load_module(path).eval()
@@ -45,7 +56,6 @@ class Checkpoints:
 
     def dataset(self, module, split: str, n_per_material: int | None):
         """The split's trajectories with ``module``'s material features (the same trajectories for every key)."""
-        from matgns.cli import build_datamodule
 
         material = module.hparams.get("material") or {}
         keys = tuple(material.get("keys", []))
@@ -89,8 +99,6 @@ def method_specs(cfg: DictConfig) -> dict[str, Any]:
 
 
 def run_materials(cfg: DictConfig) -> dict:
-    from matgns.data.datamodule import material_id, vary_keys
-    from matgns.per_material import categorise, evaluate_trajectory, write_report
 
     loader = Checkpoints(cfg)
     specs = method_specs(cfg)
@@ -136,7 +144,7 @@ def run_materials(cfg: DictConfig) -> dict:
     items = {t["name"]: reference[t["index"]] for t in trajectories}
     qualitative = _qualitative_trajectory(cfg, trajectories)
     out = Path(cfg.paths.output_dir)
-    paths = write_report(rows, items, out, qualitative, list(cfg.analysis.times), int(cfg.analysis.horizon))
+    paths = write_materials_report(rows, items, out, qualitative, list(cfg.analysis.times), int(cfg.analysis.horizon))
     print(f"{len(rows)} rollouts ({len(resolved)} methods x {len(trajectories)} trajectories); wrote "
           f"{paths['md']}\n" + paths["md"].read_text().split("\n# One-step")[0])  # fmt: skip
     return {"rows": rows, "paths": paths}
@@ -154,10 +162,6 @@ def _qualitative_trajectory(cfg: DictConfig, trajectories: list[dict]) -> str | 
 
 
 def run_film_pca(cfg: DictConfig) -> dict:
-    from matgns.data.datamodule import vary_keys
-    from matgns.data.samples import material_features
-    from matgns.film_pca import analyse, collect_modulations, write_report
-    from matgns.models.film import FiLMGNS
 
     a = cfg.analysis
     loader = Checkpoints(cfg)
@@ -190,7 +194,7 @@ def run_film_pca(cfg: DictConfig) -> dict:
     modulations = collect_modulations(module.gns, states, kappas, int(a.rows_per_state), int(cfg.get("seed", 0)))
     result = analyse(modulations, values)
     label = {"friction_angle": "friction angle (deg)", "cohesion": "cohesion (Pa)"}.get(vary[0], vary[0])
-    paths = write_report(result, Path(cfg.paths.output_dir), label)
+    paths = write_pca_report(result, Path(cfg.paths.output_dir), label)
     for name, r in result.items():
         ev = r["explained_variance"]
         print(f"{name}: PC1 {100 * ev[0]:.1f} %, PC2 {100 * ev[1]:.1f} %, |rank corr(PC1, material)| "
@@ -221,7 +225,6 @@ def run_timing(cfg: DictConfig) -> dict:
     one GNS rollout of the same trajectory on this machine."""
     import json
 
-    from matgns.atomic import atomic_write, write_json
 
     a = cfg.analysis
     root = Path(a.study_dir) if a.get("study_dir") else Path(cfg.paths.log_dir)
@@ -263,11 +266,8 @@ def run_timing(cfg: DictConfig) -> dict:
 
 def _simulation_times(cfg: DictConfig) -> dict[str, Any]:
     """Simulate the first test trajectory's scene with the MPM and roll the GNS out over the same frames."""
-    from matgns.cli import build_datamodule
-    from matgns.generation import plan_dataset, solver_config
     from matgns.mpm.solver import simulate
     from matgns.mpm.warp_setup import init_warp
-    from matgns.rollout import rollout
 
     a = cfg.analysis
     data = OmegaConf.to_container(cfg.data, resolve=True)

@@ -22,8 +22,17 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from matgns.data.samples import MATERIAL_FEATURES, check_window
+from matgns.data.selection import _as_material_ids, material_id, vary_keys
+from matgns.data.trajectory import MATERIAL_KEYS
 from matgns.lit import METHODS, method_class
 from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
+from matgns.models.adaptation import trainable_block_ids
+from matgns.models.film import FiLMConfig
+from matgns.models.gns import GNSConfig
+from matgns.mpm.material import MohrCoulomb
+from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
+from matgns.workflows.inverse import check_settings
 
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
 PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
@@ -143,9 +152,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
     """Every material the preset names, built as ``plan_dataset`` builds it, so that ``MohrCoulomb``'s own
     check names the config key the bad value came from (``mpm.material.*``, ``data.material.*``, a split's
     ``values`` or the list they interpolate). Malformed presets are left to ``plan_dataset``."""
-    from matgns.data.selection import vary_keys
-    from matgns.data.trajectory import MATERIAL_KEYS
-    from matgns.mpm.material import MohrCoulomb
 
     base = dict(mpm.get("material") or {})
     local = dict(data.get("material") or {})
@@ -189,7 +195,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
 def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data") -> list:
     """The preset's plan (``plan_dataset``): materials, scenes, solver settings and the CFL limit of every
     material it would simulate. Returns the trajectory specs."""
-    from matgns.generation import plan_dataset, solver_config
 
     data, raw, mpm = _plain(data_node), _plain(data_node, resolve=False), _plain(mpm_node)
     check_number("mpm.particles_per_cell", mpm.get("particles_per_cell"), lambda v: v >= 1, ">= 1 (points per cell "
@@ -248,7 +253,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
     """True when the preset's plan tells which materials the dataset holds: the dataset on disk is exactly that
     plan, or (``regenerated``: training) it is missing or ours and will be (re)generated from it; a foreign
     (imported) dataset is never regenerated, so only the data module can tell."""
-    from matgns.generation import dataset_is_current
 
     meta = _dataset_metadata(dataset_dir)
     if meta is None:
@@ -260,7 +264,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
 
 def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits: Sequence[str], name: str) -> None:
     """``material=`` must name values the preset has in each of ``splits`` (the data module filters them all)."""
-    from matgns.data.selection import _as_material_ids, material_id
 
     if selection is None:
         return
@@ -283,7 +286,6 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
 
 def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
     """The GNSConfig ``training.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
-    from matgns.models.gns import GNSConfig
 
     net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
                                    "material_dim": material_dim}  # fmt: skip
@@ -300,7 +302,6 @@ def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
 
 
 def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
-    from matgns.models.film import FiLMConfig
 
     film = dict(_plain(cfg.model.film) or {})
     try:
@@ -316,7 +317,6 @@ def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
 
 
 def _block_ids(ablation: Mapping, num_blocks: int, key: str = "ablation") -> list[int]:
-    from matgns.models.adaptation import trainable_block_ids
 
     try:
         return trainable_block_ids(num_blocks, ablation.get("layers"), ablation.get("blocks"))
@@ -369,7 +369,6 @@ def _nested_targets(node: DictConfig, key: str) -> list[tuple[str, str]]:
 
 
 def _generate(cfg: DictConfig) -> None:
-    from matgns.generation import check_sharding
 
     try:  # generation's own sharding rules, with their messages
         check_sharding(cfg.get("shard"), cfg.get("num_shards", 1), cfg.get("merge", False))
@@ -382,7 +381,6 @@ def _generate(cfg: DictConfig) -> None:
 
 
 def _train_scalars(cfg: DictConfig, method: str) -> None:
-    from matgns.data.samples import MATERIAL_FEATURES, check_window
 
     if method not in METHODS:
         raise ConfigError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
@@ -468,14 +466,12 @@ def _checkpoint_adaptation(hparams: Mapping, num_blocks: int) -> dict:
         out["blocks"] = _block_ids(ablation, num_blocks, "checkpoint ablation")
         out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
     if out["method"] == "film":
-        from matgns.models.film import FiLMConfig
 
         out["film"] = asdict(FiLMConfig(**dict(adaptation.get("film") or {})))
     return out
 
 
 def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, Any]]:
-    from matgns.models.gns import GNSConfig
 
     theirs = asdict(GNSConfig.from_dict(dict(hparams["model"])))
     ours = asdict(net)
@@ -485,7 +481,7 @@ def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, An
 
 
 def _resume_checkpoint(cfg: DictConfig) -> tuple[str, str] | None:
-    """(config key, checkpoint) a training run resumes (``checkpoints.resume_point``, as ``cli._resume_point``
+    """(config key, checkpoint) a training run resumes (``checkpoints.resume_point``, as ``tasks.train._resume_point``
     picks it); with ``auto_resume=false`` only ``ckpt_path`` (the run itself refuses a folder it would overwrite)."""
     run_dir = None
     if cfg.get("auto_resume", False):
@@ -583,7 +579,6 @@ def _evaluate(cfg: DictConfig) -> None:
 
 
 def _invert(cfg: DictConfig) -> None:
-    from matgns.inverse import check_settings
 
     check_settings(cfg)  # the inversion's own settings first (objective, methods, budgets, device)
     _rollout_settings(cfg)

@@ -26,16 +26,18 @@ from typing import Any
 
 import numpy as np
 import torch
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 from torch.utils.checkpoint import checkpoint as activation_checkpoint
 from tqdm.auto import tqdm
 
 from matgns.atomic import atomic_path, atomic_write, write_json
+from matgns.data.npz_format import load_npz
 from matgns.data.samples import MATERIAL_FEATURES, material_features
+from matgns.data.store import TrajectoryStore
 from matgns.data.trajectory import KINEMATIC_TYPE
-from matgns.lit.checkpoints import find_checkpoint
 from matgns.models.film import FiLMGNS
 from matgns.objectives import OBJECTIVES, make_objective
+from matgns.workflows.datamodules import build_datamodule
 
 log = logging.getLogger("matgns")
 
@@ -622,14 +624,12 @@ def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | Non
         if not path.is_file():
             raise FileNotFoundError(f"target_file={path} does not exist")
         if path.suffix == ".h5":
-            from matgns.data.store import TrajectoryStore
 
             with TrajectoryStore(path) as store:
                 if index >= len(store):
                     raise ValueError(f"target_index={index}: {path} holds {len(store)} trajectories")
                 traj = store.read(index)
         elif path.suffix == ".npz":
-            from matgns.data.npz_format import load_npz
 
             trajs = load_npz(path, allow_pickle=bool(cfg.allow_pickle), material_feature=feature or keys[0],
                              min_frames=1)  # fmt: skip
@@ -640,8 +640,6 @@ def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | Non
             raise ValueError(f"target_file={path}: allowed suffixes .h5 (matgns split) or .npz (reference format)")
         return {"positions": torch.from_numpy(traj.positions), "particle_type": torch.from_numpy(traj.particle_type),
                 "material": dict(traj.material), "name": traj.name, "source": str(path)}  # fmt: skip
-    from matgns.cli import build_datamodule
-
     datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
                                   material_keys=keys, allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
     dataset = datamodule.trajectory_dataset(str(cfg.split))
@@ -673,74 +671,3 @@ def check_settings(cfg: DictConfig) -> None:
         raise ValueError(f"landscape_points={cfg.landscape_points} must be >= 0 (0: no landscape)")
     if cfg.device not in ("cpu", "cuda", "auto"):
         raise ValueError(f"device={cfg.device!r}; allowed: cpu, cuda, auto")
-
-
-def run_invert(cfg: DictConfig) -> dict[str, Any]:
-    """Infer the material parameter of a target trajectory with a conditioned checkpoint (Bayesian optimisation
-    and / or gradient descent); writes ``inverse.json``, ``inverse.md`` and plots into the run folder."""
-    from matgns.config_checks import validate_config
-    from matgns.lit import load_module
-    from matgns.preflight import preflight
-
-    validate_config(cfg, "invert")
-    preflight(cfg, "invert")  # the run folder writable, room on its disk
-    check_settings(cfg)
-    ckpt = find_checkpoint(cfg.ckpt_path, cfg.paths.log_dir, str(cfg.ckpt_task))
-    if ckpt is None:
-        raise ValueError("ckpt_path is required (a path, `last` or `best`)")
-    module = load_module(ckpt)
-    kind = check_model(module.gns)
-    material = dict(module.hparams.get("material") or {})
-    feature = cfg.get("parameter")
-    target = load_target(cfg, material, feature)
-    parameter = make_parameter(material, feature, target["material"])
-    prior = cfg.prior if cfg.prior is not None else (cfg.priors or {}).get(parameter.material_key)
-    if prior is None:
-        raise ValueError(f"no prior for {parameter.material_key}: set prior=[low,high] ({parameter.unit})")
-    low, high = check_prior(OmegaConf.to_container(prior) if OmegaConf.is_config(prior) else prior, parameter)
-    true_value = target["material"].get(parameter.material_key)
-    true_value = None if true_value is None else float(true_value)
-    if true_value is not None and not low <= true_value <= high:
-        log.warning("the target's true %s %g %s lies outside the prior [%g, %g]", parameter.material_key, true_value,
-                    parameter.unit, low, high)  # fmt: skip
-    device = "cuda" if cfg.device == "auto" and torch.cuda.is_available() else ("cpu" if cfg.device == "auto" else
-                                                                                 str(cfg.device))  # fmt: skip
-    model = module.gns.to(device)
-    horizon = None if cfg.horizon is None else int(cfg.horizon)
-    problem = InverseProblem(model, target["positions"], target["particle_type"], parameter, str(cfg.objective),
-                             horizon, bool(cfg.gradient.checkpoint))  # fmt: skip
-    progress = bool(cfg.progress)
-    report: dict[str, Any] = {
-        "checkpoint": str(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
-        "parameter": {"feature": parameter.feature, "material_key": parameter.material_key, "unit": parameter.unit,
-                      "normalization": [parameter.mean, parameter.std], "prior": [low, high]},
-        "target": {"name": target["name"], "source": target["source"], "true_value": true_value,
-                   "true_kappa": None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index]),
-                   "frames": int(problem.positions.shape[0]), "particles": int(problem.positions.shape[1]),
-                   "horizon": problem.steps, "final_frame": problem.final_frame},
-    }  # fmt: skip
-    log.info("inverting %s (%s) of %s in [%g, %g] with objective %s over %d steps", parameter.material_key,
-             parameter.unit, target["name"], low, high, cfg.objective, problem.steps)  # fmt: skip
-    if "bo" in cfg.methods:
-        bo = bayesian_optimize(problem.evaluate, low, high, n_trials=int(cfg.bo.n_trials), seed=int(cfg.seed),
-                               startup_trials=int(cfg.bo.startup_trials), progress=progress)  # fmt: skip
-        report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["rollouts"]}, true_value)
-    if "gradient" in cfg.methods:
-        g = cfg.gradient
-        grad = gradient_optimize(problem.loss, low, high, init=None if g.init is None else float(g.init),
-                                 optimizer=str(g.optimizer), lr=None if g.lr is None else float(g.lr),
-                                 steps=int(g.steps), progress=progress)  # fmt: skip
-        grad |= {"checkpointed": problem.checkpoint,
-                 "seconds_per_evaluation": grad["wall_time_s"] / grad["evaluations"]}  # fmt: skip
-        report["gradient"] = with_errors(grad, true_value)
-    report["landscape"] = landscape(problem, low, high, int(cfg.landscape_points), progress)
-    finals = {m: problem.evaluate_all(report[m]["estimate"])["final"] for m in METHODS if m in report}
-    if true_value is not None:
-        at_truth = problem.evaluate_all(true_value)
-        report["at_truth"] = at_truth["losses"]
-        finals["truth"] = at_truth["final"]
-    report["notes"] = report_notes(report)
-    out = Path(cfg.paths.output_dir)
-    paths = write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
-    print(report_markdown(report) + f"\nwrote {', '.join(str(p) for p in paths.values())}")
-    return report

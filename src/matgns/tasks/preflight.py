@@ -13,93 +13,24 @@ per checkpoint, save_top_k + 1 checkpoints (the best ones and last.ckpt), plus a
 
 from __future__ import annotations
 
-import errno
 import logging
-import os
-import shutil
-import tempfile
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.diskcheck import SMALL, MiB, PreflightError, Target, _size, check_targets, probe_writable  # noqa: F401
+from matgns.lit import build_network, method_class
+from matgns.models.gns import GNSConfig
+from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset
+from matgns.workflows.training import adaptation, material_keys, method_of
+
 log = logging.getLogger("matgns")
 
-MiB = 2**20
 LOG_MARGIN = 64 * MiB  # metrics.csv, wandb offline files, the composed config, rollout media of a run
-SMALL = 16 * MiB  # folders that receive a few small files (a generation run folder, a sweep's storage)
 CKPT_OVERHEAD = 256 * 2**10  # hyperparameters, dataset metadata, loop state (measured: 160 KiB per tiny checkpoint)
-PROBE = b"matgns write probe\n" * 64
 TASKS = ("generate", "train", "evaluate", "invert")
-
-
-class PreflightError(OSError):
-    """A folder of the job is unwritable or its file system too full for the job (raised before any work)."""
-
-
-@dataclass(frozen=True)
-class Target:
-    """A folder the job writes, the config key that sets it, and about how many bytes it writes there."""
-
-    path: Path
-    key: str
-    need: int
-    what: str
-
-
-def _size(n: float) -> str:
-    for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
-        if abs(n) < 1024 or unit == "TiB":
-            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.1f} {unit}"
-        n /= 1024
-    raise AssertionError("unreachable")
-
-
-def probe_writable(target: Target) -> None:
-    """Create the folder (and its parents) and really write, fsync and delete a probe file in it."""
-    folder = Path(target.path)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, name = tempfile.mkstemp(prefix=".matgns-probe.", dir=folder)  # unique (parallel jobs); not *.tmp,
-        # which generation's clean-up of killed writers' temp files removes
-        try:
-            os.write(fd, PROBE)
-            os.fsync(fd)
-        finally:
-            os.close(fd)
-            os.unlink(name)
-    except OSError as err:
-        reason = f"{err.strerror or err} ({err.filename or folder})"
-        blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
-        if blocker is not None and not blocker.is_dir():
-            reason = f"{blocker} is a file, not a folder"
-        raise PreflightError(err.errno, f"cannot write the {target.what} {folder} (set by {target.key}): {reason}; "
-                                        f"choose a writable folder with {target.key}=...") from err  # fmt: skip
-
-
-def check_targets(targets: Sequence[Target]) -> list[dict[str, Any]]:
-    """Probe every folder, then compare each file system's free space with what the job writes to it in total.
-    Returns one row per folder (path, key, need, free)."""
-    for target in targets:
-        probe_writable(target)
-    by_device: dict[int, list[Target]] = {}
-    for target in targets:
-        by_device.setdefault(os.stat(target.path).st_dev, []).append(target)
-    rows = []
-    for group in by_device.values():
-        free = shutil.disk_usage(group[0].path).free
-        need = sum(t.need for t in group)
-        if free < need:
-            parts = "; ".join(f"{t.what} {t.path} (set by {t.key}): about {_size(t.need)}" for t in group)
-            keys = " or ".join(dict.fromkeys(t.key for t in group))
-            msg = (f"not enough free space: this job writes about {_size(need)} but the file system of "
-                   f"{group[0].path} has {_size(free)} free ({parts}); free some space or point {keys} to a "
-                   "larger disk")
-            raise PreflightError(errno.ENOSPC, msg)
-        rows += [{"path": str(t.path), "key": t.key, "what": t.what, "need": t.need, "free": free} for t in group]
-    return rows
 
 
 # ------------------------------------------------------------------------------------------- estimates
@@ -108,7 +39,6 @@ def check_targets(targets: Sequence[Target]) -> list[dict[str, Any]]:
 def dataset_bytes(data: Mapping[str, Any], mpm: Mapping[str, Any], copies: float = 2.0) -> int:
     """frames x particles x dim x 4 bytes (float32 positions) per planned trajectory, ``copies`` times (2: the
     parts and the split files assembled from them)."""
-    from matgns.generation import plan_dataset
 
     frames = int(mpm["num_frames"]) + 1
     dim = len(mpm.get("domain", (1.0, 1.0)))
@@ -117,16 +47,12 @@ def dataset_bytes(data: Mapping[str, Any], mpm: Mapping[str, Any], copies: float
 
 
 def _method(cfg: DictConfig):
-    from matgns.lit import method_class
 
     return method_class(str(cfg.model.method))
 
 
 def parameter_count(cfg: DictConfig) -> int:
     """The parameters of the network ``cfg.model`` builds (metadata stand-ins: sizes do not depend on them)."""
-    from matgns.lit import build_network
-    from matgns.models.gns import GNSConfig
-    from matgns.training import adaptation, material_keys, method_of
 
     keys = material_keys(cfg)
     net = OmegaConf.to_container(cfg.model.net, resolve=True) | {"material_dim": method_of(cfg).material_dim(keys)}
@@ -187,7 +113,6 @@ def targets_for(cfg: DictConfig, task: str) -> list[Target]:
     if task not in TASKS:
         raise ValueError(f"preflight task={task!r}; allowed: {', '.join(TASKS)}")
     if task == "generate":  # bad sharding values fail first, with their own message
-        from matgns.generation import check_sharding
 
         shard, num_shards, merge = check_sharding(cfg.get("shard"), cfg.get("num_shards", 1), cfg.get("merge", False))
     run_dir, run_key = _run_dir(cfg), run_dir_key()
@@ -210,7 +135,6 @@ def targets_for(cfg: DictConfig, task: str) -> list[Target]:
         raise ValueError("paths.output_dir is not set: train writes its checkpoints there (set paths.output_dir, "
                          "or run train.py, where Hydra sets it to hydra.run.dir)")  # fmt: skip
     # train: checkpoints and logs in the run folder, and the dataset(s) it generates first when missing
-    from matgns.generation import dataset_is_current
 
     staged = _method(cfg).stages > 1
     ckpt_dir = run_dir if staged else run_dir / "checkpoints"  # the baseline: stage*/checkpoints

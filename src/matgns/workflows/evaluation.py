@@ -14,6 +14,7 @@ import numpy as np
 import torch
 
 from matgns.atomic import atomic_path, atomic_write
+from matgns.data.store import assemble_split, write_part
 from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
 from matgns.metrics import HORIZONS
 from matgns.rollout import rollout
@@ -87,7 +88,6 @@ def plot_runout_height(rows: Sequence[Mapping[str, Any]], path: Path) -> Path:
 def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2, save_pkl: bool = False,
                    one_step_frames: int = 32) -> dict[str, Any]:  # fmt: skip
     """Roll out every trajectory of ``dataset`` (a TrajectoryDataset) and write the evaluation outputs."""
-    from matgns.data.store import assemble_split, write_part
     from matgns.viz import animate
 
     out = Path(out_dir)

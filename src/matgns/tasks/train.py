@@ -1,0 +1,147 @@
+"""``python train.py``: generate the dataset if missing, train ``model.method``, check a rollout, write the summary.
+``python train.py -m ablation.layers=1,2,10``: the paper's layer ablation (``tasks.overrides``, conf/ablation)."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import lightning as L
+from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
+from omegaconf import DictConfig, OmegaConf
+
+from matgns.atomic import write_json
+from matgns.lit.checkpoints import load_pretrained, newest_run, resume_point
+from matgns.tasks.common import resolve_ckpt
+from matgns.tasks.config_checks import validate_config
+from matgns.tasks.preflight import preflight
+from matgns.workflows import training
+from matgns.workflows.datamodules import build_datamodule
+
+log = logging.getLogger("matgns")
+
+
+def run_train(cfg: DictConfig) -> dict:
+    """Generate the dataset if missing, train ``cfg.model.method``, check a rollout; returns the run summary
+    (checkpoints, metrics, parameter counts), also written as ``train_summary.json`` in the run folder."""
+    validate_config(cfg, "train")
+    log.info("%s", describe_run(cfg))  # the first line of the run's log: what it runs
+    training.check_ddp_launch(cfg)
+    preflight(cfg, "train")  # every output folder writable, room on its disk
+    L.seed_everything(int(cfg.seed), workers=True)
+    method = str(cfg.model.method)
+    cls = training.method_of(cfg)  # what the method trains and which inputs it needs
+    if cls.stages > 1:  # the baseline: a staged run, resumed as a whole
+        run_dir = _baseline_run_dir(cfg)
+        stages = training.train_baseline(cfg, run_dir, build_datamodule)
+        module, datamodule, summary = stages["module"], stages["datamodule"], dict(stages["stage2"])
+        summary["stage1"] = stages["stage1"]
+    else:
+        dataset_dir = Path(cfg.dataset_dir)
+        training.ensure_dataset(cfg, cfg.data, dataset_dir)
+        keys = training.material_keys(cfg)
+        datamodule = build_datamodule(cfg, dataset_dir, material_keys=keys)
+        datamodule.setup("fit")
+        module = training.build_module(cfg, datamodule, keys)
+        if cls.from_pretrained:
+            pretrained = resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
+            if pretrained is None:
+                raise ValueError(f"model={method} needs model.pretrained (a checkpoint, `best` or `last`)")
+            load_pretrained(module, pretrained)
+            log.info("%s from %s", method, pretrained)
+        run_dir = Path(cfg.paths.output_dir)
+        summary = training.fit_stage(cfg, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
+    if summary.get("global_rank", 0) != 0:  # DDP: the other ranks stop here; rank 0 checks and reports
+        return summary
+    if int(cfg.final_check_steps) > 0 and not summary["fast_dev_run"]:
+        summary["final_rollout"] = training.final_check(module, datamodule, int(cfg.final_check_steps))
+    summary["output_dir"] = str(run_dir)
+    write_json(run_dir / training.SUMMARY_FILE, summary)
+    print(f"checkpoints: best {summary['best_checkpoint'] or '-'} | last {summary['last_checkpoint'] or '-'}\n"
+          f"logs: {run_dir}")  # fmt: skip
+    failure = (summary.get("final_rollout") or {}).get("failure")
+    if failure is not None:
+        text = (f"final check failed: the {cfg.final_check_steps}-step rollout of the first validation trajectory "
+                f"stopped ({failure}); checkpoints and {training.SUMMARY_FILE} are written in {run_dir}")  # fmt: skip
+        if cfg.get("final_check_required", True):
+            raise training.FinalCheckError(f"{text}. final_check_required=false records it without failing the "
+                                           f"run; final_check_steps=0 skips the check")  # fmt: skip
+        log.warning("%s; final_check_required=false: the run still succeeds", text)
+    return summary
+
+
+def describe_run(cfg: DictConfig) -> str:
+    """One line of what a training run does: its method, where it starts from, its data and what it trains."""
+    method = str(cfg.model.method)
+    material = cfg.get("material")
+    data = f"data={cfg.data.name} ({'all its materials' if material is None else f'material={material}'})"
+    if method == "pretrain":
+        return f"pretrain: a GNS from scratch on {data}"
+    if method == "baseline":
+        return f"baseline: the multi-task GNS from scratch, stage 1 on {cfg.model.stage1.data.name}, stage 2 on {data}"
+    start = f"the pretrained model {cfg.model.pretrained} (model.pretrained)"
+    if method == "film":
+        return f"film: FiLM conditioning of {start} on a new material, {data}, blocks 1..{cfg.model.film.blocks}"
+    ablation = {k: v for k, v in OmegaConf.to_container(cfg.ablation).items() if v not in (None, False)}
+    trains = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items())
+    choice = _group_choice("ablation")
+    what = "layer ablation (ablation=layers): fine-tuning" if choice == "layers" else "layer-restricted fine-tuning"
+    return f"finetune: {what} from {start} on a new material, {data}, training {trains}"
+
+
+def _group_choice(group: str) -> str | None:
+    """The chosen option of a config group in this Hydra run (None outside one)."""
+    return HydraConfig.get().runtime.choices.get(group) if HydraConfig.initialized() else None
+
+
+def _resume_point(cfg: DictConfig, run_dir: Path) -> str | None:
+    """What this training run resumes (``checkpoints.resume_point``): ``ckpt_path``, else with ``auto_resume`` this
+    run folder's own ``checkpoints/last.ckpt``."""
+    found = resume_point(cfg.ckpt_path, run_dir, cfg.paths.log_dir, cfg.task_name, cfg.get("auto_resume", True))
+    if found is None:
+        return None
+    if found[0] != "ckpt_path":
+        log.info("resuming from %s (this run folder's last checkpoint; auto_resume=true)", found[1])
+    return found[1]
+
+
+def _baseline_run_dir(cfg: DictConfig) -> Path:
+    """This run's folder, or with ``ckpt_path=last`` the newest baseline run's (to resume its stages)."""
+    if cfg.ckpt_path in (None, "", "null"):
+        return Path(cfg.paths.output_dir)
+    if cfg.ckpt_path == "last":
+        root = Path(cfg.paths.log_dir, cfg.task_name)
+        last = newest_run(root, "**/stage*/checkpoints/last.ckpt")
+        if last is None:
+            raise FileNotFoundError(f"ckpt_path=last: no baseline run under {root}")
+        return last.parents[2]
+    raise ValueError(f"model=baseline resumes a whole run: ckpt_path=last (or the same hydra.run.dir), "
+                     f"not ckpt_path={cfg.ckpt_path}")
+
+
+def sweeper_needs_value() -> bool:
+    """Whether this job's return value is read: a multirun under a sweeper other than Hydra's basic one (Optuna)."""
+    if not HydraConfig.initialized():
+        return False
+    hydra_cfg = HydraConfig.get()
+    basic = str(hydra_cfg.sweeper.get("_target_", "")).endswith("BasicSweeper")  # runs jobs, reads no value
+    return hydra_cfg.mode == RunMode.MULTIRUN and not basic
+
+
+def optimized_metric(summary: dict, name: str | None, required: bool = False) -> float | None:
+    """The value a sweeper optimises: the checkpoint monitor's best score, else the last logged value.
+
+    Only a sweeper that reads it (``required``) makes a missing metric an error; otherwise it is logged and
+    None returned, so a finished run is not turned into a failed one."""
+    if not name:
+        return None
+    if summary.get("monitor") == name and summary.get("best_score") is not None:
+        return float(summary["best_score"])
+    if name not in summary.get("metrics", {}):
+        text = f"optimized_metric={name!r} was not logged; logged: {sorted(summary.get('metrics', {}))}"
+        if required:
+            raise KeyError(f"{text}; the sweeper needs it (set optimized_metric to a logged metric)")
+        log.warning("%s; no sweeper reads it, so none is returned", text)
+        return None
+    return float(summary["metrics"][name])
