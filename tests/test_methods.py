@@ -84,3 +84,31 @@ def test_a_method_class_refuses_another_methods_adaptation():
         method_class("finetune")(model={"dim": 2, "latent_dim": 16, "hidden_dim": 16, "num_message_passing": 2,
                                         "connectivity_radius": 0.0225},
                                  metadata=META, adaptation={"method": "film", **ADAPT["film"]})  # fmt: skip
+
+
+def test_a_fifth_method_is_one_class_nothing_else(tmp_path, monkeypatch):
+    """A subclass with a new ``method`` registers itself; building, checkpointing and loading need nothing more."""
+    monkeypatch.setattr("matgns.lit.module.METHODS", dict(METHODS))  # the registry as it was, after the test
+
+    from matgns.lit import module as lit_module
+
+    class DecoderOnlyModule(GNSModule):
+        method = "decoder_only"
+        from_pretrained = True
+
+        @classmethod
+        def build_net(cls, config, metadata, adaptation):
+            net = super().build_net(config, metadata, adaptation)
+            for name, p in net.named_parameters():
+                p.requires_grad = name.startswith("decoder.")
+            return net
+
+    assert lit_module.METHODS["decoder_only"] is DecoderOnlyModule and method_class("decoder_only").from_pretrained
+    module = DecoderOnlyModule(
+        model={"dim": 2, "latent_dim": 16, "hidden_dim": 16, "num_message_passing": 2, "connectivity_radius": 0.0225},
+        metadata=META)  # fmt: skip
+    assert module.hparams["adaptation"] == {"method": "decoder_only"}
+    trainable = {n.split(".")[0] for n, p in module.gns.named_parameters() if p.requires_grad}
+    assert trainable == {"decoder"}
+    loaded = load_module(save(module, tmp_path / "d.ckpt"))
+    assert type(loaded) is DecoderOnlyModule

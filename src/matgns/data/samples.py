@@ -327,7 +327,6 @@ _SCENE_NUMBERS = ("H0", "L0", "g", "frame_dt")
 
 def _check_attributes(where: str, material: Mapping[str, Any], scene: Mapping[str, Any]) -> None:
     """Material values and the scene numbers the windows use must be finite numbers (foreign files, hand edits)."""
-
     for group, values, keys in (("material", material, MATERIAL_KEYS), ("scene", scene, _SCENE_NUMBERS)):
         for key in keys:
             if key in values:

@@ -144,7 +144,6 @@ def load_state(path: str | Path) -> dict[str, torch.Tensor]:
 def load_module(path: str | Path, map_location: str = "cpu"):
     """The LightningModule of a checkpoint, with ``weights_only=True`` (the one way matgns opens a checkpoint to
     use it: evaluate, analyze, invert); a checkpoint with other pickled objects is refused with its path."""
-
     checkpoint = load_checkpoint(path)  # the clear refusal, before Lightning's own load
     return method_class(recorded_method(checkpoint)).load_from_checkpoint(str(path), map_location=map_location,
                                                                           weights_only=True)  # fmt: skip
@@ -153,7 +152,6 @@ def load_module(path: str | Path, map_location: str = "cpu"):
 def recorded_method(checkpoint: Mapping[str, Any]) -> str:
     """The method a checkpoint was trained with: its own record (``GNSModule.METHOD_KEY``), else (older files)
     its ``adaptation`` hyperparameters, else ``pretrain``."""
-
     if checkpoint.get(GNSModule.METHOD_KEY):
         return str(checkpoint[GNSModule.METHOD_KEY])
     adaptation = (checkpoint.get("hyper_parameters") or {}).get("adaptation") or {}

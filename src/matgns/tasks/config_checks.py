@@ -152,7 +152,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
     """Every material the preset names, built as ``plan_dataset`` builds it, so that ``MohrCoulomb``'s own
     check names the config key the bad value came from (``mpm.material.*``, ``data.material.*``, a split's
     ``values`` or the list they interpolate). Malformed presets are left to ``plan_dataset``."""
-
     base = dict(mpm.get("material") or {})
     local = dict(data.get("material") or {})
     vary = data.get("vary")
@@ -195,7 +194,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
 def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data") -> list:
     """The preset's plan (``plan_dataset``): materials, scenes, solver settings and the CFL limit of every
     material it would simulate. Returns the trajectory specs."""
-
     data, raw, mpm = _plain(data_node), _plain(data_node, resolve=False), _plain(mpm_node)
     check_number("mpm.particles_per_cell", mpm.get("particles_per_cell"), lambda v: v >= 1, ">= 1 (points per cell "
                  "side)", integer=True)  # fmt: skip
@@ -253,7 +251,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
     """True when the preset's plan tells which materials the dataset holds: the dataset on disk is exactly that
     plan, or (``regenerated``: training) it is missing or ours and will be (re)generated from it; a foreign
     (imported) dataset is never regenerated, so only the data module can tell."""
-
     meta = _dataset_metadata(dataset_dir)
     if meta is None:
         return regenerated
@@ -264,7 +261,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
 
 def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits: Sequence[str], name: str) -> None:
     """``material=`` must name values the preset has in each of ``splits`` (the data module filters them all)."""
-
     if selection is None:
         return
     try:
@@ -286,7 +282,6 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
 
 def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
     """The GNSConfig ``training.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
-
     net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
                                    "material_dim": material_dim}  # fmt: skip
     try:

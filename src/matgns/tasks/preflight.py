@@ -39,7 +39,6 @@ TASKS = ("generate", "train", "evaluate", "invert")
 def dataset_bytes(data: Mapping[str, Any], mpm: Mapping[str, Any], copies: float = 2.0) -> int:
     """frames x particles x dim x 4 bytes (float32 positions) per planned trajectory, ``copies`` times (2: the
     parts and the split files assembled from them)."""
-
     frames = int(mpm["num_frames"]) + 1
     dim = len(mpm.get("domain", (1.0, 1.0)))
     particles = sum(len(spec.scene.positions()) for spec in plan_dataset(data, mpm))
@@ -53,7 +52,6 @@ def _method(cfg: DictConfig):
 
 def parameter_count(cfg: DictConfig) -> int:
     """The parameters of the network ``cfg.model`` builds (metadata stand-ins: sizes do not depend on them)."""
-
     keys = material_keys(cfg)
     net = OmegaConf.to_container(cfg.model.net, resolve=True) | {"material_dim": method_of(cfg).material_dim(keys)}
     dim = int(net.get("dim", 2))

@@ -83,11 +83,14 @@ def describe_run(cfg: DictConfig) -> str:
     start = f"the pretrained model {cfg.model.pretrained} (model.pretrained)"
     if method == "film":
         return f"film: FiLM conditioning of {start} on a new material, {data}, blocks 1..{cfg.model.film.blocks}"
-    ablation = {k: v for k, v in OmegaConf.to_container(cfg.ablation).items() if v not in (None, False)}
-    trains = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items())
-    choice = _group_choice("ablation")
-    what = "layer ablation (ablation=layers): fine-tuning" if choice == "layers" else "layer-restricted fine-tuning"
-    return f"finetune: {what} from {start} on a new material, {data}, training {trains}"
+    if method == "finetune":
+        ablation = {k: v for k, v in OmegaConf.to_container(cfg.ablation).items() if v not in (None, False)}
+        trains = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items())
+        choice = _group_choice("ablation")
+        what = "layer ablation (ablation=layers): fine-tuning" if choice == "layers" else "layer-restricted fine-tuning"
+        return f"finetune: {what} from {start} on a new material, {data}, training {trains}"
+    cls = training.method_of(cfg)  # a method added later: what its class says
+    return f"{method}: {cls.__name__} " + (f"from {start} " if cls.from_pretrained else "from scratch ") + f"on {data}"
 
 
 def _group_choice(group: str) -> str | None:

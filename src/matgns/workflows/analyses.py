@@ -56,7 +56,6 @@ class Checkpoints:
 
     def dataset(self, module, split: str, n_per_material: int | None):
         """The split's trajectories with ``module``'s material features (the same trajectories for every key)."""
-
         material = module.hparams.get("material") or {}
         keys = tuple(material.get("keys", []))
         norm = material.get("normalization") or None
