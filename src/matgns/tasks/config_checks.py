@@ -22,6 +22,18 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from matgns.data.samples import MATERIAL_FEATURES, check_window
+from matgns.data.selection import _as_material_ids, material_id, vary_keys
+from matgns.data.trajectory import MATERIAL_KEYS
+from matgns.lit import METHODS, method_class
+from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
+from matgns.models.adaptation import trainable_block_ids
+from matgns.models.film import FiLMConfig
+from matgns.models.gns import GNSConfig
+from matgns.mpm.material import MohrCoulomb
+from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
+from matgns.workflows.inverse import check_settings
+
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
 PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
 ANALYSES = ("sensitivity", "collect", "materials", "film_pca", "timing")
@@ -99,16 +111,10 @@ def _rekey(err: Exception, old: str, new: str) -> ConfigError:
 
 
 def _load_hparams(path: str, key: str) -> dict:
-    from matgns.lit import load_checkpoint
-
     try:
-        hparams = load_checkpoint(path).get("hyper_parameters") or {}
-    except ValueError as err:  # refused (pickled objects) or unreadable: the message names the file
+        return read_hparams(path)
+    except ValueError as err:  # refused (pickled objects), unreadable or not ours: the message names the file
         raise ConfigError(f"{key}: {err}") from err
-    if not isinstance(hparams.get("model"), Mapping) or not isinstance(hparams.get("metadata"), Mapping):
-        raise ConfigError(f"checkpoint {path} holds no GNS hyperparameters (hyper_parameters.model / metadata): "
-                          f"not a matgns checkpoint")  # fmt: skip
-    return hparams
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -128,10 +134,8 @@ def _require_match(what: str, path: str, pairs: Iterable[tuple[str, Any, Any]], 
 
 
 def _resolve_ckpt(spec: Any, cfg: DictConfig, task: str, key: str) -> str | None:
-    from matgns.cli import _resolve_ckpt
-
     try:
-        return _resolve_ckpt(None if spec is None else str(spec), cfg, task)
+        return find_checkpoint(None if spec is None else str(spec), cfg.paths.log_dir, task)
     except FileNotFoundError as err:
         raise FileNotFoundError(f"{key}: {err}") from err
 
@@ -148,10 +152,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
     """Every material the preset names, built as ``plan_dataset`` builds it, so that ``MohrCoulomb``'s own
     check names the config key the bad value came from (``mpm.material.*``, ``data.material.*``, a split's
     ``values`` or the list they interpolate). Malformed presets are left to ``plan_dataset``."""
-    from matgns.data.selection import vary_keys
-    from matgns.data.trajectory import MATERIAL_KEYS
-    from matgns.mpm.material import MohrCoulomb
-
     base = dict(mpm.get("material") or {})
     local = dict(data.get("material") or {})
     vary = data.get("vary")
@@ -194,8 +194,6 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
 def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data") -> list:
     """The preset's plan (``plan_dataset``): materials, scenes, solver settings and the CFL limit of every
     material it would simulate. Returns the trajectory specs."""
-    from matgns.generation import plan_dataset, solver_config
-
     data, raw, mpm = _plain(data_node), _plain(data_node, resolve=False), _plain(mpm_node)
     check_number("mpm.particles_per_cell", mpm.get("particles_per_cell"), lambda v: v >= 1, ">= 1 (points per cell "
                  "side)", integer=True)  # fmt: skip
@@ -253,8 +251,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
     """True when the preset's plan tells which materials the dataset holds: the dataset on disk is exactly that
     plan, or (``regenerated``: training) it is missing or ours and will be (re)generated from it; a foreign
     (imported) dataset is never regenerated, so only the data module can tell."""
-    from matgns.generation import dataset_is_current
-
     meta = _dataset_metadata(dataset_dir)
     if meta is None:
         return regenerated
@@ -265,8 +261,6 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
 
 def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits: Sequence[str], name: str) -> None:
     """``material=`` must name values the preset has in each of ``splits`` (the data module filters them all)."""
-    from matgns.data.selection import _as_material_ids, material_id
-
     if selection is None:
         return
     try:
@@ -288,8 +282,6 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
 
 def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
     """The GNSConfig ``training.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
-    from matgns.models.gns import GNSConfig
-
     net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
                                    "material_dim": material_dim}  # fmt: skip
     try:
@@ -305,7 +297,6 @@ def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
 
 
 def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
-    from matgns.models.film import FiLMConfig
 
     film = dict(_plain(cfg.model.film) or {})
     try:
@@ -321,7 +312,6 @@ def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
 
 
 def _block_ids(ablation: Mapping, num_blocks: int, key: str = "ablation") -> list[int]:
-    from matgns.models.adaptation import trainable_block_ids
 
     try:
         return trainable_block_ids(num_blocks, ablation.get("layers"), ablation.get("blocks"))
@@ -374,7 +364,6 @@ def _nested_targets(node: DictConfig, key: str) -> list[tuple[str, str]]:
 
 
 def _generate(cfg: DictConfig) -> None:
-    from matgns.generation import check_sharding
 
     try:  # generation's own sharding rules, with their messages
         check_sharding(cfg.get("shard"), cfg.get("num_shards", 1), cfg.get("merge", False))
@@ -387,8 +376,6 @@ def _generate(cfg: DictConfig) -> None:
 
 
 def _train_scalars(cfg: DictConfig, method: str) -> None:
-    from matgns.data.samples import MATERIAL_FEATURES, check_window
-    from matgns.lit import METHODS
 
     if method not in METHODS:
         raise ConfigError(f"model.method={method!r}; allowed: {', '.join(METHODS)}")
@@ -425,7 +412,8 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         if key not in MATERIAL_FEATURES:
             raise ConfigError(f"material_keys: {key!r} is not a material feature; allowed: "
                               f"{', '.join(MATERIAL_FEATURES)}")  # fmt: skip
-    if method in ("film", "baseline") and not list(cfg.material_keys or []):
+    cls = METHODS[method]
+    if cls.sees_material and not list(cfg.material_keys or []):
         raise ConfigError(f"model={method} needs material_keys=[...] (from the data preset: data=friction, "
                           f"data=cohesion or data=friction_cohesion; data={cfg.data.name} varies none)")  # fmt: skip
     if method == "baseline":
@@ -434,7 +422,7 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         if cfg.ckpt_path not in (None, "", "null", "last"):
             raise ConfigError(f"ckpt_path={cfg.ckpt_path!r}: model=baseline resumes a whole run; allowed: last "
                               f"(or null with the same hydra.run.dir)")  # fmt: skip
-    elif method != "pretrain" and cfg.model.get("pretrained") in (None, "", "null"):
+    elif cls.from_pretrained and cfg.model.get("pretrained") in (None, "", "null"):
         raise ConfigError(f"model.pretrained=None: model={method} starts from a pretrained checkpoint; allowed: a "
                           f"checkpoint path, a run folder, best or last")  # fmt: skip
 
@@ -449,7 +437,8 @@ def _check_ablation(cfg: DictConfig, method: str) -> None:
         settings = ", ".join(f"ablation.{k}={v!r}" for k, v in used.items())
         raise ConfigError(f"{settings}: used only by model=finetune (layer-restricted fine-tuning of a pretrained "
                           f"GNS), but this run is model={method}, which ignores it; allowed: model=finetune (with "
-                          f"model.pretrained), or leave ablation.* unset")  # fmt: skip
+                          f"model.pretrained), or leave ablation.* unset (`python train.py ablation.layers=N` without "
+                          f"model= runs the layer ablation: ablation=layers)")  # fmt: skip
 
 
 def _adaptation(cfg: DictConfig, method: str, num_blocks: int) -> dict:
@@ -472,14 +461,12 @@ def _checkpoint_adaptation(hparams: Mapping, num_blocks: int) -> dict:
         out["blocks"] = _block_ids(ablation, num_blocks, "checkpoint ablation")
         out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
     if out["method"] == "film":
-        from matgns.models.film import FiLMConfig
 
         out["film"] = asdict(FiLMConfig(**dict(adaptation.get("film") or {})))
     return out
 
 
 def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, Any]]:
-    from matgns.models.gns import GNSConfig
 
     theirs = asdict(GNSConfig.from_dict(dict(hparams["model"])))
     ours = asdict(net)
@@ -489,19 +476,18 @@ def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, An
 
 
 def _resume_checkpoint(cfg: DictConfig) -> tuple[str, str] | None:
-    """(config key, checkpoint) a training run resumes: ``ckpt_path``, else with ``auto_resume`` this run
-    folder's own ``checkpoints/last.ckpt`` (as ``cli._resume_point`` picks it)."""
-    if cfg.ckpt_path not in (None, "", "null"):
-        path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.task_name), "ckpt_path")
-        return ("ckpt_path", path) if path else None
-    if not cfg.get("auto_resume", False):
-        return None
+    """(config key, checkpoint) a training run resumes (``checkpoints.resume_point``, as ``tasks.train._resume_point``
+    picks it); with ``auto_resume=false`` only ``ckpt_path`` (the run itself refuses a folder it would overwrite)."""
+    run_dir = None
+    if cfg.get("auto_resume", False):
+        try:
+            run_dir = Path(cfg.paths.output_dir)
+        except (OmegaConfBaseException, ValueError):  # ${hydra:runtime.output_dir} outside a Hydra run: no folder
+            run_dir = None
     try:
-        run_dir = Path(cfg.paths.output_dir)
-    except (OmegaConfBaseException, ValueError):  # ${hydra:runtime.output_dir} outside a Hydra run: no run folder
-        return None
-    own = run_dir / "checkpoints" / "last.ckpt"
-    return ("auto_resume (this run folder's checkpoints/last.ckpt)", str(own)) if own.is_file() else None
+        return resume_point(cfg.ckpt_path, run_dir, cfg.paths.log_dir, str(cfg.task_name))
+    except FileNotFoundError as err:
+        raise FileNotFoundError(f"ckpt_path: {err}") from err
 
 
 def _train(cfg: DictConfig) -> None:
@@ -522,10 +508,10 @@ def _train(cfg: DictConfig) -> None:
         check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), ["train", rollout_split],
                                  cfg.data.name)  # fmt: skip
     facts = _expected_facts(cfg, cfg.data, dataset_dir)
-    material_dim = len(cfg.material_keys) if method == "baseline" else 0
-    net = build_net_config(cfg, facts, material_dim)
+    cls = method_class(method)  # what the method trains and which inputs it needs
+    net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
     ours = _adaptation(cfg, method, net.num_message_passing)
-    if method in ("finetune", "film"):
+    if cls.from_pretrained:
         path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained")
         hparams = _load_hparams(path, "model.pretrained")
         pairs = _net_pairs(net, hparams, facts)
@@ -536,7 +522,7 @@ def _train(cfg: DictConfig) -> None:
                 pairs += [(f"model.film.{k}", ours["film"][k], theirs["film"][k]) for k in FILM_KEYS]
         _require_match("model.pretrained", path, pairs, "a checkpoint of the same model sizes, trained on a dataset "
                        "of the same dim and connectivity radius (the scale's connectivity_radius)")  # fmt: skip
-    resume = _resume_checkpoint(cfg) if method != "baseline" else None
+    resume = _resume_checkpoint(cfg) if cls.stages == 1 else None  # a staged run resumes as a whole
     if resume is not None:
         key, path = resume
         hparams = _load_hparams(path, key)
@@ -545,7 +531,7 @@ def _train(cfg: DictConfig) -> None:
         pairs += [(f"adaptation {k}" if k != "method" else "model.method", ours.get(k), theirs.get(k))
                   for k in sorted(set(ours) | set(theirs))]  # fmt: skip
         ckpt_keys = list((hparams.get("material") or {}).get("keys") or [])
-        keys = list(cfg.material_keys) if method in ("film", "baseline") else []
+        keys = cls.training_keys(list(cfg.material_keys or []))
         pairs.append(("material_keys", keys, ckpt_keys))
         _require_match(key, path, pairs, "resume a checkpoint of this run's method, ablation, model sizes and "
                        "dataset (or choose another hydra.run.dir)")  # fmt: skip
@@ -588,7 +574,6 @@ def _evaluate(cfg: DictConfig) -> None:
 
 
 def _invert(cfg: DictConfig) -> None:
-    from matgns.inverse import check_settings
 
     check_settings(cfg)  # the inversion's own settings first (objective, methods, budgets, device)
     _rollout_settings(cfg)
