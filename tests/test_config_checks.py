@@ -404,3 +404,21 @@ def test_train_script_with_an_unknown_preset_fails_with_hydras_list_of_options(t
     assert proc.returncode != 0 and seconds < 30
     assert "Could not find 'data/frictionn'" in proc.stderr and "friction_cohesion" in proc.stderr
     assert not (tmp_path / "data").exists()
+
+
+def test_compile_without_a_cxx_compiler_is_refused_at_start_up(tmp_path, monkeypatch):
+    """scale=cpu compiles its blocks; with no C++ compiler the run is refused before any work, naming the way out
+    (scale.compile=false), instead of failing inside Inductor at the first step."""
+    from matgns.tasks import config_checks
+
+    cfg = compose_cfg("train", tmp_path)
+    assert cfg.model.compile is True
+    config_checks.check_compile(cfg)  # this machine has one
+    monkeypatch.delenv("CXX", raising=False)
+    monkeypatch.setattr(config_checks.shutil, "which", lambda name: None)
+    with pytest.raises(ConfigError, match=r"model.compile=true \(from scale.compile\) needs a C\+\+ compiler.*"
+                                          r"scale.compile=false"):  # fmt: skip
+        config_checks.check_compile(cfg)
+    config_checks.check_compile(compose_cfg("train", tmp_path, "scale.compile=false"))  # eager needs none
+    with pytest.raises(ConfigError, match=r"model.compile='yes'.*allowed: true or false"):
+        config_checks.check_compile(compose_cfg("train", tmp_path, "scale.compile=yes"))

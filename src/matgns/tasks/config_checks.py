@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
+import shutil
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -375,6 +377,22 @@ def _generate(cfg: DictConfig) -> None:
     check_data(cfg.data, cfg.mpm)
 
 
+CXX_COMPILERS = ("c++", "g++", "clang++")
+
+
+def check_compile(cfg: DictConfig) -> None:
+    """``model.compile`` is a boolean, and when true a C++ compiler exists: Inductor builds its CPU kernels (and
+    Triton its launchers) with one, and without it the run would fail at its first step, not at start-up."""
+    value = cfg.model.get("compile", False)
+    origin = _origin(cfg, "model.compile")
+    if not isinstance(value, bool):
+        raise ConfigError(f"model.compile={value!r}{origin}; allowed: true or false")
+    if value and not (os.environ.get("CXX") or any(shutil.which(c) for c in CXX_COMPILERS)):
+        raise ConfigError(f"model.compile=true{origin} needs a C++ compiler for torch.compile, and none of "
+                          f"{', '.join(CXX_COMPILERS)} is on PATH (nor $CXX): install one, or train eager with "
+                          "scale.compile=false (about 1.2x slower at cpu scale; README 'Training speed')")  # fmt: skip
+
+
 def _train_scalars(cfg: DictConfig, method: str) -> None:
 
     if method not in METHODS:
@@ -397,6 +415,7 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     if not isinstance(cfg.get("final_check_required", True), bool):
         raise ConfigError(f"final_check_required={cfg.final_check_required!r}; allowed: true (a failed final check "
                           f"fails the run) or false (only recorded and warned)")  # fmt: skip
+    check_compile(cfg)
     check_key(cfg, "generation.workers", *positive_int, integer=True)
     check_key(cfg, "generation.batch_size", *positive_int, integer=True)
     check_key(cfg, "seed", lambda v: 0 <= v < 2**32, "0..4294967295", integer=True)
