@@ -115,21 +115,27 @@ def mode_context(model: GNS, mode: str):
         torch._dynamo.reset()
 
 
-def measure(model: GNS, seq: torch.Tensor, batch: torch.Tensor, mode: str, repeats: int, frames: int) -> dict:
+def train_step(model: GNS, seq: torch.Tensor, batch: torch.Tensor, fused_adam: bool = True):
+    """One noisy one-step training step (loss, backward, Adam) on fixed frames, as a closure to time."""
     types = torch.full((seq.shape[0],), SAND_TYPE)
     target = seq[:, -1] + (seq[:, -1] - seq[:, -2])
-    optimizer = torch.optim.Adam(model.parameters(), lr=1e-4, fused=mode != "before")
-    model.train()
+    optimizer = torch.optim.Adam(model.parameters(), lr=1e-4, fused=fused_adam)
 
-    def step():
+    def step() -> None:
         noisy, acc = noisy_training_pair(model, seq, target, types)
         loss = ((model(noisy, types, batch).float() - acc) ** 2).mean()
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
 
+    return step
+
+
+def measure(model: GNS, seq: torch.Tensor, batch: torch.Tensor, mode: str, repeats: int, frames: int) -> dict:
+    step = train_step(model, seq, batch, fused_adam=mode != "before")
+    model.train()
     first = seq[batch == 0]
-    truth = torch.cat([first.transpose(0, 1)] * (1 + frames // 6))[: 6 + frames]
+    truth = torch.cat([first.transpose(0, 1)] * (2 + frames // 6))[: 6 + frames]  # 6 input frames + the steps
     one_type = torch.full((first.shape[0],), SAND_TYPE)
     one_graph = torch.zeros(first.shape[0], dtype=torch.long)
     with mode_context(model, mode):
@@ -195,17 +201,7 @@ def scaling_rows(args, record: list) -> list[str]:
         seq = column(n, spacing)
         batch = torch.zeros(seq.shape[0], dtype=torch.long)
         types = torch.full((seq.shape[0],), SAND_TYPE)
-        target = seq[:, -1] + (seq[:, -1] - seq[:, -2])
-        optimizer = torch.optim.Adam(model.parameters(), lr=1e-4, fused=True)
-
-        def step(seq=seq, batch=batch, types=types, target=target, optimizer=optimizer):
-            noisy, acc = noisy_training_pair(model, seq, target, types)
-            loss = ((model(noisy, types, batch) - acc) ** 2).mean()
-            optimizer.zero_grad()
-            loss.backward()
-            optimizer.step()
-
-        step_ms = time_it(step, max(1, args.repeats // 2)) * 1e3
+        step_ms = time_it(train_step(model, seq, batch), max(1, args.repeats // 2)) * 1e3
         with torch.no_grad():
             fwd = time_it(lambda seq=seq, types=types, batch=batch: model(seq, types, batch), max(1, args.repeats // 2))
         edges = int(model.build_graph(seq[:, -1], batch).shape[1])
