@@ -22,6 +22,9 @@ max_frames: null        # truncate trajectories (null: whole trajectories)
 render_count: 2         # side-by-side GIFs (ground truth vs GNS) for the first trajectories
 save_pkl: false         # also the reference rollout pickles (initial_positions, predicted_rollout, ...)
 one_step_frames: 32
+# Clamp predicted positions into the box after every step (a wall the model did not learn). Off: a model that
+# leaves the box is seen to; README "A usable cpu-scale GNS" reports both.
+wall_projection: false
 # 32, or bf16: bfloat16 autocast around the rollouts (one-step differences of 3-8 % on the cpu model; README
 # "Numerics at the extremes")
 precision: 32

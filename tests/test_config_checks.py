@@ -37,12 +37,12 @@ def compose_cfg(name: str, tmp: Path, *overrides: str, hydra_config: bool = Fals
 
 def fake_checkpoint(path: Path, *, latent: int = 16, blocks: int = 2, radius: float = 0.0225, dim: int = 2,
                     bounds: list | None = None, method: str = "pretrain", extra: dict | None = None,
-                    **adaptation) -> str:  # fmt: skip
+                    dt: float = 0.0025, **adaptation) -> str:  # fmt: skip
     """A Lightning-format checkpoint of a freshly built GNSModule (no training, no data): what a run of these sizes
     would save. ``extra``: more top-level entries (e.g. a pickled object)."""
     bounds = bounds or [[0.0, 1.0]] * dim
     meta = {"bounds": bounds, "sequence_length": 20, "default_connectivity_radius": radius, "dim": dim,
-            "dt": 0.0025, "vel_mean": [0.0] * dim, "vel_std": [1.0] * dim, "acc_mean": [0.0] * dim,
+            "dt": dt, "vel_mean": [0.0] * dim, "vel_std": [1.0] * dim, "acc_mean": [0.0] * dim,
             "acc_std": [1.0] * dim}  # fmt: skip
     model = {"dim": dim, "latent_dim": latent, "hidden_dim": latent, "num_message_passing": blocks,
              "connectivity_radius": radius}  # fmt: skip
@@ -189,8 +189,8 @@ MODELS = {"gns": [], "finetune": ["ablation.layers=1"], "film": [], "baseline": 
 def test_every_preset_combination_we_ship_passes(tmp_path, scale):
     """data x model at each scale (film and baseline need a varied material, so not data=pretrain); fine-tuning
     and FiLM from a checkpoint of the scale's sizes."""
-    sizes = {"cpu": (64, 0.0225), "paper": (128, 0.020)}[scale]
-    ckpt = fake_checkpoint(tmp_path / f"pre_{scale}.ckpt", latent=sizes[0], blocks=10, radius=sizes[1])
+    sizes = {"cpu": (64, 0.0225, 0.01), "paper": (128, 0.020, 0.0025)}[scale]
+    ckpt = fake_checkpoint(tmp_path / f"pre_{scale}.ckpt", latent=sizes[0], blocks=10, radius=sizes[1], dt=sizes[2])
     for data in ("pretrain", "friction", "cohesion", "friction_cohesion"):
         for model, extra in MODELS.items():
             cfg = compose_cfg("train", tmp_path, f"scale={scale}", f"data={data}", f"model={model}",
@@ -215,7 +215,7 @@ def test_every_paper_study_point_passes(tmp_path, study):
     base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
     points = OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)
     fake_checkpoint(tmp_path / "logs" / "studies" / f"{study}_cpu" / "pretrain" / "checkpoints" / "last.ckpt",
-                    latent=64, blocks=10)  # fmt: skip
+                    latent=64, blocks=10, dt=0.01)  # fmt: skip
     for overrides in points.values():
         validate_config(compose_cfg("train", tmp_path, f"experiment={study}", *overrides), "train")
     assert len(points) >= 18

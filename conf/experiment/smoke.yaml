@@ -13,3 +13,4 @@ workers: 1
 scale:
   precision: 32-true
   compile: false
+  frame_dt: 0.0025  # the reference frame interval: 20 frames = 0.05 s, all inside the early window (tests rely on it)

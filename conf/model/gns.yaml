@@ -16,6 +16,12 @@ net:
   noise_std: ${scale.model.noise_std}   # random-walk velocity noise (reference 6.7e-4; see scale/cpu.yaml)
   max_neighbors: 128
   # connectivity_radius and material_dim are taken from the dataset and material_keys
+# Push-forward training (Brandstetter, Worrall and Welling 2022): on this share of the steps the model is first
+# rolled `steps` frames forward without gradient from the ground truth `steps` frames earlier, and learns the target
+# frame from its own rolled inputs, i.e. to correct its own rollout error. 0: the reference one-step training.
+pushforward:
+  probability: ${scale.train.pushforward}
+  steps: 1
 optimizer:
   lr: ${scale.train.lr}
   decay_steps: ${scale.train.decay_steps}

@@ -15,8 +15,8 @@ courant: 0.5           # dt = courant * dx / c_p, unless dt is set (see README: 
 dt: null               # explicit: must divide frame_dt (0.0025 / n s) and stay under the CFL limit; never changed
 gravity: 9.81
 gravity_ramp: 0.0
-frame_dt: 0.0025
-num_frames: 400
+frame_dt: ${scale.frame_dt}      # the interval between recorded frames = one GNS step (the scale's choice)
+num_frames: ${scale.num_frames}  # frames after the initial one: 1 s at either scale
 empty_node_mass_fraction: 1.0e-6
 max_cfl_velocity: 0.5
 device: auto           # auto (CUDA if present) | cpu | cuda:N

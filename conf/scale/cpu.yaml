@@ -4,6 +4,12 @@ particles_per_cell: 2
 # 1.8 point spacings (0.0125 m): the 8 nearest lattice neighbours plus self, clear of the 2-spacing shell where
 # float rounding would flip 4 more neighbours in and out.
 connectivity_radius: 0.0225
+# Frame stride 4: frames 0.01 s apart (4 reference frames), 100 per 1 s trajectory (mpm.frame_dt, mpm.num_frames).
+# One GNS step then carries 16x the reference per-step gravity (g dt^2 = 9.8e-4 m against 6.1e-5 m), above the
+# training noise instead of below it, and a 1 s rollout is 95 steps instead of 395 (README "A usable cpu-scale
+# GNS", benchmarks/pretrain_study.py). The MPM's own time step is unchanged (CFL); windows stay defined in time.
+frame_dt: 0.01
+num_frames: 100
 # Training speed mode (README "Training speed", benchmarks/gns_speed.py): bfloat16 autocast (node encoder and
 # decoder stay float32) and every interaction block under torch.compile: 2x the float32 concatenated block here.
 # Rollouts (evaluate.py) stay float32 and eager: there bf16 and compile gain nothing at this size.
@@ -20,6 +26,7 @@ model:
 # Measured here: 145 ms per step of 2 samples (~900 particles, ~7 edges each), so 5,000 steps take ~13 min.
 train:
   batch_size: 2
+  pushforward: 0.0      # model.pushforward.probability
   lr: 1.0e-3
   decay_steps: 5000
   max_steps: 5000

@@ -2,6 +2,9 @@
 name: paper
 particles_per_cell: 4
 connectivity_radius: 0.020
+# The reference frames: 0.0025 s apart, 400 per 1 s trajectory (mpm.frame_dt, mpm.num_frames).
+frame_dt: 0.0025
+num_frames: 400
 # The reference numerics: float32, eager (on this CPU bf16 + compile train 5x faster; README "Training speed").
 precision: 32-true      # trainer.precision
 compile: false          # model.compile
@@ -12,6 +15,7 @@ model:
   noise_std: 6.7e-4
 train:
   batch_size: 2
+  pushforward: 0.0      # model.pushforward.probability
   lr: 1.0e-4
   decay_steps: 5.0e6
   max_steps: 2000000

@@ -60,6 +60,7 @@ def rollout(
     num_steps: int | None = None,
     escape_margin: float | None = None,
     max_displacement: float | None = None,
+    wall_projection: bool = False,
 ) -> RolloutResult:
     """Predict frame after frame from ``ground_truth[:input_length]`` ([T, N, D], graphs concatenated).
 
@@ -69,6 +70,10 @@ def rollout(
     ``max_displacement`` to 2 R per frame (a particle jumping that far per frame leaves its whole neighbourhood;
     the fastest point in the cpu friction training data moves 0.59 R per frame, free fall through the 1 m box
     ends at 0.49 R). ``math.inf`` turns either check off; non-finite values always stop the rollout.
+
+    ``wall_projection``: every predicted position is clamped into the dataset's bounds before the checks (a
+    physical wall that the model did not learn). Off by default, so that a model that leaves the box is seen to;
+    evaluate.py reports its metrics with and without it (``wall_projection=true``).
     """
     length = model.config.input_sequence_length
     total = ground_truth.shape[0]
@@ -89,6 +94,8 @@ def rollout(
     for step in range(steps):
         nxt = model.predict_positions(window, particle_type, batch, material)
         frame = length + step
+        if wall_projection:
+            nxt = torch.minimum(torch.maximum(nxt, model.bounds[:, 0]), model.bounds[:, 1])
         nxt = torch.where(kinematic, ground_truth[min(frame, total - 1)], nxt)
         displacement = (nxt - window[:, -1]).norm(dim=1)
         finite = torch.isfinite(nxt).all(dim=1)

@@ -253,8 +253,10 @@ def test_clear_errors(tmp_path, dataset):
         GNSDataModule(tmp_path / "empty")
     make_dataset(tmp_path / "notrain", splits={"train": [20.0], "test": [30.0]})
     (tmp_path / "notrain" / "train.h5").unlink()
-    with pytest.raises(FileNotFoundError, match=r"no train.h5 split.*test.h5"):
-        GNSDataModule(tmp_path / "notrain")
+    evaluation_only = GNSDataModule(tmp_path / "notrain")  # rollouts need no train split (data=pretrain_shapes)
+    assert len(evaluation_only.trajectory_dataset("test")) == 1
+    with pytest.raises(FileNotFoundError, match=r"no train split to train on.*test.h5"):
+        evaluation_only.setup("fit")
     make_dataset(tmp_path / "nometa", splits={"train": [20.0], "test": [30.0]})
     (tmp_path / "nometa" / "metadata.json").unlink()
     with pytest.raises(FileNotFoundError, match="no metadata.json"):

@@ -84,8 +84,10 @@ class GNSDataModule(L.LightningDataModule):
         allow_pickle: bool = False,
         material_feature: str = "tan_phi",
         verify_checksums: bool = True,
+        lead_in: int = 0,
     ) -> None:
         super().__init__()
+        self.lead_in = int(lead_in)  # training samples' frames before the input window (push-forward training)
         self.dataset_dir = Path(dataset_dir)
         if int(batch_size) < 1 or int(rollout_batch_size) < 1:
             raise ValueError(f"batch_size={batch_size} and rollout_batch_size={rollout_batch_size} must be >= 1")
@@ -141,8 +143,6 @@ class GNSDataModule(L.LightningDataModule):
                 f"dataset_dir {folder} holds no split file (expected train/valid/test .h5 or .npz); "
                 f"found: {found or 'nothing'}"
             )
-        if "train" not in paths:
-            raise FileNotFoundError(f"dataset_dir {folder}: no train{suffix} split; found: {found}")
         if "valid" not in paths and "test" not in paths:
             raise FileNotFoundError(
                 f"dataset_dir {folder}: neither valid{suffix} nor test{suffix} (needed for rollouts); found: {found}"
@@ -187,6 +187,9 @@ class GNSDataModule(L.LightningDataModule):
     # ------------------------------------------------------------------------------------------ setup
 
     def setup(self, stage: str | None = None) -> None:
+        if "train" not in self.split_paths:  # evaluation-only datasets (e.g. data=pretrain_shapes) have none
+            found = sorted(p.name for p in self.dataset_dir.iterdir())
+            raise FileNotFoundError(f"dataset_dir {self.dataset_dir}: no train split to train on; found: {found}")
         if self.train_dataset is None:
             train = self._source("train")
             selected = self._select(train, "train", self.n_per_material)
@@ -207,7 +210,7 @@ class GNSDataModule(L.LightningDataModule):
                                 "other value normalises to a huge number", single)  # fmt: skip
             self.train_dataset = OneStepDataset(
                 train, window_kind=self.window_kind, window_bound=self.window_bound, material_keys=self.material_keys,
-                material_normalization=self.material_normalization, trajectories=selected,
+                material_normalization=self.material_normalization, trajectories=selected, lead_in=self.lead_in,
             )  # fmt: skip
             if len(selected) < len(train):
                 log.info("material=%s, n_per_material=%s: %d of %d train trajectories kept", self.materials,

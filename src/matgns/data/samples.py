@@ -504,6 +504,10 @@ class OneStepDataset(_SplitDataset):
     ``target_position`` float32 [N, D] (frame t), ``particle_type`` int64 [N], ``material`` float32 [M],
     ``n_particles`` int, plus ``trajectory`` (index into ``names``) and ``frame`` (t). Only the 7 frames
     ``t-6 .. t`` are read per item.
+
+    ``lead_in`` = k > 0 (push-forward training) adds ``lead_in`` float32 [N, k, D]: frames t-6-k .. t-7, from
+    which the model is first rolled forward. Before frame 0 the column is at rest, held: frames before it repeat
+    frame 0, so every target frame keeps its sample.
     """
 
     def __init__(
@@ -515,8 +519,12 @@ class OneStepDataset(_SplitDataset):
         material_keys: Sequence[str] = (),
         material_normalization: Mapping[str, Sequence[float]] | None = None,
         trajectories: Sequence[int] | None = None,
+        lead_in: int = 0,
     ) -> None:
         check_window(window_kind, window_bound)
+        if isinstance(lead_in, bool) or int(lead_in) != lead_in or lead_in < 0:
+            raise ValueError(f"lead_in={lead_in!r} must be an integer >= 0 (frames before the input window)")
+        self.lead_in = int(lead_in)
         super().__init__(
             source, material_keys=material_keys, material_normalization=material_normalization,
             trajectories=trajectories,
@@ -583,14 +591,21 @@ class OneStepDataset(_SplitDataset):
     def __getitem__(self, index: int) -> dict[str, Any]:
         k, t = self.locate(int(index))
         i = self.trajectory_ids[k]
-        window = self.source.read_positions(i, slice(t - INPUT_SEQUENCE_LENGTH, t + 1))
+        first = t - INPUT_SEQUENCE_LENGTH - self.lead_in
+        window = self.source.read_positions(i, slice(max(0, first), t + 1))
         window = np.asarray(window, dtype=np.float32)
-        if window.shape[0] != INPUT_SEQUENCE_LENGTH + 1:
+        if first < 0:  # before frame 0 the column rests where frame 0 has it
+            window = np.concatenate([np.repeat(window[:1], -first, axis=0), window])
+        if window.shape[0] != INPUT_SEQUENCE_LENGTH + 1 + self.lead_in:
             raise DatasetError(
                 f"{self.source.description}: trajectory '{self.names[k]}': read {window.shape[0]} frames for "
-                f"target {t}, expected {INPUT_SEQUENCE_LENGTH + 1}"
+                f"target {t}, expected {INPUT_SEQUENCE_LENGTH + 1 + self.lead_in}"
             )
-        return {
+        lead = {}
+        if self.lead_in:
+            lead = {"lead_in": torch.from_numpy(np.ascontiguousarray(window[: self.lead_in].transpose(1, 0, 2)))}
+            window = window[self.lead_in :]
+        return lead | {
             "position_seq": torch.from_numpy(np.ascontiguousarray(window[:-1].transpose(1, 0, 2))),
             "target_position": torch.from_numpy(np.ascontiguousarray(window[-1])),
             "particle_type": torch.from_numpy(np.asarray(self.source.particle_type(i), dtype=np.int64)),
@@ -667,7 +682,8 @@ def collate_graphs(samples: list[dict[str, Any]]) -> dict[str, Any]:
     Common outputs: ``particle_type`` int64 [sumN], ``batch`` int64 [sumN] (graph id of each particle),
     ``ptr`` int64 [B+1] (particle offsets), ``material`` float32 [B, M], ``n_particles`` int64 [B].
     One-step samples add ``position_seq`` [sumN, 6, D] and ``target_position`` [sumN, D] (plus
-    ``trajectory`` / ``frame`` [B]). Trajectory samples add ``positions`` [T, sumN, D] concatenated along
+    ``trajectory`` / ``frame`` [B], and ``lead_in`` [sumN, k, D] when they have it).
+    Trajectory samples add ``positions`` [T, sumN, D] concatenated along
     the particle axis: every trajectory is TRUNCATED to the shortest T in the batch (batch size 1 keeps all
     frames), and ``name`` (list), ``tau_c`` / ``frame_dt`` float64 [B], ``num_frames`` int64 [B] (before
     truncation).
@@ -690,6 +706,8 @@ def collate_graphs(samples: list[dict[str, Any]]) -> dict[str, Any]:
     if one_step:
         out["position_seq"] = torch.cat([s["position_seq"] for s in samples], dim=0)
         out["target_position"] = torch.cat([s["target_position"] for s in samples], dim=0)
+        if "lead_in" in samples[0]:
+            out["lead_in"] = torch.cat([s["lead_in"] for s in samples], dim=0)
         for key in ("trajectory", "frame"):
             if all(key in s for s in samples):
                 out[key] = torch.tensor([int(s[key]) for s in samples], dtype=torch.int64)

@@ -33,6 +33,10 @@ log = logging.getLogger("matgns")
 
 LAST = "last.ckpt"
 BEST = "best-*.ckpt"
+# The pretrained cpu-scale GNS that ships with matgns (phi = 30 deg, c = 0.1 kPa; its card is the .md beside it):
+# `model.pretrained=shipped`, and what `best` / `last` of the pretraining fall back to when there is no run.
+SHIPPED = Path(__file__).resolve().parents[1] / "pretrained" / "gns_cpu_phi30.ckpt"
+SHIPPED_KEYS = ("state_dict", "hyper_parameters", GNSModule.METHOD_KEY, "pytorch-lightning_version")
 
 
 class UnsafeCheckpointError(ValueError):
@@ -44,16 +48,34 @@ def _unset(spec: Any) -> bool:
     return spec in (None, "", "null")
 
 
-def find_checkpoint(spec: str | None, log_dir: str | Path, task: str = "train") -> str | None:
+def shipped_checkpoint() -> str:
+    """The shipped pretrained model's file (``SHIPPED``); FileNotFoundError if this installation lacks it."""
+    if not SHIPPED.is_file():
+        raise FileNotFoundError(f"the shipped pretrained model {SHIPPED} is missing from this installation")
+    return str(SHIPPED)
+
+
+def find_checkpoint(spec: str | None, log_dir: str | Path, task: str = "train",
+                    shipped_fallback: bool = False) -> str | None:  # fmt: skip
     """``last`` / ``best``: the newest ``checkpoints/last.ckpt`` / ``best-*.ckpt`` among the runs of ``task`` under
-    ``log_dir``; a run folder: its best checkpoint (else its last); a file: itself; None / ``null``: None."""
+    ``log_dir``; a run folder: its best checkpoint (else its last); a file: itself; ``shipped``: the pretrained
+    model that ships with matgns; None / ``null``: None. ``shipped_fallback`` (where a pretrained model is wanted:
+    ``model.pretrained``, ``analysis.pretrained``): ``last`` / ``best`` without a run gives the shipped model, with
+    a log line saying so."""
     if _unset(spec):
         return None
     spec = str(spec)
+    if spec == "shipped":
+        return shipped_checkpoint()
     if spec in ("last", "best"):
         root = Path(log_dir, task)
         pattern = LAST if spec == "last" else BEST
         runs = sorted(root.glob(f"**/checkpoints/{pattern}"), key=os.path.getmtime)
+        if not runs and shipped_fallback and SHIPPED.is_file():
+            log.info("no %s under %s (no %s run of your own): using the shipped pretrained model %s "
+                     "(model.pretrained=shipped; its card: %s)", pattern, root, task, SHIPPED,
+                     SHIPPED.with_suffix(".md"))  # fmt: skip
+            return str(SHIPPED)
         if not runs:
             raise FileNotFoundError(f"ckpt_path={spec}: no {pattern} under {root}; train first or give a path")
         return str(runs[-1])
@@ -172,6 +194,19 @@ def load_pretrained(module, checkpoint: str | Path) -> None:
 
 
 # ----------------------------------------------------------------------------------------------------- write
+def write_shipped(source: str | Path, target: str | Path, card: Mapping[str, Any]) -> Path:
+    """A training checkpoint reduced to what a pretrained model is (``SHIPPED_KEYS``: weights, the normalisation
+    statistics in the hyperparameters, the method) plus its ``card``: no optimizer or loop state, a few MB,
+    loadable with ``torch.load(weights_only=True)`` and by every task like any checkpoint."""
+    checkpoint = load_checkpoint(source)
+    shipped = {key: checkpoint[key] for key in SHIPPED_KEYS if key in checkpoint}
+    shipped["state_dict"] = {k: v.detach().clone().contiguous() for k, v in shipped["state_dict"].items()}
+    shipped["matgns_card"] = dict(card)
+    with atomic_path(target) as tmp:
+        torch.save(shipped, tmp)
+    return Path(target)
+
+
 class AtomicCheckpointIO(TorchCheckpointIO):
     """``TorchCheckpointIO`` whose local saves replace the old file only once the new one is complete."""
 

@@ -97,6 +97,7 @@ class GNSModule(L.LightningModule):
         material: Mapping[str, Any] | None = None,
         adaptation: Mapping[str, Any] | None = None,
         seed: int = 0,
+        pushforward: Mapping[str, Any] | None = None,
     ):
         super().__init__()
         self.save_hyperparameters()
@@ -115,6 +116,7 @@ class GNSModule(L.LightningModule):
         self.last_rollout: dict[str, torch.Tensor] | None = None
         self.rollout_failures: list[dict] = []
         self.noise_seed = int(seed)
+        self.pushforward = {"probability": 0.0, "steps": 1} | dict(pushforward or {})
 
     def on_save_checkpoint(self, checkpoint: dict[str, Any]) -> None:
         checkpoint[self.METHOD_KEY] = str(self.hparams["adaptation"].get("method", "pretrain"))
@@ -143,13 +145,44 @@ class GNSModule(L.LightningModule):
                                            torch.Generator().manual_seed(seed)))  # fmt: skip
         return torch.cat(parts).to(device=seq.device, dtype=seq.dtype)
 
+    def pushes_forward(self, step: int | None) -> bool:
+        """Whether training step ``step`` is a push-forward step: a draw from (seed, step), so a resumed run
+        makes the same choices; ``pushforward.probability`` of the steps on average."""
+        p = float(self.pushforward["probability"])
+        if p <= 0.0 or step is None:
+            return False
+        draw = np.random.SeedSequence([self.noise_seed, int(step), 0x9F]).generate_state(1, np.uint64)[0]
+        return float(draw) / 2.0**64 < p
+
+    @torch.no_grad()
+    def push_forward(self, sample: Mapping[str, torch.Tensor], noise: torch.Tensor | None) -> torch.Tensor:
+        """The input window [N, 6, D] of the target frame as the model itself would have it: rolled ``k`` steps
+        (without gradient) from the (noisy) ground truth k frames earlier; kinematic particles follow the truth.
+        Training on it teaches the model to correct the error its own rollout makes (Brandstetter, Worrall and
+        Welling 2022, "Message passing neural PDE solvers": the push-forward trick)."""
+        lead, seq, types = sample["lead_in"], sample["position_seq"], sample["particle_type"]
+        k = lead.shape[1]
+        frames = torch.cat([lead, seq], dim=1)  # t-6-k .. t-1
+        window = frames[:, :-k] + (0.0 if noise is None else noise)
+        kinematic = (types == KINEMATIC_TYPE)[:, None]
+        for j in range(k):
+            nxt = self.gns.predict_positions(window, types, sample["batch"], sample.get("material")).float()
+            nxt = torch.where(kinematic, frames[:, seq.shape[1] + j], nxt)
+            window = torch.cat([window[:, 1:], nxt[:, None]], dim=1)
+        return window
+
     def one_step_loss(self, sample: Mapping[str, torch.Tensor], step: int | None = None) -> torch.Tensor:
         """MSE of the normalised acceleration over non-kinematic particles, on noisy inputs (the noise of
-        ``sample_noise`` for ``step``; from the global generator if no step is given)."""
+        ``sample_noise`` for ``step``; from the global generator if no step is given). On a push-forward step
+        (``pushes_forward``) the inputs are the model's own ``push_forward`` window instead."""
         types = sample["particle_type"]
         noise = None if step is None else self.sample_noise(sample, step)
-        noisy, target = noisy_training_pair(self.gns, sample["position_seq"], sample["target_position"], types,
-                                            noise=noise)  # fmt: skip
+        if "lead_in" in sample and self.pushes_forward(step):
+            window = self.push_forward(sample, noise)
+            noisy, target = window, self.gns.target_acceleration(window, sample["target_position"])
+        else:
+            noisy, target = noisy_training_pair(self.gns, sample["position_seq"], sample["target_position"], types,
+                                                noise=noise)  # fmt: skip
         pred = self.gns(noisy, types, sample["batch"], sample.get("material"))
         squared = ((pred - target) ** 2)[types != KINEMATIC_TYPE]
         world = int(self._trainer.world_size) if self._trainer is not None else 1

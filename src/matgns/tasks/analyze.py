@@ -23,7 +23,7 @@ def run_analyze(cfg: DictConfig) -> dict:
     validate_config(cfg, "analyze")
     name = cfg.analysis.name
     if name == "sensitivity":
-        pre = resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain")
+        pre = resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", shipped_fallback=True)
         tuned = resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune")
         result = analyse(load_state(pre), load_state(tuned), float(cfg.analysis.share))
         paths = write_report(result, Path(cfg.paths.output_dir))

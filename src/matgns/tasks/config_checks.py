@@ -135,9 +135,9 @@ def _require_match(what: str, path: str, pairs: Iterable[tuple[str, Any, Any]], 
         raise ConfigError(f"{what}={path} does not fit this config: {diffs}. Allowed: {allowed}")
 
 
-def _resolve_ckpt(spec: Any, cfg: DictConfig, task: str, key: str) -> str | None:
+def _resolve_ckpt(spec: Any, cfg: DictConfig, task: str, key: str, shipped_fallback: bool = False) -> str | None:
     try:
-        return find_checkpoint(None if spec is None else str(spec), cfg.paths.log_dir, task)
+        return find_checkpoint(None if spec is None else str(spec), cfg.paths.log_dir, task, shipped_fallback)
     except FileNotFoundError as err:
         raise FileNotFoundError(f"{key}: {err}") from err
 
@@ -407,6 +407,10 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     check_key(cfg, "loader.num_workers", lambda v: v >= 0, ">= 0", integer=True, none_ok=True)
     check_key(cfg, "loader.n_per_material", *positive_int, integer=True, none_ok=True)
     check_key(cfg, "model.optimizer.lr", lambda v: v > 0, "> 0")
+    if OmegaConf.select(cfg, "model.pushforward") is not None:
+        check_key(cfg, "model.pushforward.probability", lambda v: 0 <= v <= 1, "[0, 1] (share of the steps)")
+        check_key(cfg, "model.pushforward.steps", lambda v: v >= 1, ">= 1 frames rolled without gradient",
+                  integer=True)  # fmt: skip
     check_key(cfg, "model.optimizer.decay_steps", lambda v: v > 0, "> 0 steps")
     check_key(cfg, "model.optimizer.lr_min", lambda v: v >= 0, ">= 0")
     check_key(cfg, "model.validation.rollout_steps", *positive_int, integer=True)
@@ -531,7 +535,7 @@ def _train(cfg: DictConfig) -> None:
     net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
     ours = _adaptation(cfg, method, net.num_message_passing)
     if cls.from_pretrained:
-        path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained")
+        path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained", shipped_fallback=True)
         hparams = _load_hparams(path, "model.pretrained")
         pairs = _net_pairs(net, hparams, facts)
         theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
@@ -539,8 +543,14 @@ def _train(cfg: DictConfig) -> None:
             pairs.append(("model.method", method, "film"))
             if method == "film":
                 pairs += [(f"model.film.{k}", ours["film"][k], theirs["film"][k]) for k in FILM_KEYS]
+        # One GNS step is one frame interval: a model trained on another one has learnt other accelerations.
+        meta = _dataset_metadata(dataset_dir) or {}
+        where = f"dt of dataset_dir={dataset_dir}" if "dt" in meta else "mpm.frame_dt (the scale's frame_dt)"
+        dt = meta.get("dt", cfg.mpm.frame_dt)
+        pairs.append((f"frame interval {where}", dt, hparams["metadata"].get("dt", dt)))
         _require_match("model.pretrained", path, pairs, "a checkpoint of the same model sizes, trained on a dataset "
-                       "of the same dim and connectivity radius (the scale's connectivity_radius)")  # fmt: skip
+                       "of the same dim, connectivity radius (the scale's connectivity_radius) and frame interval "
+                       "(the scale's frame_dt)")  # fmt: skip
     resume = _resume_checkpoint(cfg) if cls.stages == 1 else None  # a staged run resumes as a whole
     if resume is not None:
         key, path = resume
@@ -564,9 +574,9 @@ def _check_dataset_fit(key: str, path: str, hparams: Mapping, dataset_dir: Path)
         return  # the data module reports a missing dataset with what the folder holds
     trained = hparams["metadata"]
     pairs = [(f"{name} of dataset_dir={dataset_dir}", meta.get(name), trained.get(name))
-             for name in ("dim", "bounds", "default_connectivity_radius")]  # fmt: skip
-    _require_match(key, path, pairs, "a dataset of the checkpoint's dim, bounds and connectivity radius (the same "
-                   "scale and mpm.domain as its training data)")  # fmt: skip
+             for name in ("dim", "bounds", "default_connectivity_radius", "dt")]  # fmt: skip
+    _require_match(key, path, pairs, "a dataset of the checkpoint's dim, bounds, connectivity radius and frame "
+                   "interval dt (the same scale and mpm.domain as its training data)")  # fmt: skip
 
 
 def _rollout_settings(cfg: DictConfig) -> None:
@@ -580,6 +590,8 @@ def _evaluate(cfg: DictConfig) -> None:
                  none_ok=True)  # fmt: skip
     check_key(cfg, "render_count", lambda v: v >= 0, ">= 0", integer=True)
     check_key(cfg, "one_step_frames", lambda v: v >= 1, ">= 1", integer=True)
+    if not isinstance(cfg.get("wall_projection", False), bool):
+        raise ConfigError(f"wall_projection={cfg.wall_projection!r}; allowed: true or false")
     if str(cfg.get("precision", "32")) not in PRECISIONS:
         raise ConfigError(f"precision={cfg.precision!r}; allowed: {', '.join(PRECISIONS)}")
     if cfg.ckpt_path in (None, "", "null"):
@@ -618,7 +630,8 @@ def _analyze(cfg: DictConfig) -> None:
         return
     if name == "sensitivity":
         check_key(cfg, "analysis.share", lambda v: 0 < v <= 1, "(0, 1]")
-        pre = _resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", "analysis.pretrained")
+        pre = _resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", "analysis.pretrained",
+                            shipped_fallback=True)  # fmt: skip
         tuned = _resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune", "analysis.finetuned")
         if pre is None or tuned is None:
             raise ConfigError("analysis.pretrained and analysis.finetuned are required (a path, best or last)")

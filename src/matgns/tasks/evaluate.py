@@ -37,10 +37,16 @@ def run_evaluate(cfg: DictConfig) -> dict:
     device = next(module.parameters()).device.type
     with torch.autocast(device, dtype=torch.bfloat16, enabled=str(cfg.get("precision", "32")) == "bf16"):
         report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count),
-                                save_pkl=bool(cfg.save_pkl), one_step_frames=int(cfg.one_step_frames))  # fmt: skip
+                                save_pkl=bool(cfg.save_pkl), one_step_frames=int(cfg.one_step_frames),
+                                wall_projection=bool(cfg.wall_projection))  # fmt: skip
     s = report["summary"]
     print(f"checkpoint {ckpt}\n{cfg.split}: {len(report['trajectories'])} trajectories, "
           f"rollout MSE {s['rollout_mse']:.3g}, one-step position MSE {s['one_step_pos_mse']:.3g}, "
           f"acceleration MSE {s['one_step_acc_mse']:.3g}\n"
+          f"full length and in the box: {s['all_full_length_in_box'] == 1.0} (steps survived, mean "
+          f"{s['steps_survived']:.0f}); runout error at the end median {s['runout_error_end_median']:.3g} / worst "
+          f"{s['runout_error_end_worst']:.3g}, height error median {s['height_error_end_median']:.3g}; baselines' "
+          f"MSE / GNS: frozen {s['frozen_mse_over_gns']:.3g}, constant velocity "
+          f"{s['constant_velocity_mse_over_gns']:.3g}{' (wall projection on)' if s['wall_projection'] else ''}\n"
           f"wrote {out}/metrics.json, metrics.csv, rollouts.h5, runout_height.png and GIFs")  # fmt: skip
     return report

@@ -45,7 +45,7 @@ def run_train(cfg: DictConfig) -> dict:
         datamodule.setup("fit")
         module = training.build_module(cfg, datamodule, keys)
         if cls.from_pretrained:
-            pretrained = resolve_ckpt(cfg.model.pretrained, cfg, "pretrain")
+            pretrained = resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", shipped_fallback=True)
             if pretrained is None:
                 raise ValueError(f"model={method} needs model.pretrained (a checkpoint, `best` or `last`)")
             load_pretrained(module, pretrained)

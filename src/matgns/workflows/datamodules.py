@@ -23,4 +23,7 @@ def build_datamodule(cfg: DictConfig, dataset_dir: Path, material_normalization=
         cfg.get("material"),
         "seed": int(cfg.get("seed", 0)),
     }
+    pushforward = OmegaConf.select(cfg, "model.pushforward")
+    if pushforward is not None and float(pushforward.probability) > 0:  # training samples carry the lead-in frames
+        kwargs["lead_in"] = int(pushforward.steps)
     return GNSDataModule(dataset_dir, material_normalization=material_normalization, **(kwargs | overrides))

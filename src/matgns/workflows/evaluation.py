@@ -41,6 +41,61 @@ def trajectory_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: i
     return out
 
 
+def baseline_rollouts(truth: np.ndarray, input_length: int) -> dict[str, np.ndarray]:
+    """The two naive simulators a GNS must beat, from the same ``input_length`` first frames [T, N, D]:
+    ``frozen`` (every particle stays where it was) and ``constant_velocity`` (each keeps its last velocity)."""
+    last, velocity = truth[input_length - 1], truth[input_length - 1] - truth[input_length - 2]
+    steps = np.arange(1, len(truth) - input_length + 1, dtype=truth.dtype)[:, None, None]
+    head = truth[:input_length]
+    frozen = np.concatenate([head, np.broadcast_to(last, (len(steps), *last.shape))])
+    return {"frozen": frozen, "constant_velocity": np.concatenate([head, last + steps * velocity])}
+
+
+def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, particle_type: np.ndarray,
+                bounds: np.ndarray) -> dict[str, float]:  # fmt: skip
+    """What makes a GNS a usable simulator of a trajectory (README "A usable cpu-scale GNS"):
+
+    ``steps_survived`` (predicted steps before the rollout stopped) and ``full_length`` (1.0 if it reached the
+    last recorded frame); ``in_box_fraction`` (share of predicted particle positions inside ``bounds`` [D, 2])
+    and ``in_box`` (1.0 if all of them are); ``runout_error_end`` = |L_GNS - L_MPM| / L0 and
+    ``height_error_end`` = |H_GNS - H_MPM| / H0 at the last recorded frame (NaN when the rollout did not reach
+    it); the naive baselines' full-length MSE (``frozen_mse``, ``constant_velocity_mse``).
+    """
+    mask = particle_type != KINEMATIC_TYPE
+    moving = predicted[input_length:, mask]
+    inside = ((moving >= bounds[:, 0]) & (moving <= bounds[:, 1])).all(axis=-1)
+    full = len(predicted) >= len(truth)
+    runout_t, height_t = runout_and_height(truth, particle_type)
+    runout_p, height_p = runout_and_height(predicted, particle_type)
+    nan = float("nan")
+    out = {"steps_survived": int(len(predicted) - input_length), "full_length": float(full),
+           "in_box_fraction": float(inside.mean()) if inside.size else 1.0, "in_box": float(inside.all()),
+           "runout_error_end": float(abs(runout_p[-1] - runout_t[-1]) / runout_t[0]) if full else nan,
+           "height_error_end": float(abs(height_p[-1] - height_t[-1]) / height_t[0]) if full else nan}  # fmt: skip
+    for name, baseline in baseline_rollouts(truth, input_length).items():
+        out[f"{name}_mse"] = trajectory_metrics(baseline, truth, input_length, particle_type)["rollout_mse"]
+    return out
+
+
+def bar_summary(table: Sequence[Mapping[str, Any]]) -> dict[str, float]:
+    """Split-level numbers of the bar: medians and worst of the end errors (NaN, i.e. failed, if any rollout did
+    not reach the end), the share of trajectories kept in the box over their whole length, and how far below the
+    naive baselines the GNS's mean full-rollout MSE is (NaN unless every rollout reached the end)."""
+    def column(key: str) -> np.ndarray:
+        return np.asarray([float(t[key]) for t in table], dtype=np.float64)
+
+    full = bool(column("full_length").all())
+    out: dict[str, float] = {"all_full_length_in_box": float(full and column("in_box").all())}
+    for key in ("runout_error_end", "height_error_end"):
+        values = column(key)
+        out[f"{key}_median"] = float(np.median(values)) if full else float("nan")
+        out[f"{key}_worst"] = float(values.max()) if full else float("nan")
+    gns = float(column("rollout_mse").mean())
+    for name in ("frozen", "constant_velocity"):
+        out[f"{name}_mse_over_gns"] = float(column(f"{name}_mse").mean() / gns) if full and gns > 0 else float("nan")
+    return out
+
+
 def one_step_errors(model, positions: torch.Tensor, particle_type: torch.Tensor, material: torch.Tensor | None,
                     frames: int = 32) -> dict[str, float]:  # fmt: skip
     """Teacher-forced one-step normalised-acceleration and position MSE on evenly spaced frames."""
@@ -86,8 +141,9 @@ def plot_runout_height(rows: Sequence[Mapping[str, Any]], path: Path) -> Path:
 
 
 def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2, save_pkl: bool = False,
-                   one_step_frames: int = 32) -> dict[str, Any]:  # fmt: skip
-    """Roll out every trajectory of ``dataset`` (a TrajectoryDataset) and write the evaluation outputs."""
+                   one_step_frames: int = 32, wall_projection: bool = False) -> dict[str, Any]:  # fmt: skip
+    """Roll out every trajectory of ``dataset`` (a TrajectoryDataset) over its whole length and write the
+    evaluation outputs (``wall_projection``: positions clamped into the box each step, ``rollout``)."""
     from matgns.viz import animate
 
     out = Path(out_dir)
@@ -100,11 +156,13 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
         positions, types = traj["positions"], traj["particle_type"]
         n = positions.shape[1]
         material = traj["material"][None] if traj["material"].numel() else None
-        result = rollout(model, positions, types, torch.zeros(n, dtype=torch.long), material)
+        result = rollout(model, positions, types, torch.zeros(n, dtype=torch.long), material,
+                         wall_projection=wall_projection)  # fmt: skip
         pred, truth = result.positions.numpy(), positions.numpy()
         types_np = types.numpy()
         row: dict[str, Any] = {"name": traj["name"]} | trajectory_metrics(pred, truth, length, types_np)
         row |= one_step_errors(model, positions, types, material, one_step_frames)
+        row |= bar_metrics(pred, truth, length, types_np, model.bounds.cpu().numpy())
         row["failure"] = result.failure
         runout_t, height_t = runout_and_height(truth, types_np)
         runout_p, height_p = runout_and_height(pred, types_np)
@@ -113,6 +171,9 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
                 "t_over_tau": np.arange(len(truth)) * float(traj["frame_dt"]) / tau,
                 "runout_true": runout_t, "height_true": height_t, "runout_pred": runout_p, "height_pred": height_p,
                 "final_runout_error": float(abs(runout_p[-1] - runout_t[len(runout_p) - 1]) / runout_t[0])}  # fmt: skip
+        row["curves"] = {"t": (np.arange(len(truth)) * float(traj["frame_dt"])).tolist(),
+                         "runout_true": runout_t.tolist(), "runout_pred": runout_p.tolist(),
+                         "height_true": height_t.tolist(), "height_pred": height_p.tolist()}  # fmt: skip
         rows.append(row)
         scene = {"H0": float(height_t[0]), "L0": float(runout_t[0]), "g": 9.81, "frame_dt": float(traj["frame_dt"])}
         predictions.append(Trajectory(traj["name"], pred, types_np, scene=scene))
@@ -152,7 +213,10 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
     atomic_write(out / "metrics.csv", write_csv)
     summary = {k: float(np.nanmean([t[k] for t in table])) for k in scalar_keys if k not in ("L0", "H0")}
     summary["failed_rollouts"] = sum(t["failed"] for t in table)
-    report = {"summary": summary, "trajectories": [dict(t, failure=r["failure"]) for t, r in zip(table, rows)]}
+    summary |= bar_summary(table)
+    summary["wall_projection"] = bool(wall_projection)
+    report = {"summary": summary,
+              "trajectories": [dict(t, failure=r["failure"], curves=r["curves"]) for t, r in zip(table, rows)]}
     atomic_write(out / "metrics.json", lambda tmp: tmp.write_text(json.dumps(report, indent=1)))
     plot_runout_height(rows, out / "runout_height.png")
     return report

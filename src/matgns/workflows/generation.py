@@ -101,6 +101,25 @@ def sample_scene(geometry: Mapping[str, Any], mpm: Mapping[str, Any], seed: int)
     )
 
 
+SHAPE_KEYS = ("width", "height", "x0")
+
+
+def _split_geometries(geometry: Mapping[str, Any], shapes: Sequence[Any] | None, split: str) -> list[Mapping[str, Any]]:
+    """The geometry ranges of a split: the preset's, or one fixed column per entry of the split's ``shapes``
+    (each ``{width, height, x0}`` in m; a key left out keeps the preset's range), e.g. columns of aspect ratios
+    that no training trajectory had."""
+    if shapes is None:
+        return [geometry]
+    if not isinstance(shapes, Sequence) or isinstance(shapes, str) or not shapes:
+        raise ValueError(f"data.splits.{split}.shapes={shapes!r} must be a non-empty list of {{width, height, x0}}")
+    out = []
+    for k, shape in enumerate(shapes):
+        if not isinstance(shape, Mapping) or not set(shape) <= set(SHAPE_KEYS):
+            raise ValueError(f"data.splits.{split}.shapes[{k}]={shape!r}: allowed keys {list(SHAPE_KEYS)} (m)")
+        out.append(dict(geometry) | {key: float(v) for key, v in shape.items()})
+    return out
+
+
 def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[TrajectorySpec]:
     """All trajectories of a preset, in split order; every value is validated here, before any simulation."""
     vary = data.get("vary")
@@ -139,11 +158,12 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
                 material = MohrCoulomb(**props)
             except ValueError as err:
                 raise ValueError(f"data preset {data.get('name')!r}, split {split}: {err}") from err
-            for _ in range(per_value):
-                traj_seed = int(np.random.SeedSequence([seed, split_id, index]).generate_state(1)[0])
-                scene = sample_scene(data["geometry"], mpm, traj_seed)
-                specs.append(TrajectorySpec(split, f"traj_{index:05d}", scene, material))
-                index += 1
+            for geometry in _split_geometries(data["geometry"], entry.get("shapes"), split):
+                for _ in range(per_value):
+                    traj_seed = int(np.random.SeedSequence([seed, split_id, index]).generate_state(1)[0])
+                    scene = sample_scene(geometry, mpm, traj_seed)
+                    specs.append(TrajectorySpec(split, f"traj_{index:05d}", scene, material))
+                    index += 1
     return specs
 
 
