@@ -32,15 +32,25 @@ DATA = ROOT / "data"
 # name -> (MPM frame interval in s, training overrides, data overrides). The reference frame interval is 0.0025 s
 # (400 frames per 1 s trajectory); a coarser one is a frame stride: one GNS step spans several reference frames.
 # Data overrides change the pretraining dataset (its own folder); the held-out shapes stay the same.
+D26 = ["data.splits.train.per_value=26"]  # the pretraining preset before this study: 26 training columns
+D100 = ["data.splits.train.per_value=100"]
 ROWS: dict[str, tuple[float, list[str], list[str]]] = {
-    "s1_n1e-4": (0.0025, [], []),  # main before this study: 0.0025 s frames, noise 1e-4, 5,000 steps
-    "s4_n1e-4": (0.01, [], []),  # stride 4
-    "s4_n3e-4": (0.01, ["model.net.noise_std=3e-4"], []),
-    "s4_n6.7e-4": (0.01, ["model.net.noise_std=6.7e-4"], []),  # the reference noise
-    "s4_n1e-4_pf": (0.01, ["scale.train.pushforward=0.5"], []),  # push-forward on half the steps
-    "s4_n1e-4_d100": (0.01, [], ["data.splits.train.per_value=100"]),  # 100 training columns instead of 26
-    "s4_d100_b8": (0.01, ["scale.train.batch_size=8"], ["data.splits.train.per_value=100"]),  # 8 graphs per step
+    "s1_n1e-4": (0.0025, ["scale.train.batch_size=2", "scale.train.max_steps=5000", "scale.train.decay_steps=5000"],
+                 D26),  # main before this study: 0.0025 s frames, noise 1e-4, 5,000 steps of 2 (not run here)
+    "s4_n1e-4": (0.01, [], D26),  # stride 4
+    "s4_n3e-4": (0.01, ["model.net.noise_std=3e-4"], D26),
+    "s4_n6.7e-4": (0.01, ["model.net.noise_std=6.7e-4"], D26),  # the reference noise (not run here)
+    "s4_n1e-4_pf": (0.01, ["scale.train.pushforward=0.5"], D26),  # push-forward on half the steps (not run here)
+    "s4_n1e-4_d100": (0.01, [], D100),  # 100 training columns instead of 26
+    # 8 graphs per step: 1.65x the samples/s of 2 (0.28 vs 0.115 s/step; 16 graphs: 0.54 s/step); 11,000 steps ~ 55 min
+    "s4_d100_b8_11k": (0.01, ["scale.train.batch_size=8", "scale.train.max_steps=11000",
+                              "scale.train.decay_steps=11000"], D100),
 }
+# Rows with 5,000 steps of 2 graphs (the cpu preset before this study) pin it; the others name what they change.
+for _name in ("s4_n1e-4", "s4_n3e-4", "s4_n6.7e-4", "s4_n1e-4_pf", "s4_n1e-4_d100"):
+    ROWS[_name][1][:0] = ["scale.train.batch_size=2", "scale.train.max_steps=5000", "scale.train.decay_steps=5000"]
+# Every row is evaluated on the same test split and held-out shapes (the 26-column plan's test split).
+EVAL_DATA = D26
 DURATION_S = 1.0  # every MPM trajectory records 1 s
 
 
@@ -50,7 +60,7 @@ def frame_overrides(frame_dt: float) -> list[str]:
 
 
 def dataset_dir(preset: str, frame_dt: float, data_overrides: list[str] = ()) -> Path:
-    tag = "".join(f"_{o.rsplit('.', 1)[-1].replace('=', '')}" for o in data_overrides)
+    tag = "".join(f"_{o.rsplit('.', 1)[-1].replace('=', '')}" for o in data_overrides if preset == "pretrain")
     return DATA / f"{preset}_cpu_dt{frame_dt * 1000:g}ms{tag}"
 
 
@@ -63,14 +73,14 @@ def evaluate(ckpt: Path, out: Path, preset: str, frame_dt: float, wall_projectio
     metrics = out / "metrics.json"
     if not metrics.exists():
         run([sys.executable, "evaluate.py", f"ckpt_path={ckpt}", f"data={preset}", "split=test",
-             f"dataset_dir={dataset_dir(preset, frame_dt)}", f"hydra.run.dir={out}", "render_count=0",
+             f"dataset_dir={dataset_dir(preset, frame_dt, EVAL_DATA)}", f"hydra.run.dir={out}", "render_count=0",
              f"wall_projection={str(wall_projection).lower()}", *frame_overrides(frame_dt)])  # fmt: skip
     return json.loads(metrics.read_text())["summary"]
 
 
 def run_row(name: str) -> dict[str, Any]:
     frame_dt, overrides, data = ROWS[name]
-    for preset, extra in (("pretrain", data), ("pretrain_shapes", [])):
+    for preset, extra in (("pretrain", data), ("pretrain", EVAL_DATA), ("pretrain_shapes", [])):
         run([sys.executable, "generate.py", f"data={preset}", f"dataset_dir={dataset_dir(preset, frame_dt, extra)}",
              "progress=false", *frame_overrides(frame_dt), *extra])  # fmt: skip
     folder = RUNS / name
@@ -102,9 +112,11 @@ def train_command(name: str) -> str:
 def ship(name: str, row: dict[str, Any]) -> Path:
     """The row's last checkpoint as the shipped pretrained model, with its card (the .md beside it)."""
     import h5py
+    import numpy as np
     import torch
 
-    from matgns.lit.checkpoints import SHIPPED, write_shipped
+    from matgns.lit.checkpoints import SHIPPED, load_module, write_shipped
+    from matgns.workflows.evaluation import one_step_errors
 
     frame_dt, _, data_overrides = ROWS[name]
     folder = RUNS / name
@@ -112,8 +124,12 @@ def ship(name: str, row: dict[str, Any]) -> Path:
     meta = json.loads((data / "metadata.json").read_text())
     with h5py.File(data / "test.h5") as f:
         first = sorted(f)[0]
-    test = json.loads((folder / "eval_test" / "metrics.json").read_text())
-    reference = next(t for t in test["trajectories"] if t["name"] == first)
+        positions = torch.from_numpy(np.asarray(f[first]["positions"], dtype=np.float32))
+        types = torch.from_numpy(np.asarray(f[first]["particle_type"], dtype=np.int64))
+    # on the training dataset's own test split: the trajectory the default config regenerates (the MPM batches it
+    # with its plan neighbours, so another plan's test split differs in the last digits)
+    model = load_module(folder / "checkpoints" / "last.ckpt").gns.eval()
+    reference = one_step_errors(model, positions, types, None, 32)
     card = {"name": SHIPPED.stem, "study_row": name, "train_command": train_command(name),
             "dataset": {"preset": "pretrain", "plan_sha256": meta["plan_sha256"], "frame_dt": meta["dt"],
                         "counts": meta.get("counts")},

@@ -45,9 +45,10 @@ def counts(specs, split):
 
 
 def test_pretrain_plan_matches_the_paper():
-    _, _, specs = planned("data=pretrain")
+    _, _, specs = planned("data=pretrain", "scale=paper")
     train = [s for s in specs if s.split == "train"]
-    assert len(train) == 26
+    assert len(train) == 26  # the paper's pretraining set; scale=cpu trains on 100 (README "A usable cpu-scale GNS")
+    assert sum(s.split == "train" for s in planned("data=pretrain")[2]) == 100
     assert {(s.material.friction_angle, s.material.cohesion) for s in specs} == {(30.0, 100.0)}
     widths = {round(s.scene.width, 4) for s in train}
     assert len(widths) > 5, "pretraining geometry must vary"

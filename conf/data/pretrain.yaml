@@ -12,7 +12,7 @@ geometry:            # uniform ranges [low, high] in m (a single number fixes th
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:
-  train: {values: null, per_value: 26}
+  train: {values: null, per_value: "${scale.pretrain_columns}"}   # the paper: 26; scale=cpu: 100
   valid: {values: null, per_value: 2}
   test: {values: null, per_value: 2}
 # What the adaptation methods condition on (normalised on the source values) and FiLM's depth.

@@ -10,6 +10,9 @@ connectivity_radius: 0.0225
 # GNS", benchmarks/pretrain_study.py). The MPM's own time step is unchanged (CFL); windows stay defined in time.
 frame_dt: 0.01
 num_frames: 100
+# Training columns of the pretraining preset (data=pretrain): 100, where the paper has 26; with 26 the rollouts left
+# the box (README "A usable cpu-scale GNS"). Generating them takes about a minute here.
+pretrain_columns: 100
 # Training speed mode (README "Training speed", benchmarks/gns_speed.py): bfloat16 autocast (node encoder and
 # decoder stay float32) and every interaction block under torch.compile: 2x the float32 concatenated block here.
 # Rollouts (evaluate.py) stay float32 and eager: there bf16 and compile gain nothing at this size.
@@ -19,19 +22,20 @@ compile: true           # model.compile
 model:
   latent_dim: 64
   num_message_passing: 10
-  # The reference noise 6.7e-4 is ~2x this data's velocity std (3.5e-4) and 37x its acceleration std: at a CPU
-  # budget the model then only learns to undo the noise and its rollouts barely move (measured: 4 mm of 157 mm
-  # after 5,000 steps, rollout MSE 3.5e-4 = no better than freezing). 1e-4 moves (130 of 157 mm, 1.6e-4 at 1,500).
+  # Noise 1e-4: at stride 4 it is 0.07 of this data's velocity std (1.5e-3) and 0.5-0.6 of its acceleration std
+  # (1.6-2.2e-4). 3e-4 made the rollouts worse (README "A usable cpu-scale GNS": row s4_n3e-4); the reference 6.7e-4
+  # at stride 1 drowned the signal (37x the acceleration std: the rollouts barely moved).
   noise_std: 1.0e-4
-# Measured here: 145 ms per step of 2 samples (~900 particles, ~7 edges each), so 5,000 steps take ~13 min.
+# Measured here (benchmarks/pretrain_study.py): 0.28 s per step of 8 samples (~400 particles each), 1.65x the
+# samples/s of 2 per step (0.115 s) and as many as 16 (0.54 s); 11,000 steps take ~55 min.
 train:
-  batch_size: 2
-  pushforward: 0.0      # model.pushforward.probability
+  batch_size: 8
+  pushforward: 0.0      # model.pushforward.probability (push-forward training: README "The GNS")
   lr: 1.0e-3
-  decay_steps: 5000
-  max_steps: 5000
+  decay_steps: 11000
+  max_steps: 11000
   adapt_max_steps: 2000  # fine-tuning and FiLM start from a pretrained model (the paper: 25 vs 780 epochs)
   val_check_interval: 1000
-  checkpoint_every_n_steps: 250   # ~40 s of training here; a 5 MB file
+  checkpoint_every_n_steps: 250   # ~70 s of training here; a 5 MB file
   rollout_steps: 100
   num_workers: 0        # loading is light; on 2 cores worker processes only compete with torch's threads

@@ -5,6 +5,7 @@ connectivity_radius: 0.020
 # The reference frames: 0.0025 s apart, 400 per 1 s trajectory (mpm.frame_dt, mpm.num_frames).
 frame_dt: 0.0025
 num_frames: 400
+pretrain_columns: 26   # training columns of data=pretrain, as the paper's pretraining set
 # The reference numerics: float32, eager (on this CPU bf16 + compile train 5x faster; README "Training speed").
 precision: 32-true      # trainer.precision
 compile: false          # model.compile

@@ -25,6 +25,10 @@ def run_evaluate(cfg: DictConfig) -> dict:
     ckpt = resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
+    if not Path(cfg.dataset_dir).is_dir():
+        raise FileNotFoundError(f"dataset_dir={cfg.dataset_dir} does not exist: generate it first with `python "
+                                f"generate.py data={cfg.data.name} scale={cfg.scale.name}` (~1 min at scale=cpu), or "
+                                f"name an existing dataset_dir")  # fmt: skip
     module = load_module(ckpt)
     material = module.hparams.get("material") or {}
     keys = list(material.get("keys", []))
