@@ -307,8 +307,13 @@ def test_sensitivity_of_two_different_architectures_is_refused(tmp_path):
     validate_config(compose_cfg("analyze", tmp_path, f"analysis.pretrained={a}", f"analysis.finetuned={a}"), "analyze")
 
 
-def test_a_missing_checkpoint_names_the_key(tmp_path):
+def test_a_missing_checkpoint_names_the_key(tmp_path, monkeypatch):
+    import matgns.lit.checkpoints as checkpoints
+
     cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1", "model.pretrained=best")
+    # without a pretraining run `best` falls back to the shipped model, which does not fit these tiny sizes
+    assert "model.pretrained=" + str(checkpoints.SHIPPED) in message(cfg, "train")
+    monkeypatch.setattr(checkpoints, "SHIPPED", tmp_path / "no_shipped_model.ckpt")  # an installation without it
     with pytest.raises(FileNotFoundError, match="model.pretrained: ckpt_path=best: no best-"):
         validate_config(cfg, "train")
 
