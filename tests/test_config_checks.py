@@ -22,6 +22,7 @@ from tiny import tiny
 
 from matgns.lit import GNSModule, UnsafeCheckpointError, load_checkpoint, load_module
 from matgns.tasks.config_checks import ConfigError, validate_config
+from matgns.workflows.sweeps import expand_points
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = tiny(logger=None)  # 16-wide, 2 message-passing blocks, smoke data (connectivity radius 0.0225)
@@ -213,7 +214,7 @@ def test_every_paper_study_point_passes(tmp_path, study):
     """Each point as the sweeper composes it; the fine-tuning / FiLM points start from the study's pretraining
     folder (here a checkpoint of the cpu scale's sizes)."""
     base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
-    points = OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
     fake_checkpoint(tmp_path / "logs" / "studies" / f"{study}_cpu" / "pretrain" / "checkpoints" / "last.ckpt",
                     latent=64, blocks=10, dt=0.01)  # fmt: skip
     for overrides in points.values():

@@ -56,6 +56,43 @@ def test_search_space_from_hydra_grammar():
         sweeps.make_sampler("cmaes", 0, space)
 
 
+def test_product_points_expand_in_order_with_names_from_their_values():
+    points = sweeps.expand_points({
+        "pretrain": ["model=gns"],
+        "ft_l{ablation.layers}_phi{material}": {"overrides": ["model=finetune"],
+                                                "product": {"material": [20, 40], "ablation.layers": [1, 10]}},
+        "ft_b{ablation.blocks}_e{ablation.encoder}": {"product": {"ablation.blocks": [[4], [0, 9]],
+                                                                  "ablation.encoder": [True]}},
+        "film": ["model=film"]})  # fmt: skip
+    assert list(points) == ["pretrain", "ft_l1_phi20", "ft_l10_phi20", "ft_l1_phi40", "ft_l10_phi40",
+                            "ft_b4_eTrue", "ft_b0-9_eTrue", "film"]  # fmt: skip
+    assert points["ft_l10_phi40"] == ["model=finetune", "material=40", "ablation.layers=10"]
+    assert points["ft_b0-9_eTrue"] == ["ablation.blocks=[0,9]", "ablation.encoder=true"]
+    with pytest.raises(ValueError, match=r"the name must hold \{material\}"):
+        sweeps.expand_points({"ft": {"product": {"material": [20, 40]}}})
+    with pytest.raises(ValueError, match="two points are named 'ft_20'"):
+        sweeps.expand_points({"ft_20": ["material=20"], "ft_{material}": {"product": {"material": [20]}}})
+    with pytest.raises(ValueError, match=r"product.material=\[\] must be a non-empty list"):
+        sweeps.expand_points({"ft_{material}": {"product": {"material": []}}})
+    with pytest.raises(ValueError, match="a product point is"):
+        sweeps.expand_points({"ft_{material}": {"product": {"material": [1]}, "fixed": ["a=b"]}})
+
+
+def test_paper_study_point_names_stay_those_of_stored_studies(tmp_path):
+    """The point names are the Optuna grid's categories: a study stored before the grids became products
+    resumes only if its names and their order are unchanged."""
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        base = compose("train", overrides=["experiment=paper_friction", f"paths.log_dir={tmp_path}"],
+                       return_hydra_config=True)  # fmt: skip
+    names = list(sweeps.expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)))
+    depths = [f"finetune_l{n}_phi{m}" for m in (20, 25, 35, 40) for n in (1, 2, 10)]
+    assert names == ["pretrain", *depths, "finetune_b4_phi40", "finetune_b9_phi40", "finetune_all_phi40",
+                     "finetune_l1_phi40_early_n3", "film", "film_early", "baseline"]  # fmt: skip
+
+
 def test_study_finds_a_planted_minimum_and_counts_failures(tmp_path):
     space = sweeps.parse_search_space({"x": "interval(-3.0, 3.0)"}, PARSE)
     study = sweeps.open_study("planted", f"sqlite:///{tmp_path / 'db' / 's.db'}", sweeps.make_sampler("tpe", 0, space),
@@ -164,7 +201,7 @@ def test_paper_study_points_compose_to_the_paper_grid(study, tmp_path):
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         base = compose("train", overrides=[f"experiment={study}", f"paths.log_dir={tmp_path}"],
                        return_hydra_config=True)  # fmt: skip
-        points = OmegaConf.to_container(base.hydra.sweeper.points, resolve=True)  # as the sweeper does
+        points = sweeps.expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))  # as the sweeper does
         assert base.hydra.sweeper.sampler.name == "grid" and list(points)[0] == "pretrain"
         methods, materials = {}, set()
         for name, overrides in points.items():

@@ -102,15 +102,69 @@ def parse_search_space(params: Mapping[str, Any], parse_override: Callable[[str]
     return space
 
 
-def add_points(space: SearchSpace, points: Mapping[str, Sequence[str]]) -> SearchSpace:
+def expand_points(points: Mapping[str, Any]) -> dict[str, list[str]]:
+    """Named study points, in the order given. A point is a list of ``key=value`` overrides, or a product of
+    choices: ``{overrides: [...], product: {key: [values]}}`` under a name template such as
+    ``finetune_l{ablation.layers}_phi{material}``, which expands to one point per combination (the first key
+    varies slowest), each with the fixed overrides then ``key=value`` per product key."""
+    out: dict[str, list[str]] = {}
+    for name, spec in points.items():
+        if isinstance(spec, Mapping):
+            for point, overrides in _product_points(str(name), spec).items():
+                _add_point(out, point, overrides)
+        else:
+            _add_point(out, str(name), spec)
+    return out
+
+
+def _product_points(template: str, spec: Mapping[str, Any]) -> dict[str, list[str]]:
+    where = f"hydra.sweeper.points.{template}"
+    unknown = set(spec) - {"overrides", "product"}
+    if unknown or not isinstance(spec.get("product"), Mapping) or not spec["product"]:
+        raise ValueError(f"{where}: a product point is {{overrides: [key=value, ...], product: {{key: [values]}}}}, "
+                         f"got keys {sorted(spec)}")  # fmt: skip
+    product = dict(spec["product"])
+    for key, values in product.items():
+        if not isinstance(values, (list, tuple)) or not values:
+            raise ValueError(f"{where}.product.{key}={values!r} must be a non-empty list of values")
+        if "{" + str(key) + "}" not in template:
+            raise ValueError(f"{where}: the name must hold {{{key}}} so that every point of the product is named")
+    fixed = list(spec.get("overrides") or [])
+    out = {}
+    for combination in itertools.product(*product.values()):
+        name, overrides = template, list(fixed)
+        for key, value in zip(product, combination, strict=True):
+            name = name.replace("{" + str(key) + "}", _name_part(value))
+            overrides.append(f"{key}={_override_value(value)}")
+        out[name] = overrides
+    return out
+
+
+def _name_part(value: Any) -> str:
+    return "-".join(map(str, value)) if isinstance(value, (list, tuple)) else str(value)
+
+
+def _override_value(value: Any) -> str:
+    if isinstance(value, (list, tuple)):
+        return "[" + ",".join(map(str, value)) + "]"
+    return "null" if value is None else str(value).lower() if isinstance(value, bool) else str(value)
+
+
+def _add_point(out: dict[str, list[str]], name: str, overrides: Any) -> None:
+    if not isinstance(overrides, (list, tuple)) or not all(isinstance(o, str) and "=" in o for o in overrides):
+        raise ValueError(f"hydra.sweeper.points.{name}={overrides!r} must be a list of key=value overrides")
+    if name in out:
+        raise ValueError(f"hydra.sweeper.points: two points are named {name!r}")
+    out[name] = list(overrides)
+
+
+def add_points(space: SearchSpace, points: Mapping[str, Any]) -> SearchSpace:
     """A heterogeneous grid (methods with different overrides) as one categorical ``study_point`` parameter
-    whose values name override lists; with ``sampler=grid`` every point runs once, in the order given."""
+    whose values name override lists (``expand_points``); with ``sampler=grid`` every point runs once, in the
+    order given."""
     if not points:
         return space
-    for name, overrides in points.items():
-        if not isinstance(overrides, (list, tuple)) or not all(isinstance(o, str) and "=" in o for o in overrides):
-            raise ValueError(f"hydra.sweeper.points.{name}={overrides!r} must be a list of key=value overrides")
-    space.points = {str(k): list(v) for k, v in points.items()}
+    space.points = expand_points(points)
     space.distributions[POINT_KEY] = CategoricalDistribution(list(space.points))
     return space
 
