@@ -201,7 +201,8 @@ def test_paper_study_points_compose_to_the_paper_grid(study, tmp_path):
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         base = compose("train", overrides=[f"experiment={study}", f"paths.log_dir={tmp_path}"],
                        return_hydra_config=True)  # fmt: skip
-        points = sweeps.expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))  # as the sweeper does
+        # as the sweeper does
+        points = sweeps.expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
         assert base.hydra.sweeper.sampler.name == "grid" and list(points)[0] == "pretrain"
         methods, materials = {}, set()
         for name, overrides in points.items():
