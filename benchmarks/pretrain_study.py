@@ -45,6 +45,10 @@ ROWS: dict[str, tuple[float, list[str], list[str]]] = {
     # 8 graphs per step: 1.65x the samples/s of 2 (0.28 vs 0.115 s/step; 16 graphs: 0.54 s/step); 11,000 steps ~ 55 min
     "s4_d100_b8_11k": (0.01, ["scale.train.batch_size=8", "scale.train.max_steps=11000",
                               "scale.train.decay_steps=11000"], D100),
+    # the same with the wall features varying over 0.05 m (2 cells) instead of R = 0.0225 m: the MPM stops arriving
+    # material about one cell (0.021-0.023 m) from the left wall, where features / R already read 1 ("no wall")
+    "s4_d100_b8_11k_bw5": (0.01, ["scale.train.batch_size=8", "scale.train.max_steps=11000",
+                                  "scale.train.decay_steps=11000", "model.net.boundary_range=0.05"], D100),
 }
 # Rows with 5,000 steps of 2 graphs (the cpu preset before this study) pin it; the others name what they change.
 for _name in ("s4_n1e-4", "s4_n3e-4", "s4_n6.7e-4", "s4_n1e-4_pf", "s4_n1e-4_d100"):

@@ -254,6 +254,7 @@ def test_the_documented_layer_ablation_command_fine_tunes_and_says_so(pretrained
     assert summaries[1]["trainable_parameters"] == 2 * summaries[0]["trainable_parameters"]
     for job, layers in zip(jobs, (1, 2), strict=True):
         first = (job / "train.log").read_text().splitlines()[0]
-        assert "layer ablation (ablation=layers): fine-tuning from the pretrained model" in first, first
+        what = "the layer ablation (ablation=layers): layer-restricted fine-tuning from the pretrained model"
+        assert what in first, first
         assert "on a new material" in first and f"ablation.layers={layers}" in first
         assert "ablation=layers" in (job / ".hydra" / "overrides.yaml").read_text()

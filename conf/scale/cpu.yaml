@@ -26,6 +26,7 @@ model:
   # (1.6-2.2e-4). 3e-4 made the rollouts worse (README "A usable cpu-scale GNS": row s4_n3e-4); the reference 6.7e-4
   # at stride 1 drowned the signal (37x the acceleration std: the rollouts barely moved).
   noise_std: 1.0e-4
+  boundary_range: null   # wall features vary over R (the reference); see model.net.boundary_range
 # Measured here (benchmarks/pretrain_study.py): 0.28 s per step of 8 samples (~400 particles each), 1.65x the
 # samples/s of 2 per step (0.115 s) and as many as 16 (0.54 s); 11,000 steps take ~55 min.
 train:

@@ -14,6 +14,7 @@ model:
   latent_dim: 128
   num_message_passing: 10
   noise_std: 6.7e-4
+  boundary_range: null   # wall features vary over R (the reference); see model.net.boundary_range
 train:
   batch_size: 2
   pushforward: 0.0      # model.pushforward.probability

@@ -71,6 +71,22 @@ def test_node_and_edge_features_by_hand():
     torch.testing.assert_close(edge, torch.tensor([[0.6, 0.8, 1.0]]))
 
 
+def test_wall_features_vary_over_boundary_range_and_edges_still_over_r():
+    """boundary_range widens the wall features only: a particle 0.023 m from the left wall reads 1 (no wall) with
+    R = 0.0225 (the reference scaling), 0.46 with boundary_range = 0.05; edges stay / R; null means R."""
+    seq = torch.tensor([0.023, 0.5]).repeat(6, 1)[None]
+    types, batch = torch.tensor([SAND_TYPE]), torch.zeros(1, dtype=torch.long)
+    reference = GNS(GNSConfig(connectivity_radius=0.0225, type_embedding_dim=0), META)
+    wide = GNS(GNSConfig(connectivity_radius=0.0225, type_embedding_dim=0, boundary_range=0.05), META)
+    torch.testing.assert_close(reference.node_features(seq, types, batch)[0, 10:], torch.tensor([1.0, 1.0, 1.0, 1.0]))
+    torch.testing.assert_close(wide.node_features(seq, types, batch)[0, 10:], torch.tensor([0.46, 1.0, 1.0, 1.0]))
+    pos = torch.tensor([[0.5, 0.5], [0.5135, 0.518]])
+    torch.testing.assert_close(wide.edge_features(pos, torch.tensor([[1], [0]])), torch.tensor([[0.6, 0.8, 1.0]]))
+    assert GNSConfig.from_dict({"connectivity_radius": 0.0225}).boundary_range is None  # older checkpoints: R
+    with pytest.raises(ValueError, match=r"model.boundary_range=0.0 .*> 0 m, or null"):
+        GNSConfig(boundary_range=0.0)
+
+
 def test_model_is_permutation_equivariant():
     torch.manual_seed(0)
     c = GNSConfig(latent_dim=32, hidden_dim=32, num_message_passing=3, connectivity_radius=0.05)

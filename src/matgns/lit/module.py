@@ -1,6 +1,8 @@
 """The shared backbone LightningModule of every method: noisy one-step training, rollout validation, exponential
 learning-rate decay. Each method (``matgns.lit.methods``) is a subclass that says what it trains and what it needs
-(``build_net``, ``adaptation_hparams``, ``sees_material``, ``material_input``, ``from_pretrained``, ``stages``)."""
+(``build_net``, ``adaptation_hparams``, ``trained_parts``, ``run_summary``, ``sees_material``, ``material_input``,
+``from_pretrained``, ``stages``, ``reads_ablation``, ``adds_modules``): config checks, loading and logging ask the
+class, never the method's name."""
 
 from __future__ import annotations
 
@@ -56,6 +58,10 @@ class GNSModule(L.LightningModule):
     from_pretrained: ClassVar[bool] = False  # starts from model.pretrained (finetune, film)
     stages: ClassVar[int] = 1  # training stages of one run (the baseline: 2; it resumes as a whole run)
     order: ClassVar[int] = 100  # where the method is listed (``allowed: ...`` messages)
+    title: ClassVar[str] = "a GNS"  # what a run trains, in words (the first line of its log)
+    reads_ablation: ClassVar[bool] = False  # ``ablation.*`` chooses what it trains (other methods refuse it)
+    adds_modules: ClassVar[bool] = False  # its checkpoints hold more than a GNS (FiLM's conditioner): as a pretrained
+    # model they load only into the same method with the same ``trained_parts``
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -77,6 +83,19 @@ class GNSModule(L.LightningModule):
         """The ``adaptation`` hyperparameters of a run (what is trained) from the config's ``ablation``, ``model``
         and ``material_keys`` (plain containers)."""
         return {"method": cls.method}
+
+    @classmethod
+    def trained_parts(cls, adaptation: Mapping[str, Any], num_blocks: int) -> dict[str, Any]:
+        """What a run trains as a flat dict of comparable plain values, from its ``adaptation`` hyperparameters (a
+        config's or a checkpoint's): starting from or resuming a checkpoint compares them key by key. A bad
+        setting raises ValueError naming it (``ablation.layers=...``, ``film.blocks=...``)."""
+        return {"method": cls.method}
+
+    @classmethod
+    def run_summary(cls, model: Mapping[str, Any], ablation: Mapping[str, Any]) -> str:
+        """What a run trains beyond its ``title``, from the config's ``model`` and ``ablation`` (plain containers):
+        the end of its first log line; '' when the title says it all."""
+        return ""
 
     @classmethod
     def training_keys(cls, material_keys: Sequence[str]) -> list[str]:

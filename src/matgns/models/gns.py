@@ -5,8 +5,8 @@ December 2024 edge-update fix) so their datasets, metadata and checkpoints make 
 
 * node features: the 5 most recent velocities (per-frame differences, dt = 1), normalised with the dataset's
   velocity statistics; the distances of the latest position to the lower and upper bound of each axis over
-  the connectivity radius R, clipped to [-1, 1]; a learned particle-type embedding; optional material
-  features (the multi-task baseline) -> 30 (+ M) in 2D;
+  the connectivity radius R (or ``boundary_range``), clipped to [-1, 1]; a learned particle-type embedding;
+  optional material features (the multi-task baseline) -> 30 (+ M) in 2D;
 * edge features: relative displacement (sender - receiver) / R and its norm -> 3 in 2D;
 * encoder MLPs, ``num_message_passing`` unshared interaction blocks (edge MLP on [x_i, x_j, e_ij], sum
   aggregation, node MLP on [x_i, sum], LayerNorm, residuals on nodes and edges), a decoder MLP without
@@ -44,6 +44,10 @@ class GNSConfig:
     type_embedding_dim: int = 16
     material_dim: int = 0
     connectivity_radius: float = 0.025
+    # Distance over which the wall features vary (they are clipped at +-1 beyond it); None: R, the reference's.
+    # The MPM's walls act about one grid cell early on arriving material, so with R below the cell size the
+    # model would not see a wall until a particle is past where the MPM stops it (README "A usable cpu-scale GNS").
+    boundary_range: float | None = None
     noise_std: float = 6.7e-4
     max_neighbors: int = 128
     input_sequence_length: int = INPUT_SEQUENCE_LENGTH
@@ -59,6 +63,7 @@ class GNSConfig:
             ("type_embedding_dim", self.type_embedding_dim >= 0, ">= 0"),
             ("material_dim", self.material_dim >= 0, ">= 0"),
             ("connectivity_radius", self.connectivity_radius > 0, "> 0 m"),
+            ("boundary_range", self.boundary_range is None or self.boundary_range > 0, "> 0 m, or null (R)"),
             ("noise_std", self.noise_std >= 0, ">= 0"),
             ("max_neighbors", self.max_neighbors >= 1, ">= 1"),
             ("input_sequence_length", self.input_sequence_length >= 2, ">= 2 frames"),
@@ -191,9 +196,9 @@ class GNS(nn.Module):
         velocities = position_seq[:, 1:] - position_seq[:, :-1]
         parts = [((velocities - self.vel_mean) / self.vel_std).flatten(1)]
         last = position_seq[:, -1]
-        radius = self.config.connectivity_radius
-        lower = (last - self.bounds[:, 0]) / radius
-        upper = (self.bounds[:, 1] - last) / radius
+        reach = self.config.boundary_range or self.config.connectivity_radius
+        lower = (last - self.bounds[:, 0]) / reach
+        upper = (self.bounds[:, 1] - last) / reach
         parts.append(torch.clamp(torch.cat([lower, upper], dim=-1), -1.0, 1.0))
         if self.type_embedding is not None:
             parts.append(self.type_embedding(particle_type))

@@ -2,7 +2,7 @@
 written or any step is trained, with the config key, the value and what is allowed.
 
 The checks reuse the objects that own the rules (``MohrCoulomb``, ``SolverConfig``, ``plan_dataset``,
-``GNSConfig``, ``FiLMConfig``, ``trainable_block_ids``, ``check_window``, ``inverse.check_settings``): they are
+``GNSConfig``, each method class's ``trained_parts``, ``check_window``, ``inverse.check_settings``): they are
 built here from the config, cheaply (no simulation, no dataset read beyond ``metadata.json``), and their messages
 get the config key path. Checkpoints named by the config are opened with ``weights_only=True`` and their
 hyperparameters compared with what this run would build, so an architecture or dataset mismatch names the
@@ -29,8 +29,6 @@ from matgns.data.selection import _as_material_ids, material_id, vary_keys
 from matgns.data.trajectory import MATERIAL_KEYS
 from matgns.lit import METHODS, method_class
 from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
-from matgns.models.adaptation import trainable_block_ids
-from matgns.models.film import FiLMConfig
 from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
@@ -43,7 +41,6 @@ SPLITS = ("train", "valid", "test")
 # GNSConfig fields that change the network's parameter shapes (a checkpoint must agree on all of them).
 SHAPE_KEYS = ("dim", "latent_dim", "hidden_dim", "mlp_hidden_layers", "num_message_passing", "num_particle_types",
               "type_embedding_dim", "material_dim", "input_sequence_length")  # fmt: skip
-FILM_KEYS = ("blocks", "kappa_dim", "cond_hidden", "film_hidden")
 # What layer-restricted fine-tuning reads from ``ablation`` (models.adaptation); only model=finetune uses them.
 ABLATION_KEYS = ("layers", "blocks", "encoder", "decoder")
 # Lightning objects the config may instantiate through Hydra's ``_target_`` (the only config strings imported).
@@ -298,27 +295,15 @@ def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
         raise ConfigError(f"model.net: {err}") from err
 
 
-def _film_config(cfg: DictConfig, kappa_dim: int, num_blocks: int):
-
-    film = dict(_plain(cfg.model.film) or {})
+def _trained_parts(cls, adaptation: Mapping, num_blocks: int, renames: Mapping[str, str], hint: str = "") -> dict:
+    """``cls.trained_parts`` with its error as a ConfigError naming the config path (``renames``: its prefixes)."""
     try:
-        config = FiLMConfig(**(film | {"kappa_dim": kappa_dim}))
-    except TypeError as err:
-        raise ConfigError(f"model.film: {err}; allowed keys: blocks, cond_hidden, film_hidden") from err
-    try:
-        config.validate(num_blocks)
+        return cls.trained_parts(adaptation, num_blocks)
     except (TypeError, ValueError) as err:
-        hint = " (model.film.blocks defaults to the data preset's data.film_blocks)" if "blocks=" in str(err) else ""
-        raise ConfigError(f"{_rekey(err, 'film.', 'model.film.')}{hint}") from err
-    return config
-
-
-def _block_ids(ablation: Mapping, num_blocks: int, key: str = "ablation") -> list[int]:
-
-    try:
-        return trainable_block_ids(num_blocks, ablation.get("layers"), ablation.get("blocks"))
-    except (TypeError, ValueError) as err:
-        raise _rekey(err, "ablation.", f"{key}.") from err
+        text = str(err)
+        old = next((o for o in renames if text.startswith(o)), None)
+        error = _rekey(err, old, renames[old]) if old else ConfigError(text)
+        raise ConfigError(f"{error}{hint if 'blocks=' in text and old == 'film' else ''}") from err
 
 
 def _check_targets(cfg: DictConfig) -> None:
@@ -430,7 +415,7 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         check_window(str(cfg.window.kind), cfg.window.get("bound"))
     except ValueError as err:
         raise ConfigError(str(err)) from err
-    _check_ablation(cfg, method)
+    _check_ablation(cfg, METHODS[method])
     for key in cfg.material_keys or []:
         if key not in MATERIAL_FEATURES:
             raise ConfigError(f"material_keys: {key!r} is not a material feature; allowed: "
@@ -439,54 +424,48 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     if cls.sees_material and not list(cfg.material_keys or []):
         raise ConfigError(f"model={method} needs material_keys=[...] (from the data preset: data=friction, "
                           f"data=cohesion or data=friction_cohesion; data={cfg.data.name} varies none)")  # fmt: skip
-    if method == "baseline":
+    if cls.stages > 1:  # a staged run (the baseline): its stages' budgets; it resumes only as a whole run
         check_key(cfg, "model.stage1.max_steps", *positive_int, integer=True)
         check_key(cfg, "model.stage1.patience", lambda v: v >= 0, ">= 0", integer=True)
         if cfg.ckpt_path not in (None, "", "null", "last"):
-            raise ConfigError(f"ckpt_path={cfg.ckpt_path!r}: model=baseline resumes a whole run; allowed: last "
+            raise ConfigError(f"ckpt_path={cfg.ckpt_path!r}: model={method} resumes a whole run; allowed: last "
                               f"(or null with the same hydra.run.dir)")  # fmt: skip
     elif cls.from_pretrained and cfg.model.get("pretrained") in (None, "", "null"):
         raise ConfigError(f"model.pretrained=None: model={method} starts from a pretrained checkpoint; allowed: a "
                           f"checkpoint path, a run folder, best or last")  # fmt: skip
 
 
-def _check_ablation(cfg: DictConfig, method: str) -> None:
+def _check_ablation(cfg: DictConfig, cls) -> None:
     """``ablation.*`` chooses what layer-restricted fine-tuning trains: any other method would ignore it."""
-    if method == "finetune":
+    if cls.reads_ablation:
         return
     ablation = _plain(cfg.get("ablation")) or {}
     used = {k: ablation.get(k) for k in ABLATION_KEYS if ablation.get(k) not in (None, False)}
     if used:
         settings = ", ".join(f"ablation.{k}={v!r}" for k, v in used.items())
-        raise ConfigError(f"{settings}: used only by model=finetune (layer-restricted fine-tuning of a pretrained "
-                          f"GNS), but this run is model={method}, which ignores it; allowed: model=finetune (with "
+        readers = [m for m, c in METHODS.items() if c.reads_ablation]
+        names = " or ".join(f"model={m}" for m in readers)
+        raise ConfigError(f"{settings}: used only by {names} (layer-restricted fine-tuning of a pretrained "
+                          f"GNS), but this run is model={cls.method}, which ignores it; allowed: {names} (with "
                           f"model.pretrained), or leave ablation.* unset (`python train.py ablation.layers=N` without "
                           f"model= runs the layer ablation: ablation=layers)")  # fmt: skip
 
 
-def _adaptation(cfg: DictConfig, method: str, num_blocks: int) -> dict:
+def _adaptation(cfg: DictConfig, cls, num_blocks: int) -> dict:
     """What this run trains, as comparable values (block ids, FiLM sizes)."""
-    out: dict[str, Any] = {"method": method}
-    if method == "finetune":
-        ablation = _plain(cfg.ablation)
-        out["blocks"] = _block_ids(ablation, num_blocks)
-        out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
-    if method == "film":
-        out["film"] = asdict(_film_config(cfg, len(cfg.material_keys), num_blocks))
-    return out
+    ablation = _plain(cfg.get("ablation")) or {}
+    adaptation = cls.adaptation_hparams(ablation, _plain(cfg.model), list(cfg.material_keys or []))
+    hint = " (model.film.blocks defaults to the data preset's data.film_blocks)"
+    return _trained_parts(cls, adaptation, num_blocks, {"film": "model.film", "ablation": "ablation"}, hint)
 
 
 def _checkpoint_adaptation(hparams: Mapping, num_blocks: int) -> dict:
     adaptation = dict(hparams.get("adaptation") or {"method": "pretrain"})
-    out: dict[str, Any] = {"method": adaptation.get("method", "pretrain")}
-    if out["method"] == "finetune":
-        ablation = dict(adaptation.get("ablation") or {})
-        out["blocks"] = _block_ids(ablation, num_blocks, "checkpoint ablation")
-        out["encoder"], out["decoder"] = bool(ablation.get("encoder")), bool(ablation.get("decoder"))
-    if out["method"] == "film":
-
-        out["film"] = asdict(FiLMConfig(**dict(adaptation.get("film") or {})))
-    return out
+    try:
+        cls = method_class(str(adaptation.get("method", "pretrain")))
+    except ValueError as err:
+        raise ConfigError(f"checkpoint adaptation: {err}") from err
+    return _trained_parts(cls, adaptation, num_blocks, {"film": "checkpoint film", "ablation": "checkpoint ablation"})
 
 
 def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, Any]]:
@@ -495,7 +474,8 @@ def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, An
     ours = asdict(net)
     names = {"dim": f"dim ({facts['where']})", "material_dim": "material_dim (len(material_keys) for model=baseline)",
              "connectivity_radius": f"connectivity radius ({facts['where']})"}  # fmt: skip
-    return [(names.get(k, f"model.net.{k}"), ours[k], theirs[k]) for k in (*SHAPE_KEYS, "connectivity_radius")]
+    keys = (*SHAPE_KEYS, "connectivity_radius", "boundary_range")
+    return [(names.get(k, f"model.net.{k}"), ours[k], theirs[k]) for k in keys]
 
 
 def _resume_checkpoint(cfg: DictConfig) -> tuple[str, str] | None:
@@ -522,7 +502,7 @@ def _train(cfg: DictConfig) -> None:
     if counts["train"] < 1 or counts["valid"] + counts["test"] < 1:
         raise ConfigError(f"data.splits: training needs >= 1 train and >= 1 valid (or test) trajectory; the preset "
                           f"{cfg.data.name!r} plans {counts}")  # fmt: skip
-    if method == "baseline":
+    if "stage1" in cfg.model:  # a staged method's first stage trains on its own data preset
         check_data(cfg.model.stage1.data, cfg.mpm, "model.stage1.data")
     if _plan_is_dataset(cfg, dataset_dir, regenerated=True):  # the dataset is (or will be) this plan
         check_key(cfg, "mpm.num_frames", lambda v: v >= 6, ">= 6 to train (frame 0 + 6 frames: 6 inputs and a "
@@ -533,16 +513,16 @@ def _train(cfg: DictConfig) -> None:
     facts = _expected_facts(cfg, cfg.data, dataset_dir)
     cls = method_class(method)  # what the method trains and which inputs it needs
     net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
-    ours = _adaptation(cfg, method, net.num_message_passing)
+    ours = _adaptation(cfg, cls, net.num_message_passing)
     if cls.from_pretrained:
         path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained", shipped_fallback=True)
         hparams = _load_hparams(path, "model.pretrained")
         pairs = _net_pairs(net, hparams, facts)
         theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
-        if theirs["method"] == "film":  # its conditioner loads only into a FiLM model of the same sizes
-            pairs.append(("model.method", method, "film"))
-            if method == "film":
-                pairs += [(f"model.film.{k}", ours["film"][k], theirs["film"][k]) for k in FILM_KEYS]
+        if method_class(theirs["method"]).adds_modules:  # e.g. FiLM's conditioner: loads only into its own kind
+            pairs.append(("model.method", method, theirs["method"]))
+            if method == theirs["method"]:
+                pairs += [(f"model.{k}", ours.get(k), theirs.get(k)) for k in theirs if k != "method"]
         # One GNS step is one frame interval: a model trained on another one has learnt other accelerations.
         meta = _dataset_metadata(dataset_dir) or {}
         where = f"dt of dataset_dir={dataset_dir}" if "dt" in meta else "mpm.frame_dt (the scale's frame_dt)"

@@ -72,25 +72,17 @@ def run_train(cfg: DictConfig) -> dict:
 
 
 def describe_run(cfg: DictConfig) -> str:
-    """One line of what a training run does: its method, where it starts from, its data and what it trains."""
-    method = str(cfg.model.method)
+    """One line of what a training run does: its method, where it starts from, its data and what it trains (the
+    method class's ``title`` and ``run_summary``)."""
+    cls = training.method_of(cfg)
     material = cfg.get("material")
     data = f"data={cfg.data.name} ({'all its materials' if material is None else f'material={material}'})"
-    if method == "pretrain":
-        return f"pretrain: a GNS from scratch on {data}"
-    if method == "baseline":
-        return f"baseline: the multi-task GNS from scratch, stage 1 on {cfg.model.stage1.data.name}, stage 2 on {data}"
-    start = f"the pretrained model {cfg.model.pretrained} (model.pretrained)"
-    if method == "film":
-        return f"film: FiLM conditioning of {start} on a new material, {data}, blocks 1..{cfg.model.film.blocks}"
-    if method == "finetune":
-        ablation = {k: v for k, v in OmegaConf.to_container(cfg.ablation).items() if v not in (None, False)}
-        trains = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items())
-        choice = _group_choice("ablation")
-        what = "layer ablation (ablation=layers): fine-tuning" if choice == "layers" else "layer-restricted fine-tuning"
-        return f"finetune: {what} from {start} on a new material, {data}, training {trains}"
-    cls = training.method_of(cfg)  # a method added later: what its class says
-    return f"{method}: {cls.__name__} " + (f"from {start} " if cls.from_pretrained else "from scratch ") + f"on {data}"
+    start = (f"from the pretrained model {cfg.model.pretrained} (model.pretrained) on a new material,"
+             if cls.from_pretrained else "from scratch on")  # fmt: skip
+    ablation = OmegaConf.to_container(cfg.ablation, resolve=True) if "ablation" in cfg else {}
+    summary = cls.run_summary(OmegaConf.to_container(cfg.model, resolve=True), ablation)
+    study = "the layer ablation (ablation=layers): " if _group_choice("ablation") == "layers" else ""
+    return f"{cls.method}: {study}{cls.title} {start} {data}" + (f", {summary}" if summary else "")
 
 
 def _group_choice(group: str) -> str | None:

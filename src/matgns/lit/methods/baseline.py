@@ -7,6 +7,11 @@ from matgns.lit.module import GNSModule
 class BaselineModule(GNSModule):
     method = "baseline"
     order = 3
+    title = "the multi-task GNS (the material in every node's input)"
     sees_material = True
     material_input = True
     stages = 2
+
+    @classmethod
+    def run_summary(cls, model, ablation):
+        return f"stage 1 on data={model['stage1']['data']['name']}, then stage 2 on this data"

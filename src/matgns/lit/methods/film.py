@@ -1,5 +1,7 @@
 """``model=film``: FiLM conditioning of a frozen pretrained GNS on kappa (the data preset's material_keys)."""
 
+from dataclasses import asdict
+
 from matgns.lit.module import GNSModule
 from matgns.models.film import FiLMConfig, FiLMGNS
 
@@ -9,8 +11,10 @@ class FiLMModule(GNSModule):
 
     method = "film"
     order = 2
+    title = "FiLM conditioning"
     sees_material = True
     from_pretrained = True
+    adds_modules = True
 
     @classmethod
     def build_net(cls, config, metadata, adaptation):
@@ -22,3 +26,16 @@ class FiLMModule(GNSModule):
     def adaptation_hparams(cls, ablation, model, material_keys):
         film = {str(k): v for k, v in dict(model["film"]).items()}  # plain values (a config's are resolved here)
         return {"method": cls.method, "film": film | {"kappa_dim": len(material_keys)}}
+
+    @classmethod
+    def trained_parts(cls, adaptation, num_blocks):
+        try:
+            config = FiLMConfig(**dict(adaptation.get("film") or {}))
+        except TypeError as err:
+            raise ValueError(f"film: {err}; allowed keys: blocks, cond_hidden, film_hidden") from err
+        config.validate(num_blocks)
+        return {"method": cls.method, **{f"film.{k}": v for k, v in asdict(config).items()}}
+
+    @classmethod
+    def run_summary(cls, model, ablation):
+        return f"conditioning blocks 1..{model['film']['blocks']} on kappa"

@@ -11,7 +11,9 @@ class FinetuneModule(GNSModule):
 
     method = "finetune"
     order = 1
+    title = "layer-restricted fine-tuning"
     from_pretrained = True
+    reads_ablation = True
 
     @classmethod
     def build_net(cls, config, metadata, adaptation):
@@ -24,3 +26,15 @@ class FinetuneModule(GNSModule):
     @classmethod
     def adaptation_hparams(cls, ablation, model, material_keys):
         return {"method": cls.method, "ablation": dict(ablation)}
+
+    @classmethod
+    def trained_parts(cls, adaptation, num_blocks):
+        ablation = dict(adaptation.get("ablation") or {})
+        blocks = trainable_block_ids(num_blocks, ablation.get("layers"), ablation.get("blocks"))
+        return {"method": cls.method, "blocks": blocks, "encoder": bool(ablation.get("encoder")),
+                "decoder": bool(ablation.get("decoder"))}  # fmt: skip
+
+    @classmethod
+    def run_summary(cls, model, ablation):
+        chosen = ", ".join(f"ablation.{k}={v}" for k, v in ablation.items() if v not in (None, False))
+        return f"training {chosen}"
