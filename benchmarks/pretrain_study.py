@@ -10,6 +10,7 @@ training was interrupted resumes from its `last.ckpt` (train.py's auto_resume in
     python benchmarks/pretrain_study.py --rows s4_n1e-4 # chosen rows
     python benchmarks/pretrain_study.py --table         # only print the table of what is recorded
     python benchmarks/pretrain_study.py --ship s4_n1e-4 # ship that row's model (src/matgns/pretrained/) + card
+    python benchmarks/pretrain_study.py --refresh-eval --rows s4_n1e-4   # evaluate recorded rows again
 
 Results: docs/results/pretrain_study/rows.json (one entry per row, committed) and study.md (the table).
 """
@@ -171,10 +172,20 @@ def fmt(value: Any, spec: str = ".3g") -> str:
     return "failed" if v != v else format(v, spec)
 
 
+def exits(summary: dict[str, Any]) -> str:
+    """Through which walls the rollouts first left the box: ``x_low 2, y_low 1`` (rollouts), ``none``, or ``-``
+    for a row evaluated before evaluate.py recorded it (``--refresh-eval``)."""
+    if "first_exit_step" not in summary:
+        return "-"
+    walls = {k.removeprefix("exits_"): int(v) for k, v in summary.items() if k.startswith("exits_")}
+    return ", ".join(f"{w} {n}" for w, n in sorted(walls.items())) or "none"
+
+
 def table(rows: list[dict[str, Any]]) -> str:
     head = ("| row | frame dt | train min | split | in box (all full) | runout err median / worst | height err "
-            "median / worst | rollout MSE | frozen / GNS | const-vel / GNS | one-step acc MSE |")  # fmt: skip
-    lines = [head, "|" + "---|" * 11]
+            "median / worst | rollout MSE | frozen / GNS | const-vel / GNS | one-step acc MSE | first exits "
+            "|")  # fmt: skip
+    lines = [head, "|" + "---|" * 12]
     for row in rows:
         for key in ("test", "test_wall", "shapes", "shapes_wall"):
             s = row.get(key)
@@ -185,7 +196,8 @@ def table(rows: list[dict[str, Any]]) -> str:
                          f"{fmt(s['runout_error_end_median'])} / {fmt(s['runout_error_end_worst'])} | "
                          f"{fmt(s['height_error_end_median'])} / {fmt(s['height_error_end_worst'])} | "
                          f"{fmt(s['rollout_mse'])} | {fmt(s['frozen_mse_over_gns'])} | "
-                         f"{fmt(s['constant_velocity_mse_over_gns'])} | {fmt(s['one_step_acc_mse'])} |")  # fmt: skip
+                         f"{fmt(s['constant_velocity_mse_over_gns'])} | {fmt(s['one_step_acc_mse'])} | "
+                         f"{exits(s)} |")  # fmt: skip
     return "\n".join(lines)
 
 
@@ -194,6 +206,9 @@ def main() -> None:
     parser.add_argument("--rows", nargs="*", default=list(ROWS), help=f"rows to run (default all: {list(ROWS)})")
     parser.add_argument("--table", action="store_true", help="only print the table of the recorded rows")
     parser.add_argument("--ship", metavar="ROW", help="ship this recorded row's model as the pretrained model")
+    parser.add_argument("--refresh-eval", action="store_true",
+                        help="evaluate the chosen recorded rows again (their checkpoints), e.g. after evaluate.py "
+                             "gained a metric; training is not repeated")  # fmt: skip
     args = parser.parse_args()
     unknown = sorted(set(args.rows) - set(ROWS))
     if unknown:
@@ -206,7 +221,14 @@ def main() -> None:
             parser.error(f"--ship {args.ship}: no recorded results for it; recorded: {sorted(done)}")
         print(f"shipped {ship(args.ship, done[args.ship])}")
         return
-    if not args.table:
+    if args.refresh_eval:
+        for name in args.rows:
+            if name in done:
+                for metrics in (RUNS / name).glob("eval_*/metrics.json"):
+                    metrics.unlink()
+                done[name] = run_row(name) | {"row_wall_minutes": done[name].get("row_wall_minutes")}
+                record.write_text(json.dumps(done, indent=1))
+    elif not args.table:
         for name in args.rows:
             if name in done:
                 continue

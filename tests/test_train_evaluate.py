@@ -115,7 +115,8 @@ def test_evaluate_script_writes_metrics_rollouts_plots_and_gifs(trained, tmp_pat
     assert len(report["trajectories"]) == 1
     row = report["trajectories"][0]
     assert row["rollout_steps"] == 15 and np.isfinite(row["rollout_mse"]) and "rollout_mse_h10" in row
-    assert (out / "metrics.csv").read_text().startswith("name,")
+    assert (out / "metrics.csv").read_text().startswith("name,") and "exit_walls" in row
+    assert "all_full_length_in_box" in report["summary"]
     with TrajectoryStore(out / "rollouts.h5") as store:
         assert store.read(0).positions.shape[0] == 21  # 20 frames plus the initial one
     assert (out / "runout_height.png").stat().st_size > 0

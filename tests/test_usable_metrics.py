@@ -60,6 +60,17 @@ def test_particles_outside_the_box_and_short_rollouts_are_counted_not_hidden():
     row = bar_metrics(pred, truth, 6, types, BOUNDS)
     assert row["in_box"] == 0.0
     assert row["in_box_fraction"] == pytest.approx(1 - 10 / (14 * 7))
+    assert row["first_exit_step"] == 5.0 and row["exit_walls"] == "y_low"  # frame 10 = predicted step 5, the floor
+    left = pred.copy()
+    left[8:, 2, 0] = -0.02
+    both = bar_metrics(left, truth, 6, types, BOUNDS)
+    assert both["first_exit_step"] == 3.0 and both["exit_walls"] == "x_low"
+    left[8, 3] = [1.01, -0.01]  # at that same step another particle crosses the right wall and the floor
+    assert bar_metrics(left, truth, 6, types, BOUNDS)["exit_walls"] == "x_low+x_high+y_low"
+    inside = bar_metrics(truth, truth, 6, types, BOUNDS)
+    assert math.isnan(inside["first_exit_step"]) and inside["exit_walls"] == ""
+    assert bar_summary([dict(both, rollout_mse=1.0), dict(row, rollout_mse=1.0), dict(inside, rollout_mse=1.0)])[
+        "exits_x_low"] == 1.0
     short = bar_metrics(truth[:12], truth, 6, types, BOUNDS)  # the rollout stopped after 6 steps
     assert short["steps_survived"] == 6 and short["full_length"] == 0.0
     assert math.isnan(short["runout_error_end"]) and math.isnan(short["height_error_end"])

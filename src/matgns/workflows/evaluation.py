@@ -59,7 +59,8 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
     last recorded frame); ``in_box_fraction`` (share of predicted particle positions inside ``bounds`` [D, 2])
     and ``in_box`` (1.0 if all of them are); ``runout_error_end`` = |L_GNS - L_MPM| / L0 and
     ``height_error_end`` = |H_GNS - H_MPM| / H0 at the last recorded frame (NaN when the rollout did not reach
-    it); the naive baselines' full-length MSE (``frozen_mse``, ``constant_velocity_mse``).
+    it); the naive baselines' full-length MSE (``frozen_mse``, ``constant_velocity_mse``); where it first left
+    the box (``first_exit``).
     """
     mask = particle_type != KINEMATIC_TYPE
     moving = predicted[input_length:, mask]
@@ -72,9 +73,29 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
            "in_box_fraction": float(inside.mean()) if inside.size else 1.0, "in_box": float(inside.all()),
            "runout_error_end": float(abs(runout_p[-1] - runout_t[-1]) / runout_t[0]) if full else nan,
            "height_error_end": float(abs(height_p[-1] - height_t[-1]) / height_t[0]) if full else nan}  # fmt: skip
+    out |= first_exit(moving, bounds)
     for name, baseline in baseline_rollouts(truth, input_length).items():
         out[f"{name}_mse"] = trajectory_metrics(baseline, truth, input_length, particle_type)["rollout_mse"]
     return out
+
+
+def wall_names(dim: int) -> list[str]:
+    """``x_low``, ``x_high``, ``y_low`` ... (2D: the left wall, the right wall, the floor, the top)."""
+    return [f"{axis}_{side}" for axis in "xyz"[:dim] for side in ("low", "high")]
+
+
+def first_exit(moving: np.ndarray, bounds: np.ndarray) -> dict[str, Any]:
+    """Where a rollout first leaves the box: ``first_exit_step`` (1-based predicted step; NaN if never) and
+    ``exit_walls`` (the walls crossed at that step, e.g. ``x_low`` or ``x_low+y_low``; '' if never)."""
+    if not moving.size:
+        return {"first_exit_step": float("nan"), "exit_walls": ""}
+    outside = np.stack([moving < bounds[:, 0], moving > bounds[:, 1]], axis=-1)  # [T, N, D, 2]
+    steps = np.flatnonzero(outside.any(axis=(1, 2, 3)))
+    if not steps.size:
+        return {"first_exit_step": float("nan"), "exit_walls": ""}
+    crossed = outside[steps[0]].any(axis=0).reshape(-1)  # [D * 2] in wall_names order
+    names = wall_names(moving.shape[-1])
+    return {"first_exit_step": float(steps[0] + 1), "exit_walls": "+".join(n for n, c in zip(names, crossed) if c)}
 
 
 def bar_summary(table: Sequence[Mapping[str, Any]]) -> dict[str, float]:
@@ -90,6 +111,9 @@ def bar_summary(table: Sequence[Mapping[str, Any]]) -> dict[str, float]:
         values = column(key)
         out[f"{key}_median"] = float(np.median(values)) if full else float("nan")
         out[f"{key}_worst"] = float(values.max()) if full else float("nan")
+    walls = [w for t in table for w in str(t.get("exit_walls", "")).split("+") if w]
+    for wall in sorted(set(walls)):  # how many rollouts first left through each wall
+        out[f"exits_{wall}"] = float(walls.count(wall))
     gns = float(column("rollout_mse").mean())
     for name in ("frozen", "constant_velocity"):
         out[f"{name}_mse_over_gns"] = float(column(f"{name}_mse").mean() / gns) if full and gns > 0 else float("nan")
@@ -201,8 +225,8 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
     scalar_keys = list(dict.fromkeys(k for r in rows for k, v in r.items()
                                      if isinstance(v, int | float) and not isinstance(v, bool)))  # fmt: skip
     # A rollout that stopped early has no value at the horizons it did not reach: NaN there.
-    table = [{"name": r["name"], **{k: r.get(k, float("nan")) for k in scalar_keys}, "failed": r["failure"] is not None}
-             for r in rows]  # fmt: skip
+    table = [{"name": r["name"], **{k: r.get(k, float("nan")) for k in scalar_keys}, "failed": r["failure"] is not None,
+              "exit_walls": r.get("exit_walls", "")} for r in rows]  # fmt: skip
 
     def write_csv(tmp: Path) -> None:
         with open(tmp, "w", newline="") as f:
