@@ -31,7 +31,7 @@ generation:            # used only when the dataset has to be generated first (s
   batch_size: 4
 progress: true
 loader:
-  batch_size: ${scale.train.batch_size}
+  batch_size: ${model.batch_size}   # the method's: pretraining scale.train.batch_size, adapting adapt_batch_size
   rollout_batch_size: 1    # > 1: a batch of trajectories is cut to its shortest (a warning says so when they differ)
   num_workers: ${scale.train.num_workers}
   n_per_material: ${data.n_per_material}

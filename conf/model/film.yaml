@@ -5,6 +5,7 @@ defaults:
 method: film
 pretrained: best
 max_steps: ${scale.train.adapt_max_steps}
+batch_size: ${scale.train.adapt_batch_size}
 film:
   blocks: ${data.film_blocks}
   cond_hidden: 64

@@ -6,5 +6,6 @@ method: finetune
 # A checkpoint path, or best / last of the newest pretraining run (outputs/pretrain).
 pretrained: best
 max_steps: ${scale.train.adapt_max_steps}
+batch_size: ${scale.train.adapt_batch_size}
 optimizer:
   lr: 1.0e-4

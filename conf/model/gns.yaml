@@ -3,6 +3,7 @@
 method: pretrain
 pretrained: null
 max_steps: ${scale.train.max_steps}
+batch_size: ${scale.train.batch_size}   # graphs per step (loader.batch_size)
 # torch.compile every interaction block (GNS.compile_blocks); scale=cpu: true
 compile: ${scale.compile}
 net:

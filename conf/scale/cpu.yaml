@@ -35,6 +35,7 @@ train:
   lr: 1.0e-3
   decay_steps: 11000
   max_steps: 11000
+  adapt_batch_size: 8    # model=finetune / film (loader.batch_size via model.batch_size)
   adapt_max_steps: 2000  # fine-tuning and FiLM start from a pretrained model (the paper: 25 vs 780 epochs)
   val_check_interval: 1000
   checkpoint_every_n_steps: 250   # ~70 s of training here; a 5 MB file

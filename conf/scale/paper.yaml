@@ -21,6 +21,7 @@ train:
   lr: 1.0e-4
   decay_steps: 5.0e6
   max_steps: 2000000
+  adapt_batch_size: 2
   adapt_max_steps: 100000  # fine-tuning and FiLM (the paper: 25 epochs against 780 for pretraining)
   val_check_interval: 10000
   checkpoint_every_n_steps: 2000
