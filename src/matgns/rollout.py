@@ -42,6 +42,18 @@ class RolloutResult:
     def num_frames(self) -> int:
         return int(self.positions.shape[0])
 
+    def held_to(self, frames: int) -> torch.Tensor:
+        """``positions`` over ``frames`` frames, a stopped rollout continued frozen at its last good frame.
+
+        Why: a rollout that stopped early has errors only over its first steps, which are the smallest; averaged
+        as they are, a model whose rollouts fail early would score better than one that tracks the whole horizon.
+        Held frozen, a failed rollout scores at least about the frozen baseline over the rest of the horizon."""
+        missing = int(frames) - self.num_frames
+        if missing <= 0:
+            return self.positions[:frames]
+        last = self.positions[-1:].expand(missing, *self.positions.shape[1:])
+        return torch.cat([self.positions, last])
+
 
 def _limit(value: float | None, default: float, name: str) -> float:
     limit = default if value is None else float(value)

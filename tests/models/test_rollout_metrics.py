@@ -91,3 +91,29 @@ def test_learning_rate_schedule_decays_tenfold_per_decay_steps_to_a_floor():
     assert exponential_decay(0, 1e-4, 5e6, 1e-6) == 1.0
     assert exponential_decay(5_000_000, 1e-4, 5e6, 1e-6) == pytest.approx(0.1)
     assert exponential_decay(50_000_000, 1e-4, 5e6, 1e-6) == pytest.approx(0.01)  # floor 1e-6 / 1e-4
+
+
+def test_a_stopped_validation_rollout_counts_over_the_whole_horizon_held_frozen(monkeypatch):
+    """val/rollout_mse (the best checkpoint's and sweeps' metric): a rollout that stopped after 2 of 10 steps is
+    held at its last good frame for the other 8, so it cannot score below a model that tracks all 10."""
+    import matgns.lit.module as lit_module
+    from matgns.lit.module import GNSModule
+    from matgns.rollout import RolloutResult
+
+    meta = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [1e-3, 1e-3],
+            "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4], "dt": 0.01}  # fmt: skip
+    module = GNSModule({"latent_dim": 8, "hidden_dim": 8, "num_message_passing": 1, "connectivity_radius": 0.05},
+                       meta, validation={"rollout_steps": 10, "one_step_frames": 2})  # fmt: skip
+    t = torch.arange(16, dtype=torch.float32)[:, None, None]
+    truth = torch.tensor([[0.3, 0.5], [0.32, 0.5]]) + torch.tensor([0.01, 0.0]) * t  # [16, 2, 2], steady drift
+    stopped = RolloutResult(truth[:8].clone(), failure={"step": 3, "reason": "left the domain"})
+    monkeypatch.setattr(lit_module, "rollout", lambda *a, **k: stopped)
+    batch = {"positions": truth, "particle_type": torch.tensor([SAND_TYPE] * 2),
+             "batch": torch.zeros(2, dtype=torch.long)}  # fmt: skip
+    module.validation_step(batch, 0)
+    assert module.val_rollout.count[:10].min() > 0 and module.val_rollout.count[10:].sum() == 0
+    held = torch.cat([truth[:8], truth[7:8].expand(8, 2, 2)])
+    expected = ((held[6:16] - truth[6:16]) ** 2).mean(dim=(1, 2))  # 0 for 2 steps, then the frozen lag
+    torch.testing.assert_close(module.val_rollout.compute()["mean"], expected.mean(), rtol=1e-5, atol=0)
+    assert float(expected.mean()) > 0 and len(module.rollout_failures) == 1
+    assert torch.equal(stopped.held_to(5), truth[:5])  # a rollout longer than asked is cut, not held

@@ -240,7 +240,9 @@ class GNSModule(L.LightningModule):
         result: RolloutResult = rollout(self.gns, positions, types, graph, material, num_steps=steps)
         if result.failure is not None:
             self.rollout_failures.append(result.failure | {"batch_idx": batch_idx})
-        self.val_rollout.update(result.positions, positions, length, mask)
+        # val/rollout_mse over the whole horizon: a stopped rollout held frozen (RolloutResult.held_to), so that a
+        # model whose rollouts fail early cannot look better than one that tracks them (the best checkpoint, sweeps)
+        self.val_rollout.update(result.held_to(length + steps), positions, length, mask)
         truth = positions[: result.num_frames]
         for g in torch.unique(graph).tolist():  # per trajectory: normalised by its own initial potential energy
             rows = graph == g
