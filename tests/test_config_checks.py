@@ -222,6 +222,24 @@ def test_every_paper_study_point_passes(tmp_path, study):
     assert len(points) >= 18
 
 
+def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp_path):
+    """experiment=findings_layers (finding C1): 3 unseen angles x (first 1, 2, 3, 5, 10 blocks; block 5 or 10
+    alone), each point a valid fine-tuning of the shipped model; its analysis preset names every depth."""
+    base = compose_cfg("train", tmp_path, "experiment=findings_layers", hydra_config=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+    assert len(points) == 21 and "finetune_b9_phi35" in points and "finetune_l5_phi20" in points
+    blocks = {}
+    for name, overrides in points.items():
+        cfg = compose_cfg("train", tmp_path, "experiment=findings_layers", *overrides)
+        validate_config(cfg, "train")
+        assert cfg.model.method == "finetune" and cfg.model.pretrained == "shipped" and cfg.material in (20, 35, 40)
+        blocks[name] = cfg.ablation.layers or tuple(cfg.ablation.blocks)
+    assert blocks["finetune_l3_phi40"] == 3 and blocks["finetune_b4_phi20"] == (4,)
+    analysis = compose_cfg("analyze", tmp_path, "analysis=findings_layers").analysis
+    assert {p.format(prefix="phi", m=40) for p in analysis.study_methods.values()} <= set(points)
+    assert len(analysis.study_methods) == 7
+
+
 # ----------------------------------------------------------------------------------------- checkpoint mismatches
 
 

@@ -1,0 +1,23 @@
+# Finding C1 (conf/experiment/findings_layers.yaml): every fine-tuning depth of the study against the pretrained
+# model (the shipped one), on test trajectories of the materials the study fine-tuned on (box plots, table, energy
+# curves). python analyze.py analysis=findings_layers material=[20,35,40]
+name: materials
+methods:
+  pretrained: shipped
+study_dir: ${paths.log_dir}/studies/findings_layers_${scale.name}
+# label -> point of the study ({prefix}: the preset's point_prefix, {m}: the material)
+study_methods:
+  first 1: finetune_l1_{prefix}{m}
+  first 2: finetune_l2_{prefix}{m}
+  first 3: finetune_l3_{prefix}{m}
+  first 5: finetune_l5_{prefix}{m}
+  first 10: finetune_l10_{prefix}{m}
+  block 5 alone: finetune_b4_{prefix}{m}
+  block 10 alone: finetune_b9_{prefix}{m}
+split: test
+per_material: 3
+max_frames: null
+one_step_frames: 16
+horizon: 100
+qualitative_material: null
+times: [0.5, 1.0, 2.0, 3.0]
