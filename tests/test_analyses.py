@@ -142,3 +142,24 @@ def test_timing_table_reads_the_runs_and_times_mpm_against_gns(runs, tmp_path):
     assert t["frames"] == 15 and t["mpm_s"] > 0 and t["gns_s"] > 0
     text = (tmp_path / "timing.md").read_text()
     assert "Device:" in text and "| MPM (ground truth) | 15 |" in text
+
+
+def test_materials_analysis_passes_the_wall_projection_to_every_rollout(runs, tmp_path, monkeypatch):
+    """analysis.wall_projection=true (the findings' presets): each rollout clamps into the box; default off."""
+    import matgns.workflows.per_material as per_material
+
+    tmp, ckpt = runs
+    seen = []
+    real = per_material.rollout
+
+    def spy(*args, **kwargs):
+        seen.append(kwargs.get("wall_projection"))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(per_material, "rollout", spy)
+    common = [f"analysis.methods={{pretrained: {ckpt['pretrain']}}}", "analysis=materials", "material=[20,40]",
+              "analysis.per_material=1", "analysis.one_step_frames=2", "analysis.horizon=5"]  # fmt: skip
+    analyze(tmp, *common, f"paths.output_dir={tmp_path / 'plain'}")
+    assert seen == [False, False]
+    rows = analyze(tmp, *common, "analysis.wall_projection=true", f"paths.output_dir={tmp_path / 'walls'}")["rows"]
+    assert seen[2:] == [True, True] and all(r["failed_at_step"] is None for r in rows)

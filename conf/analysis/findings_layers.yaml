@@ -21,3 +21,6 @@ one_step_frames: 16
 horizon: 100
 qualitative_material: null
 times: [0.5, 1.0, 2.0, 3.0]
+# the cpu-scale pretrained model pushes particles through the walls (README "A usable cpu-scale GNS"): clamp them
+# into the box, so every model is compared over the whole 1 s; survived_steps without it are in evaluate.py's runs
+wall_projection: true

@@ -19,3 +19,6 @@ one_step_frames: 16
 horizon: 100             # rollout_mse_first: the MSE over the first steps every compared rollout must reach
 qualitative_material: null   # the trajectory of the qualitative figure (null: the first extrapolated one)
 times: [0.5, 1.0, 2.0, 3.0]  # t / tau_c of its panels
+# true: predicted positions clamped into the box each step (evaluate.py's wall_projection), so rollouts that push
+# particles through a wall are compared over the whole trajectory instead of stopping there
+wall_projection: false

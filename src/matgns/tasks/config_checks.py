@@ -625,5 +625,7 @@ def _analyze(cfg: DictConfig) -> None:
     split = str(cfg.analysis.get("split", "test"))
     if split not in SPLITS:
         raise ConfigError(f"analysis.split={split!r}; allowed: {', '.join(SPLITS)}")
+    if not isinstance(cfg.analysis.get("wall_projection", False), bool):
+        raise ConfigError(f"analysis.wall_projection={cfg.analysis.wall_projection!r}; allowed: true or false")
     if _plan_is_dataset(cfg, dataset_dir):
         check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [split], cfg.data.name)

@@ -139,7 +139,8 @@ def run_materials(cfg: DictConfig) -> dict:
         item = loader.dataset(module, split, n)[t["index"]]
         row = {"method": label, "trajectory": t["name"], "material": t["value"], "category": t["category"]}
         rows.append(row | evaluate_trajectory(module.gns, item, int(cfg.analysis.one_step_frames),
-                                              int(cfg.analysis.horizon)))  # fmt: skip
+                                              int(cfg.analysis.horizon),
+                                              bool(cfg.analysis.get("wall_projection", False))))  # fmt: skip
     items = {t["name"]: reference[t["index"]] for t in trajectories}
     qualitative = _qualitative_trajectory(cfg, trajectories)
     out = Path(cfg.paths.output_dir)

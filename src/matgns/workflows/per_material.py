@@ -48,16 +48,20 @@ def categorise(value: Any, source: Sequence, interpolated: Sequence, extrapolate
     return "other"
 
 
-def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int, horizon: int = 100) -> dict[str, Any]:
+def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int, horizon: int = 100,
+                        wall_projection: bool = False) -> dict[str, Any]:  # fmt: skip
     """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures.
 
     A rollout stops when a particle leaves the box, so ``rollout_mse`` of two methods may average different
     numbers of steps; ``rollout_mse_first`` (the first ``horizon`` steps, NaN if the rollout stopped before)
-    and ``survived_steps`` compare like with like."""
+    and ``survived_steps`` compare like with like. ``wall_projection``: predicted positions are clamped into the
+    box each step (``rollout``), so a model that pushes particles through a wall is still compared over the whole
+    trajectory."""
     positions, types = traj["positions"], traj["particle_type"]
     material = traj["material"][None] if traj["material"].numel() else None
     length = model.config.input_sequence_length
-    result = rollout(model, positions, types, torch.zeros(positions.shape[1], dtype=torch.long), material)
+    result = rollout(model, positions, types, torch.zeros(positions.shape[1], dtype=torch.long), material,
+                     wall_projection=wall_projection)  # fmt: skip
     pred, truth, types_np = result.positions.numpy(), positions.numpy(), types.numpy()
     row: dict[str, Any] = trajectory_metrics(pred, truth, length, types_np)
     row["survived_steps"] = len(pred) - length
