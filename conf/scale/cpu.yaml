@@ -35,8 +35,11 @@ train:
   lr: 1.0e-3
   decay_steps: 11000
   max_steps: 11000
-  adapt_batch_size: 8    # model=finetune / film (loader.batch_size via model.batch_size)
-  adapt_max_steps: 2000  # fine-tuning and FiLM start from a pretrained model (the paper: 25 vs 780 epochs)
+  # Fine-tuning and FiLM start from a pretrained model: 1,500 steps of 2 graphs = 3,000 samples, 3.4 % of the
+  # pretraining's 88,000 (the paper: 25 epochs against 780, 3.2 %). Measured, FiLM on data=cohesion from the shipped
+  # model: 7.5 min, validation one-step error 0.119 against 0.110 for 2,000 steps of 8 (23.3 min).
+  adapt_batch_size: 2    # model=finetune / film (loader.batch_size via model.batch_size)
+  adapt_max_steps: 1500
   val_check_interval: 1000
   checkpoint_every_n_steps: 250   # ~70 s of training here; a 5 MB file
   rollout_steps: 100
