@@ -64,7 +64,8 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
     """
     mask = particle_type != KINEMATIC_TYPE
     moving = predicted[input_length:, mask]
-    inside = ((moving >= bounds[:, 0]) & (moving <= bounds[:, 1])).all(axis=-1)
+    outside = np.stack([moving < bounds[:, 0], moving > bounds[:, 1]], axis=-1)  # [T, N, D, 2]: below / above
+    inside = ~outside.any(axis=(-2, -1))
     full = len(predicted) >= len(truth)
     runout_t, height_t = runout_and_height(truth, particle_type)
     runout_p, height_p = runout_and_height(predicted, particle_type)
@@ -73,7 +74,7 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
            "in_box_fraction": float(inside.mean()) if inside.size else 1.0, "in_box": float(inside.all()),
            "runout_error_end": float(abs(runout_p[-1] - runout_t[-1]) / runout_t[0]) if full else nan,
            "height_error_end": float(abs(height_p[-1] - height_t[-1]) / height_t[0]) if full else nan}  # fmt: skip
-    out |= first_exit(moving, bounds)
+    out |= first_exit(outside)
     for name, baseline in baseline_rollouts(truth, input_length).items():
         out[f"{name}_mse"] = trajectory_metrics(baseline, truth, input_length, particle_type)["rollout_mse"]
     return out
@@ -84,17 +85,15 @@ def wall_names(dim: int) -> list[str]:
     return [f"{axis}_{side}" for axis in "xyz"[:dim] for side in ("low", "high")]
 
 
-def first_exit(moving: np.ndarray, bounds: np.ndarray) -> dict[str, Any]:
-    """Where a rollout first leaves the box: ``first_exit_step`` (1-based predicted step; NaN if never) and
-    ``exit_walls`` (the walls crossed at that step, e.g. ``x_low`` or ``x_low+y_low``; '' if never)."""
-    if not moving.size:
-        return {"first_exit_step": float("nan"), "exit_walls": ""}
-    outside = np.stack([moving < bounds[:, 0], moving > bounds[:, 1]], axis=-1)  # [T, N, D, 2]
-    steps = np.flatnonzero(outside.any(axis=(1, 2, 3)))
+def first_exit(outside: np.ndarray) -> dict[str, Any]:
+    """Where a rollout first leaves the box, from ``outside`` [T, N, D, 2] (below / above each axis' bounds):
+    ``first_exit_step`` (1-based predicted step; NaN if never) and ``exit_walls`` (the walls crossed at that step,
+    e.g. ``x_low`` or ``x_low+y_low``; '' if never)."""
+    steps = np.flatnonzero(outside.any(axis=(1, 2, 3))) if outside.size else np.empty(0, dtype=int)
     if not steps.size:
         return {"first_exit_step": float("nan"), "exit_walls": ""}
     crossed = outside[steps[0]].any(axis=0).reshape(-1)  # [D * 2] in wall_names order
-    names = wall_names(moving.shape[-1])
+    names = wall_names(outside.shape[-2])
     return {"first_exit_step": float(steps[0] + 1), "exit_walls": "+".join(n for n, c in zip(names, crossed) if c)}
 
 
