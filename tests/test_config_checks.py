@@ -240,6 +240,33 @@ def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp
     assert len(analysis.study_methods) == 7
 
 
+@pytest.mark.parametrize(("study", "data", "methods"), [
+    ("findings_friction", "friction", {"finetune", "film", "baseline"}),
+    ("findings_cohesion", "cohesion", {"film", "baseline"}),
+])  # fmt: skip
+def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_name_every_point(tmp_path, study, data,
+                                                                                            methods):
+    """experiment=findings_friction / findings_cohesion (C4, C5): valid runs from the shipped model, the baseline's
+    stage 1 the shipped model too; the analysis preset reads each point of its study (and C1's fine-tunings)."""
+    base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+    seen = set()
+    for overrides in points.values():
+        cfg = compose_cfg("train", tmp_path, f"experiment={study}", *overrides)
+        validate_config(cfg, "train")
+        assert cfg.data.name == data and "shipped" in (cfg.model.get("pretrained"),
+                                                       cfg.model.get("stage1", {}).get("pretrained"))
+        seen.add(cfg.model.method)
+    assert seen == methods
+    analysis = compose_cfg("analyze", tmp_path, f"analysis={study}", f"data={data}").analysis
+    folders = [p for spec in analysis.methods.values() for p in (spec.values() if hasattr(spec, "values") else [spec])]
+    ours = {Path(p).name for p in folders if f"/{study}_cpu/" in p}
+    assert ours == set(points) and analysis.methods.pretrained == "shipped"
+    layers = compose_cfg("train", tmp_path, "experiment=findings_layers", hydra_config=True).hydra.sweeper.points
+    c1 = set(expand_points(OmegaConf.to_container(layers, resolve=True)))
+    assert {Path(p).name for p in folders if "/findings_layers_cpu/" in p} <= c1
+
+
 # ----------------------------------------------------------------------------------------- checkpoint mismatches
 
 
@@ -256,6 +283,19 @@ def test_fine_tuning_from_a_checkpoint_of_another_architecture_is_refused_early(
     assert f"model.pretrained={ckpt}" in text and key in text and f"{ours} here, {theirs} in the checkpoint" in text
     validate_config(compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1",
                                 f"model.pretrained={fake_checkpoint(tmp_path / 'same.ckpt')}"), "train")  # fmt: skip
+
+
+@pytest.mark.parametrize(("sizes", "key", "ours", "theirs"), [
+    ({"latent": 32}, "model.net.latent_dim", "16", "32"),
+    ({"method": "film", "film": {"blocks": 1, "kappa_dim": 1}}, "model.method", "'pretrain'", "'film'"),
+])  # fmt: skip
+def test_a_baseline_stage_1_stand_in_of_another_architecture_is_refused_early(tmp_path, sizes, key, ours, theirs):
+    base = [*TINY, "model=baseline", "data=friction"]
+    ckpt = fake_checkpoint(tmp_path / "other.ckpt", **sizes)
+    text = message(compose_cfg("train", tmp_path, *base, f"model.stage1.pretrained={ckpt}"), "train")
+    assert f"model.stage1.pretrained={ckpt}" in text and key in text and f"{ours} here, {theirs} in the" in text
+    validate_config(compose_cfg("train", tmp_path, *base,
+                                f"model.stage1.pretrained={fake_checkpoint(tmp_path / 'same.ckpt')}"), "train")
 
 
 def test_film_from_a_film_checkpoint_of_other_conditioner_sizes_is_refused(tmp_path):

@@ -251,6 +251,36 @@ def test_baseline_trains_two_stages_and_resumes_without_redoing_them(tmp_path):
     assert set(resumed) == set(whole) and all(torch.equal(resumed[k], whole[k]) for k in whole)
 
 
+def test_a_pretrained_model_stands_in_for_the_baselines_stage_1_predicting_what_it_predicts(trained, tmp_path):
+    """model.stage1.pretrained: no stage 1 is trained; stage 2 starts from the pretrained network with zero weight on
+    the material input, so before any step it predicts exactly what the pretrained model does, at every material."""
+    from matgns.lit.checkpoints import load_module, load_pretrained_adding_material_input
+
+    _, pre = trained
+    overrides = ["model=baseline", "data=friction", "logger=csv", f"model.stage1.pretrained={pre['last_checkpoint']}",
+                 "model.max_steps=2", "scale.train.checkpoint_every_n_steps=2"]  # fmt: skip
+    result = run_train(compose_train(tmp_path, *overrides))
+    run = Path(result["output_dir"])
+    assert not (run / "stage1").exists() and result["stage"] == "stage2" and result["global_step"] == 2
+    assert result["initialized_from"] == pre["last_checkpoint"]
+    assert result["initialized_from_kind"] == "model.stage1.pretrained"
+
+    baseline = load_module(result["last_checkpoint"]).eval()  # the architecture, re-initialised from the pretraining
+    load_pretrained_adding_material_input(baseline, pre["last_checkpoint"])
+    pretrained = load_module(pre["last_checkpoint"]).gns.eval()
+    assert baseline.gns.config.material_dim == 1 and pretrained.config.material_dim == 0
+    torch.manual_seed(0)
+    seq = 0.3 + 0.4 * torch.rand(40, 6, 2)
+    types, batch = torch.full((40,), 6), torch.zeros(40, dtype=torch.long)
+    with torch.no_grad():
+        want = pretrained(seq, types, batch)
+        for kappa in (-3.0, 0.0, 7.5):
+            got = baseline.gns(seq, types, batch, material=torch.tensor([[kappa]]))
+            torch.testing.assert_close(got, want, rtol=0, atol=0)
+    with pytest.raises(ValueError, match="does not widen by the 1 material input"):
+        load_pretrained_adding_material_input(baseline, result["last_checkpoint"])  # it has the material input already
+
+
 def test_update_magnitude_callback_logs_where_a_fine_tuning_moves(trained, tmp_path):
     """ablation.layers=1: all of the update is in block 0, and it grows from zero."""
     import csv

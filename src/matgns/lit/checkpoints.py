@@ -193,6 +193,32 @@ def load_pretrained(module, checkpoint: str | Path) -> None:
                          f"unexpected {unexpected[:5]} (same model sizes and dataset dimensions are required)")
 
 
+def load_pretrained_adding_material_input(module, checkpoint: str | Path) -> None:
+    """Copy a pretraining checkpoint (no material input) into a network that appends the material to every
+    node's input (``model=baseline``), with zero weight on the material columns of the node encoder's layer 1.
+
+    The result predicts exactly what the pretrained model predicts, whatever the material: what a stage 1 trained
+    to convergence on the one pretraining material may be (there the material input is a constant, which a bias
+    absorbs), without training it again (``model.stage1.pretrained``; README "Adapting to new materials").
+    """
+    state = load_state(checkpoint)
+    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
+    key = "node_encoder.linears.0.weight"
+    ours = module.gns.state_dict()[key]
+    theirs = weights.get(key)
+    added = int(module.gns.config.material_dim)
+    if theirs is None or theirs.shape[0] != ours.shape[0] or theirs.shape[1] + added != ours.shape[1]:
+        got = None if theirs is None else tuple(theirs.shape)
+        raise ValueError(f"pretrained={checkpoint}: node encoder layer 1 of shape {got} does not widen by the "
+                         f"{added} material input(s) to this network's {tuple(ours.shape)} (a checkpoint without "
+                         f"a material input, of the same model sizes and dataset dimensions, is required)")  # fmt: skip
+    weights[key] = torch.cat([theirs, theirs.new_zeros(theirs.shape[0], added)], dim=1)
+    try:
+        module.gns.load_state_dict(weights, strict=True)
+    except RuntimeError as err:  # missing, unexpected or misshapen weights
+        raise ValueError(f"pretrained={checkpoint} does not match this architecture: {err}") from err
+
+
 # ----------------------------------------------------------------------------------------------------- write
 def write_shipped(source: str | Path, target: str | Path, card: Mapping[str, Any]) -> Path:
     """A training checkpoint reduced to what a pretrained model is (``SHIPPED_KEYS``: weights, the normalisation

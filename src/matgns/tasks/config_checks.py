@@ -531,6 +531,18 @@ def _train(cfg: DictConfig) -> None:
         _require_match("model.pretrained", path, pairs, "a checkpoint of the same model sizes, trained on a dataset "
                        "of the same dim, connectivity radius (the scale's connectivity_radius) and frame interval "
                        "(the scale's frame_dt)")  # fmt: skip
+    stand_in = cfg.model.stage1.get("pretrained") if "stage1" in cfg.model else None
+    if stand_in not in (None, "", "null"):  # the baseline's stage 1 replaced by a pretraining checkpoint
+        path = _resolve_ckpt(stand_in, cfg, "pretrain", "model.stage1.pretrained", shipped_fallback=True)
+        hparams = _load_hparams(path, "model.stage1.pretrained")
+        plain = build_net_config(cfg, facts, 0)  # the checkpoint has no material input; the baseline adds it
+        pairs = _net_pairs(plain, hparams, facts)
+        theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
+        if method_class(theirs["method"]).adds_modules:
+            pairs.append(("model.method (one without added modules)", "pretrain", theirs["method"]))
+        _require_match("model.stage1.pretrained", path, pairs, "a checkpoint without a material input (e.g. "
+                       "model=gns) of the same model sizes, trained on a dataset of the same dim and connectivity "
+                       "radius")  # fmt: skip
     resume = _resume_checkpoint(cfg) if cls.stages == 1 else None  # a staged run resumes as a whole
     if resume is not None:
         key, path = resume

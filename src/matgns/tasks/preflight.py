@@ -139,7 +139,7 @@ def targets_for(cfg: DictConfig, task: str) -> list[Target]:
     out = [Target(run_dir, run_key, LOG_MARGIN, "run folder"),
            Target(ckpt_dir, f"{run_key} (checkpoints go to its checkpoints/)", checkpoint_bytes(cfg), "checkpoints")]
     datasets = [(cfg.data, dataset_dir)]
-    if staged and "stage1" in cfg.model:
+    if staged and "stage1" in cfg.model and cfg.model.stage1.get("pretrained") in (None, "", "null"):
         source = cfg.model.stage1.data
         datasets.append((source, Path(cfg.paths.data_dir) / f"{source.name}_{cfg.scale.name}"))
     if cfg.get("generate_if_missing", True):

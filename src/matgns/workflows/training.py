@@ -19,7 +19,8 @@ from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import file_lock, write_json
 from matgns.lit import method_class
-from matgns.lit.checkpoints import AtomicCheckpointIO, load_pretrained, stage_checkpoint
+from matgns.lit.checkpoints import (AtomicCheckpointIO, find_checkpoint, load_pretrained,
+                                   load_pretrained_adding_material_input, stage_checkpoint)
 from matgns.rollout import rollout
 from matgns.workflows import generation
 from matgns.workflows.callbacks import ValidateAtEnd
@@ -291,56 +292,75 @@ def train_baseline(cfg: DictConfig, run_dir: Path, build_datamodule) -> dict:
     """The paper's sequential multi-task baseline: stage 1 on the pretraining material, stage 2 on all source
     materials, material appended to the node input in both (normalised on the stage-2 source values).
 
+    ``model.stage1.pretrained`` (a pretraining checkpoint) stands in for stage 1 instead of training it.
     Resumable: a rerun in the same ``run_dir`` (``ckpt_path=last`` picks the newest baseline run) skips a finished
     stage 1, resumes an interrupted stage from its ``last.ckpt``, and starts stage 2 from stage 1's best weights.
     """
-    from lightning.pytorch.callbacks import EarlyStopping
-
     keys = material_keys(cfg)
     if not keys:
         raise ValueError("model=baseline needs material_keys (from the data preset, e.g. data=friction)")
     target_dir = Path(cfg.dataset_dir)
-    source_data = cfg.model.stage1.data
-    source_dir = Path(cfg.paths.data_dir) / f"{source_data.name}_{cfg.scale.name}"
     ensure_dataset(cfg, cfg.data, target_dir)
-    ensure_dataset(cfg, source_data, source_dir)
     target = build_datamodule(cfg, target_dir, material_keys=keys)
     target.setup("fit")  # fits the material normalisation on the source materials
-    norm = target.material_normalization
-    source = build_datamodule(cfg, source_dir, norm, material_keys=keys, materials=None, n_per_material=None)
-    source.setup("fit")
-    if source.metadata["dim"] != target.metadata["dim"] or source.metadata["bounds"] != target.metadata["bounds"]:
-        raise ValueError(f"baseline stages need the same dim and bounds: {source_dir} vs {target_dir}")
-
-    stage1_dir, stage2_dir = run_dir / "stage1", run_dir / "stage2"
-    stage1 = finished(stage1_dir)
-    if stage1 is None:
-        module = build_module(cfg, target, keys)
-        stop = EarlyStopping(monitor="val/rollout_mse", mode="min", patience=int(cfg.model.stage1.patience),
-                             min_delta=float(cfg.model.stage1.min_delta), check_on_train_epoch_end=False)  # fmt: skip
-        stage1 = fit_stage(cfg, module, source, stage1_dir, resume=stage_checkpoint(stage1_dir), stage="stage1",
-                           max_steps=int(cfg.model.stage1.max_steps), extra_callbacks=[stop])  # fmt: skip
-        stage1["converged"] = stop.wait_count >= stop.patience  # early-stopped, not out of steps
-        if stage1["global_rank"] == 0:
-            write_json(stage1_dir / SUMMARY_FILE, stage1)
-        log.info("stage 1 (%s) ended after %d steps (%s)", source_dir.name, stage1["global_step"],
-                 "converged" if stage1["converged"] else "step budget")  # fmt: skip
+    stage2_dir = run_dir / "stage2"
+    stand_in = cfg.model.stage1.get("pretrained")
+    if stand_in in (None, "", "null"):
+        stage1 = _baseline_stage1(cfg, target, keys, run_dir / "stage1", build_datamodule)
+        start = stage1["best_checkpoint"] or stage1["last_checkpoint"]
+        kind = "best" if stage1["best_checkpoint"] else "last"
     else:
-        log.info("stage 1 already finished (%d steps): %s", stage1["global_step"], stage1_dir)
+        start = find_checkpoint(stand_in, cfg.paths.log_dir, "pretrain", shipped_fallback=True)
+        stage1 = {"pretrained": start, "global_step": 0, "wall_time_s": 0.0, "converged": None,
+                  "best_checkpoint": "", "last_checkpoint": ""}  # fmt: skip
+        kind = "model.stage1.pretrained"
+        log.info("stage 1 not trained: model.stage1.pretrained=%s (%s) stands in for it, with zero weight on the "
+                 "material input (model.stage1.max_steps and patience unused)", stand_in, start)  # fmt: skip
     module = build_module(cfg, target, keys)
     resume = stage_checkpoint(stage2_dir)
-    start = stage1["best_checkpoint"] or stage1["last_checkpoint"]
     if resume is None and not start:
-        raise RuntimeError(f"stage 1 in {stage1_dir} wrote no checkpoint to start stage 2 from (no validation and no "
-                           f"last.ckpt: scale.train.checkpoint_every_n_steps > model.stage1.max_steps?)")  # fmt: skip
-    if resume is None:
+        raise RuntimeError(f"stage 1 in {run_dir / 'stage1'} wrote no checkpoint to start stage 2 from (no "
+                           f"validation and no last.ckpt: scale.train.checkpoint_every_n_steps > "
+                           f"model.stage1.max_steps?)")  # fmt: skip
+    if resume is None and kind == "model.stage1.pretrained":
+        load_pretrained_adding_material_input(module, start)
+    elif resume is None:
         load_pretrained(module, start)
-        if stage1["best_checkpoint"]:
+        if kind == "best":
             log.info("stage 2 starts from stage 1's best checkpoint %s", start)
         else:
             log.warning("stage 2 starts from stage 1's LAST checkpoint %s: stage 1 wrote no best one (no validation "
                         "with the %s monitor)", start, stage1.get("monitor"))  # fmt: skip
     stage2 = fit_stage(cfg, module, target, stage2_dir, resume=resume, stage="stage2",
-                       info={"initialized_from": start,
-                             "initialized_from_kind": "best" if stage1["best_checkpoint"] else "last"})  # fmt: skip
+                       info={"initialized_from": start, "initialized_from_kind": kind})
     return {"stage1": stage1, "stage2": stage2, "module": module, "datamodule": target}
+
+
+def _baseline_stage1(cfg: DictConfig, target, keys: list[str], stage1_dir: Path, build_datamodule) -> dict:
+    """Stage 1 of the baseline on ``model.stage1.data`` until validation stops improving (or read the summary of
+    a finished one); the material normalisation is the target's (stage 2's sources)."""
+    from lightning.pytorch.callbacks import EarlyStopping
+
+    source_data = cfg.model.stage1.data
+    source_dir = Path(cfg.paths.data_dir) / f"{source_data.name}_{cfg.scale.name}"
+    ensure_dataset(cfg, source_data, source_dir)
+    source = build_datamodule(cfg, source_dir, target.material_normalization, material_keys=keys, materials=None,
+                              n_per_material=None)  # fmt: skip
+    source.setup("fit")
+    if source.metadata["dim"] != target.metadata["dim"] or source.metadata["bounds"] != target.metadata["bounds"]:
+        raise ValueError(f"baseline stages need the same dim and bounds: {source_dir} vs {target.dataset_dir}")
+    stage1 = finished(stage1_dir)
+    if stage1 is not None:
+        log.info("stage 1 already finished (%d steps): %s", stage1["global_step"], stage1_dir)
+        return stage1
+    module = build_module(cfg, target, keys)
+    stop = EarlyStopping(monitor="val/rollout_mse", mode="min", patience=int(cfg.model.stage1.patience),
+                         min_delta=float(cfg.model.stage1.min_delta), check_on_train_epoch_end=False)  # fmt: skip
+    stage1 = fit_stage(cfg, module, source, stage1_dir, resume=stage_checkpoint(stage1_dir), stage="stage1",
+                       max_steps=int(cfg.model.stage1.max_steps), extra_callbacks=[stop])  # fmt: skip
+    stage1["converged"] = stop.wait_count >= stop.patience  # early-stopped, not out of steps
+    if stage1["global_rank"] == 0:
+        write_json(stage1_dir / SUMMARY_FILE, stage1)
+    log.info("stage 1 (%s) ended after %d steps (%s)", source_dir.name, stage1["global_step"],
+             "converged" if stage1["converged"] else "step budget")  # fmt: skip
+    return stage1

@@ -1,0 +1,18 @@
+# Finding C5 (conf/experiment/findings_cohesion.yaml): FiLM (blocks 1-5), the multi-task baseline and the
+# pretrained (shipped) model on the test trajectories of every cohesion: sources, interpolated 0.625 / 1.125 and
+# extrapolated 0.375 / 1.375 kPa. python analyze.py analysis=findings_cohesion
+name: materials
+methods:
+  pretrained: shipped
+  FiLM: ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film
+  baseline: ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline
+study_dir: null
+study_methods: {}
+split: test
+per_material: 3
+max_frames: null
+one_step_frames: 16
+horizon: 100
+qualitative_material: null
+times: [0.5, 1.0, 2.0, 3.0]
+wall_projection: true

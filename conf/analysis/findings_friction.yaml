@@ -1,0 +1,24 @@
+# Finding C4 (conf/experiment/findings_friction.yaml): FiLM, the first-block fine-tunings (one per source angle,
+# evaluated on their own angle), the multi-task baseline and the pretrained (shipped) model on the test
+# trajectories of every friction angle: sources, interpolated 22.5 / 37.5 and extrapolated 17.5 / 42.5 deg (box
+# plots, table, energy curves). python analyze.py analysis=findings_friction
+name: materials
+methods:
+  pretrained: shipped
+  first block:
+    20: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi20
+    25: ${paths.log_dir}/studies/findings_friction_${scale.name}/finetune_l1_phi25
+    35: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi35
+    40: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi40
+  FiLM: ${paths.log_dir}/studies/findings_friction_${scale.name}/film
+  baseline: ${paths.log_dir}/studies/findings_friction_${scale.name}/baseline
+study_dir: null
+study_methods: {}
+split: test
+per_material: 3
+max_frames: null
+one_step_frames: 16
+horizon: 100
+qualitative_material: null
+times: [0.5, 1.0, 2.0, 3.0]
+wall_projection: true     # as analysis=findings_layers: every model compared over the whole 1 s
