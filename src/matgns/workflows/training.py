@@ -19,8 +19,13 @@ from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import file_lock, write_json
 from matgns.lit import method_class
-from matgns.lit.checkpoints import (AtomicCheckpointIO, find_checkpoint, load_pretrained,
-                                   load_pretrained_adding_material_input, stage_checkpoint)
+from matgns.lit.checkpoints import (
+    AtomicCheckpointIO,
+    find_checkpoint,
+    load_pretrained,
+    load_pretrained_adding_material_input,
+    stage_checkpoint,
+)
 from matgns.rollout import rollout
 from matgns.workflows import generation
 from matgns.workflows.callbacks import ValidateAtEnd
