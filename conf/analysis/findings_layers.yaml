@@ -18,7 +18,7 @@ split: test
 per_material: 3
 max_frames: null
 one_step_frames: 16
-horizon: 100
+horizon: 95               # a whole cpu-scale trajectory: 100 frames, 6 of them inputs (paper scale: set it)
 qualitative_material: null
 times: [0.5, 1.0, 2.0, 3.0]
 # the cpu-scale pretrained model pushes particles through the walls (README "A usable cpu-scale GNS"): clamp them
