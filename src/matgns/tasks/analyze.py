@@ -4,6 +4,7 @@ FiLM PCA, timing), each writing its tables and plots into the run folder."""
 from __future__ import annotations
 
 import logging
+import time
 from pathlib import Path
 
 from omegaconf import DictConfig
@@ -19,8 +20,16 @@ log = logging.getLogger("matgns")
 
 
 def run_analyze(cfg: DictConfig) -> dict:
-    """Dispatch ``cfg.analysis.name``; each analysis writes its tables and plots into the run folder."""
+    """Dispatch ``cfg.analysis.name``; each analysis writes its tables and plots into the run folder. The last log
+    line gives its wall time (benchmarks/findings.py reads it)."""
     validate_config(cfg, "analyze")
+    start = time.perf_counter()
+    result = _run(cfg)
+    log.info("analysis=%s done in %.1f s", cfg.analysis.name, time.perf_counter() - start)
+    return result
+
+
+def _run(cfg: DictConfig) -> dict:
     name = cfg.analysis.name
     if name == "sensitivity":
         pre = resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", shipped_fallback=True)
