@@ -12,6 +12,20 @@ defaults:
   - optional experiment: null
 
 task_name: invert
+# The forward model each trial value is scored with: gns (the checkpoint's conditioned GNS, the paper) | mpm (the
+# MPM itself: the target's own scene rebuilt from the dataset plan and simulated at each trial value, the
+# reference without surrogate error; `python invert.py forward=mpm data=cohesion material=1125 methods=[bo]`).
+# forward=mpm reads no checkpoint (ckpt_path unused), allows only methods=[bo] (the MPM gives no gradient) and a
+# dataset target (target_file=null); the landscape works (one simulation per point: landscape_points=0 to skip).
+# The MPM runs on `device` (cpu reproduces a dataset generated on the CPU bit for bit).
+forward: gns
+mpm_forward:
+  # dataset: simulate the target among its generation batch (the solver adapts one time step to the fastest
+  # particle of a batch, so only the batch reproduces the stored target exactly; batch_size x the cost of one
+  # scene) | solo: the target's scene alone (another time-step history: on data/cohesion_cpu, test/traj_00000 at
+  # its own 375 Pa ends up to 3.7 cm off its stored last frame)
+  batch: dataset
+  batch_size: 4            # the generation's batch_size (generate.py batch_size, train.py generation.batch_size)
 # A checkpoint path, a run folder, or `last` / `best` for the newest last.ckpt / best-*.ckpt of `ckpt_task`.
 ckpt_path: best
 ckpt_task: film          # film | baseline (the methods with a material input)
@@ -24,7 +38,7 @@ target_index: 0
 target_file: null
 allow_pickle: false      # reference .npz files store pickled tuples (see the README)
 # Which of the checkpoint's material keys to invert (null: its only one; with several, the others are held at the
-# target's true values).
+# target's true values). forward=mpm: one of data.material_keys (the others stay as the target's planned material).
 parameter: null
 # The search range in the preset's units: cohesion in Pa, friction angle in degrees. null: priors[<material key>].
 prior: null
@@ -47,5 +61,5 @@ gradient:
   init: null               # starting value (preset's units); null: the prior's midpoint
   checkpoint: true         # torch.utils.checkpoint per rollout step: memory of one step instead of the horizon's
 landscape_points: 15       # the objectives on an even grid of the prior (0: none)
-device: cpu                # cpu | cuda | auto
+device: cpu                # cpu | cuda | auto (forward=mpm: the MPM solver's device)
 progress: true

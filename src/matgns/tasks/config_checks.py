@@ -606,6 +606,8 @@ def _invert(cfg: DictConfig) -> None:
     from_dataset = not cfg.get("target_file")
     if from_dataset and _plan_is_dataset(cfg, dataset_dir):
         check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
+    if str(cfg.get("forward", "gns")) == "mpm":  # the MPM forward reads no checkpoint; its scene is checked later
+        return
     if cfg.ckpt_path in (None, "", "null"):
         raise ConfigError("ckpt_path=None; allowed: a checkpoint path, a run folder, last or best")
     path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task), "ckpt_path")

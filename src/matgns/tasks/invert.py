@@ -1,8 +1,10 @@
-"""``python invert.py``: infer a target trajectory's material parameter with a conditioned checkpoint."""
+"""``python invert.py``: infer a target trajectory's material parameter with a conditioned checkpoint, or
+(``forward=mpm``) with the MPM itself as the forward model (the reference without surrogate error)."""
 
 from __future__ import annotations
 
 import logging
+import time
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +18,9 @@ from matgns.tasks.preflight import preflight
 from matgns.workflows.inverse import (
     METHODS,
     InverseProblem,
+    MPMInverseProblem,
+    Parameter,
+    TargetObjective,
     bayesian_optimize,
     check_model,
     check_prior,
@@ -24,6 +29,8 @@ from matgns.workflows.inverse import (
     landscape,
     load_target,
     make_parameter,
+    mpm_forward,
+    mpm_parameter,
     report_markdown,
     report_notes,
     with_errors,
@@ -32,13 +39,44 @@ from matgns.workflows.inverse import (
 
 log = logging.getLogger("matgns")
 
+MPM_DEVICES = {"cpu": "cpu", "cuda": "cuda:0", "auto": "auto"}  # invert's `device` -> the MPM solver's
 
-def run_invert(cfg: DictConfig) -> dict[str, Any]:
-    """Infer the material parameter of a target trajectory with a conditioned checkpoint (Bayesian optimisation
-    and / or gradient descent); writes ``inverse.json``, ``inverse.md`` and plots into the run folder."""
-    validate_config(cfg, "invert")
-    preflight(cfg, "invert")  # the run folder writable, room on its disk
-    check_settings(cfg)
+
+def _plain(node: Any) -> Any:
+    return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
+
+
+def _prior(cfg: DictConfig, parameter: Parameter) -> tuple[float, float]:
+    """``prior``, else ``priors[<material key>]``, checked against the parameter's physical range."""
+    prior = cfg.prior if cfg.prior is not None else (cfg.priors or {}).get(parameter.material_key)
+    if prior is None:
+        raise ValueError(f"no prior for {parameter.material_key}: set prior=[low,high] ({parameter.unit})")
+    return check_prior(_plain(prior), parameter)
+
+
+def _true_value(target: dict[str, Any], parameter: Parameter, low: float, high: float) -> float | None:
+    true_value = target["material"].get(parameter.material_key)
+    true_value = None if true_value is None else float(true_value)
+    if true_value is not None and not low <= true_value <= high:
+        log.warning("the target's true %s %g %s lies outside the prior [%g, %g]", parameter.material_key, true_value,
+                    parameter.unit, low, high)  # fmt: skip
+    return true_value
+
+
+def _parameter_record(parameter: Parameter, low: float, high: float, normalization: list[float] | None) -> dict:
+    return {"feature": parameter.feature, "material_key": parameter.material_key, "unit": parameter.unit,
+            "normalization": normalization, "prior": [low, high]}  # fmt: skip
+
+
+def _target_record(target: dict[str, Any], problem: TargetObjective, true_value: float | None,
+                   true_kappa: float | None) -> dict:  # fmt: skip
+    return {"name": target["name"], "source": target["source"], "true_value": true_value, "true_kappa": true_kappa,
+            "frames": int(problem.positions.shape[0]), "particles": int(problem.positions.shape[1]),
+            "horizon": problem.steps, "final_frame": problem.final_frame}  # fmt: skip
+
+
+def _gns_problem(cfg: DictConfig) -> tuple[InverseProblem, dict[str, Any], float, float, float | None]:
+    """The surrogate inversion (the paper): the checkpoint's conditioned GNS rolls out each trial value."""
     ckpt = resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:
         raise ValueError("ckpt_path is required (a path, `last` or `best`)")
@@ -48,38 +86,73 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     feature = cfg.get("parameter")
     target = load_target(cfg, material, feature)
     parameter = make_parameter(material, feature, target["material"])
-    prior = cfg.prior if cfg.prior is not None else (cfg.priors or {}).get(parameter.material_key)
-    if prior is None:
-        raise ValueError(f"no prior for {parameter.material_key}: set prior=[low,high] ({parameter.unit})")
-    low, high = check_prior(OmegaConf.to_container(prior) if OmegaConf.is_config(prior) else prior, parameter)
-    true_value = target["material"].get(parameter.material_key)
-    true_value = None if true_value is None else float(true_value)
-    if true_value is not None and not low <= true_value <= high:
-        log.warning("the target's true %s %g %s lies outside the prior [%g, %g]", parameter.material_key, true_value,
-                    parameter.unit, low, high)  # fmt: skip
+    low, high = _prior(cfg, parameter)
+    true_value = _true_value(target, parameter, low, high)
     device = "cuda" if cfg.device == "auto" and torch.cuda.is_available() else ("cpu" if cfg.device == "auto" else
                                                                                  str(cfg.device))  # fmt: skip
     model = module.gns.to(device)
     horizon = None if cfg.horizon is None else int(cfg.horizon)
     problem = InverseProblem(model, target["positions"], target["particle_type"], parameter, str(cfg.objective),
                              horizon, bool(cfg.gradient.checkpoint))  # fmt: skip
-    progress = bool(cfg.progress)
+    true_kappa = None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index])
     report: dict[str, Any] = {
-        "checkpoint": str(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
-        "parameter": {"feature": parameter.feature, "material_key": parameter.material_key, "unit": parameter.unit,
-                      "normalization": [parameter.mean, parameter.std], "prior": [low, high]},
-        "target": {"name": target["name"], "source": target["source"], "true_value": true_value,
-                   "true_kappa": None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index]),
-                   "frames": int(problem.positions.shape[0]), "particles": int(problem.positions.shape[1]),
-                   "horizon": problem.steps, "final_frame": problem.final_frame},
+        "forward": "gns", "checkpoint": str(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
+        "parameter": _parameter_record(parameter, low, high, [parameter.mean, parameter.std]),
+        "target": _target_record(target, problem, true_value, true_kappa),
     }  # fmt: skip
-    log.info("inverting %s (%s) of %s in [%g, %g] with objective %s over %d steps", parameter.material_key,
-             parameter.unit, target["name"], low, high, cfg.objective, problem.steps)  # fmt: skip
+    return problem, report, low, high, true_value
+
+
+def _mpm_problem(cfg: DictConfig) -> tuple[MPMInverseProblem, dict[str, Any], float, float, float | None]:
+    """The reference inversion: the MPM simulates each trial value from the target's own scene and batch."""
+    log.info("forward=mpm: the MPM simulates every trial value from the target's own scene; ckpt_path (%s) is not "
+             "used", cfg.ckpt_path)  # fmt: skip
+    feature = cfg.get("parameter")
+    parameter = mpm_parameter(list(cfg.data.get("material_keys") or []), feature)
+    target = load_target(cfg, {}, feature)
+    settings = cfg.get("mpm_forward") or {}
+    forward = mpm_forward(_plain(cfg.data), _plain(cfg.mpm), Path(cfg.dataset_dir), str(cfg.split), target["name"],
+                          parameter.material_key, batch=str(settings.get("batch", "dataset")),
+                          batch_size=int(settings.get("batch_size", 4)), device=MPM_DEVICES[str(cfg.device)],
+                          cache_dir=Path(cfg.paths.cache_dir) / "warp")  # fmt: skip
+    low, high = _prior(cfg, parameter)
+    forward.check_prior(low, high)
+    true_value = _true_value(target, parameter, low, high)
+    horizon = None if cfg.horizon is None else int(cfg.horizon)
+    problem = MPMInverseProblem(forward, target["positions"], target["particle_type"], parameter,
+                                str(cfg.objective), horizon)  # fmt: skip
+    described = forward.describe()
+    report: dict[str, Any] = {
+        "forward": "mpm", "checkpoint": None, "model": "mpm", "objective": str(cfg.objective),
+        "device": described["device"], "parameter": _parameter_record(parameter, low, high, None),
+        "target": _target_record(target, problem, true_value, None),
+        "mpm": described | {"batch_size": None if forward.batch == "solo" else int(settings.get("batch_size", 4))},
+    }  # fmt: skip
+    log.info("forward=mpm: %s simulated %s on %s", target["name"], "alone" if forward.batch == "solo" else
+             f"in its generation batch {described['batch_members']}", described["device"])  # fmt: skip
+    return problem, report, low, high, true_value
+
+
+def run_invert(cfg: DictConfig) -> dict[str, Any]:
+    """Infer the material parameter of a target trajectory with a conditioned checkpoint, or the MPM itself
+    (``forward=mpm``), by Bayesian optimisation and / or gradient descent (GNS only); writes ``inverse.json``,
+    ``inverse.md`` and plots into the run folder."""
+    begin = time.perf_counter()
+    mpm = str(cfg.get("forward", "gns")) == "mpm"
+    validate_config(cfg, "invert")  # forward=mpm: without the checkpoint checks (it reads none)
+    preflight(cfg, "invert")  # the run folder writable, room on its disk
+    check_settings(cfg)
+    problem, report, low, high, true_value = _mpm_problem(cfg) if mpm else _gns_problem(cfg)
+    parameter = problem.parameter
+    progress = bool(cfg.progress)
+    log.info("inverting %s (%s) of %s in [%g, %g] with objective %s over %d steps (forward=%s)",
+             parameter.material_key, parameter.unit, report["target"]["name"], low, high, cfg.objective,
+             problem.steps, report["forward"])  # fmt: skip
     if "bo" in cfg.methods:
         bo = bayesian_optimize(problem.evaluate, low, high, n_trials=int(cfg.bo.n_trials), seed=int(cfg.seed),
                                startup_trials=int(cfg.bo.startup_trials), progress=progress)  # fmt: skip
         report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["rollouts"]}, true_value)
-    if "gradient" in cfg.methods:
+    if "gradient" in cfg.methods:  # check_settings refuses it with forward=mpm
         g = cfg.gradient
         grad = gradient_optimize(problem.loss, low, high, init=None if g.init is None else float(g.init),
                                  optimizer=str(g.optimizer), lr=None if g.lr is None else float(g.lr),
@@ -93,6 +166,17 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
         at_truth = problem.evaluate_all(true_value)
         report["at_truth"] = at_truth["losses"]
         finals["truth"] = at_truth["final"]
+    if isinstance(problem, MPMInverseProblem):
+        if true_value is not None:
+            deviation = problem.deviation(true_value)
+            report["mpm"]["max_deviation_at_truth_m"] = deviation
+            (log.info if deviation == 0.0 else log.warning)(
+                "forward=mpm: at the true value the MPM is %g m (max) from the stored frame %d", deviation,
+                problem.final_frame)  # fmt: skip
+        runs = problem.simulations
+        report["mpm"] |= {"simulations": runs, "seconds_per_simulation": sum(r["wall_time_s"] for r in runs) /
+                          max(1, len(runs))}  # fmt: skip
+    report["wall_time_s"] = time.perf_counter() - begin
     report["notes"] = report_notes(report)
     out = Path(cfg.paths.output_dir)
     paths = write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)

@@ -11,16 +11,22 @@ searches look for the minimum inside a prior range:
 
 Both work in the parameter's physical units; kappa = (feature(value) - mean) / std with the checkpoint's
 normalisation, exactly what training fed the model.
+
+``forward=mpm`` replaces the surrogate by the MPM that made the data (``MPMInverseProblem``): the target's own
+scene is rebuilt from the dataset plan and simulated at each trial value, scored by the same objectives on the
+same frame. It is the reference of what the data allows without surrogate error (Bayesian optimisation only:
+the MPM gives no gradient).
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import math
 import time
 import warnings
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -36,12 +42,25 @@ from matgns.data.samples import MATERIAL_FEATURES, material_features
 from matgns.data.store import TrajectoryStore
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.models.film import FiLMGNS
+from matgns.models.gns import GNSConfig
+from matgns.mpm.material import MohrCoulomb
+from matgns.mpm.solver import MPMSolver, SimulationError, SolverConfig
+from matgns.mpm.warp_setup import init_warp, resolve_device
 from matgns.objectives import OBJECTIVES, make_objective
 from matgns.workflows.datamodules import build_datamodule
+from matgns.workflows.generation import TrajectorySpec, dataset_is_current, plan_batches, plan_dataset, solver_config
 
 log = logging.getLogger("matgns")
 
 METHODS = ("bo", "gradient")
+# The forward model a trial value is scored with: the conditioned GNS checkpoint (the paper) or the MPM itself.
+FORWARDS = ("gns", "mpm")
+MPM_METHODS = ("bo",)  # the MPM has no gradient in the material parameter
+# forward=mpm: the target's generation batch (the solver adapts one time step to the fastest particle of a batch,
+# so only the batch reproduces the stored target bit for bit) or the target's scene alone.
+MPM_BATCHES = ("dataset", "solo")
+# The frames a GNS rollout starts from: the compared frame is INPUT_FRAMES - 1 + horizon (the model's default).
+INPUT_FRAMES = GNSConfig.input_sequence_length
 OPTIMIZERS = ("adam", "lbfgs")
 DEFAULT_LR = {"adam": 0.05, "lbfgs": 0.1}
 
@@ -182,11 +201,7 @@ def check_target(model, positions: torch.Tensor, particle_type: torch.Tensor, ho
         raise ValueError(f"target particle {particle} at frame {frame} is at {positions[frame, particle].tolist()}, "
                          f"outside the model's bounds {bounds.tolist()} (axis {axis}, margin {margin}): the model "
                          f"was trained on another domain")  # fmt: skip
-    steps = frames - length if horizon is None else int(horizon)
-    if not 1 <= steps <= frames - length:
-        raise ValueError(f"horizon={horizon} must be 1..{frames - length} rollout steps (the target has {frames} "
-                         f"frames, {length} of them inputs)")  # fmt: skip
-    return steps
+    return compared_steps(frames, horizon, length)
 
 
 # -------------------------------------------------------------------------------------------- rollout
@@ -239,7 +254,50 @@ def differentiable_rollout(
     return torch.stack(frames)
 
 
-class InverseProblem:
+class TargetObjective:
+    """A target trajectory's compared frame and the objectives on it, whatever forward model makes a trial's frame.
+
+    The surrogate (``InverseProblem``: a GNS rollout) and the simulator (``MPMInverseProblem``) differ only in
+    ``final``; the scoring lives here once, so both forward models are judged by the same functions on the same
+    frame (``final_frame``), with ``runout_height`` normalised by the target's own first frame.
+    """
+
+    def __init__(self, positions: torch.Tensor, particle_type: torch.Tensor, parameter: Parameter, objective: str,
+                 final_frame: int):  # fmt: skip
+        if objective not in OBJECTIVES:
+            raise ValueError(f"objective={objective!r}; allowed: {', '.join(OBJECTIVES)}")
+        self.positions = positions
+        self.particle_type = particle_type
+        self.parameter = parameter
+        self.objective = objective
+        self.final_frame = int(final_frame)
+        self.mask = self.particle_type != KINEMATIC_TYPE
+        self.target = self.positions[self.final_frame][self.mask]
+        initial = self.positions[0][self.mask]
+        self.objectives = {name: make_objective(name, initial) for name in OBJECTIVES}
+
+    def final(self, value: torch.Tensor | float) -> torch.Tensor:
+        """[N, D] positions at ``final_frame`` made by the forward model at ``value`` (physical units)."""
+        raise NotImplementedError
+
+    def loss(self, value: torch.Tensor | float) -> torch.Tensor:
+        """The objective at the final frame (differentiable in a tensor ``value`` where the forward model is)."""
+        return self.objectives[self.objective](self.final(value)[self.mask], self.target)
+
+    @torch.no_grad()
+    def evaluate(self, value: float) -> float:
+        """The objective at ``value`` without a graph (Bayesian optimisation)."""
+        return float(self.loss(float(value)))
+
+    @torch.no_grad()
+    def evaluate_all(self, value: float) -> dict[str, Any]:
+        """Every objective from one forward run at ``value``, plus its final frame (landscape, overlay)."""
+        final = self.final(float(value))
+        losses = {name: float(fn(final[self.mask], self.target)) for name, fn in self.objectives.items()}
+        return {"losses": losses, "final": final.cpu().numpy()}
+
+
+class InverseProblem(TargetObjective):
     """A model, a target trajectory and an objective: the loss as a function of the physical parameter.
 
     The model is put in eval mode and its weights are frozen (only the parameter is differentiated).
@@ -251,19 +309,14 @@ class InverseProblem:
             raise ValueError(f"objective={objective!r}; allowed: {', '.join(OBJECTIVES)}")
         self.kind = check_model(model)
         device = model.bounds.device
-        self.positions = torch.as_tensor(positions, dtype=torch.float32).to(device)
-        self.particle_type = torch.as_tensor(particle_type, dtype=torch.long).to(device)
-        self.steps = check_target(model, self.positions, self.particle_type, horizon)
+        positions = torch.as_tensor(positions, dtype=torch.float32).to(device)
+        particle_type = torch.as_tensor(particle_type, dtype=torch.long).to(device)
+        self.steps = check_target(model, positions, particle_type, horizon)
         self.model = model.eval().requires_grad_(False)
-        self.parameter = parameter
-        self.objective = objective
         self.checkpoint = bool(checkpoint)
-        self.batch = torch.zeros(self.positions.shape[1], dtype=torch.long, device=device)
-        self.mask = self.particle_type != KINEMATIC_TYPE
-        self.final_frame = model.config.input_sequence_length + self.steps - 1
-        self.target = self.positions[self.final_frame][self.mask]
-        initial = self.positions[0][self.mask]
-        self.objectives = {name: make_objective(name, initial) for name in OBJECTIVES}
+        self.batch = torch.zeros(positions.shape[1], dtype=torch.long, device=device)
+        super().__init__(positions, particle_type, parameter, objective,
+                         model.config.input_sequence_length + self.steps - 1)  # fmt: skip
 
     def rollout(self, value: torch.Tensor | float) -> torch.Tensor:
         """[frames, N, D] rolled out at ``value`` (physical units) up to the objective's frame."""
@@ -271,22 +324,214 @@ class InverseProblem:
         return differentiable_rollout(self.model, self.positions, self.particle_type, self.batch, kappa, self.steps,
                                       self.checkpoint)  # fmt: skip
 
-    def loss(self, value: torch.Tensor | float) -> torch.Tensor:
-        """The objective at the final frame (differentiable in a tensor ``value``)."""
-        final = self.rollout(value)[-1][self.mask]
-        return self.objectives[self.objective](final, self.target)
+    def final(self, value: torch.Tensor | float) -> torch.Tensor:
+        return self.rollout(value)[-1]
 
-    @torch.no_grad()
+
+# ------------------------------------------------------------------------------------------- MPM forward
+
+
+@dataclass(frozen=True)
+class MPMForward:
+    """The target's own MPM set-up rebuilt from the dataset plan: the scenes simulated together (its generation
+    batch, or the target alone), the target's place among them and the solver settings of the dataset."""
+
+    specs: tuple[TrajectorySpec, ...]
+    index: int
+    config: SolverConfig
+    material_key: str
+    batch: str = "dataset"
+
+    @property
+    def spec(self) -> TrajectorySpec:
+        return self.specs[self.index]
+
+    def material(self, value: float) -> MohrCoulomb:
+        """The target's material with ``material_key`` set to ``value`` (its other properties as planned)."""
+        return replace(self.spec.material, **{self.material_key: float(value)})
+
+    def simulate(self, value: float, num_frames: int) -> tuple[np.ndarray, dict[str, Any]]:
+        """The target's positions [num_frames + 1, N, 2] at ``value`` (batch-mates at their planned materials) and
+        the solver's record of the run; raises ``SimulationError`` for a run that cannot go on."""
+        materials = [s.material for s in self.specs]
+        materials[self.index] = self.material(value)
+        solver = MPMSolver([s.scene for s in self.specs], materials, self.config)
+        frames = solver.run(num_frames=num_frames)
+        own = frames[:, solver.offsets[self.index] : solver.offsets[self.index + 1]]
+        record = {"steps_per_frame": int(solver.steps_per_frame), "dt_final": float(solver.dt),
+                  "return_mapping_fallbacks": int(solver.return_mapping_fallbacks()[self.index])}  # fmt: skip
+        return own, record
+
+    def check_prior(self, low: float, high: float) -> None:
+        """Refuse a prior whose bounds make no valid material (e.g. a friction angle below the dilatancy angle)
+        before any simulation, instead of failing at the first trial there."""
+        for bound in (low, high):
+            try:
+                self.material(bound)
+            except ValueError as err:
+                raise ValueError(f"prior=[{low}, {high}]: {self.material_key} = {bound} gives no valid material for "
+                                 f"the target's other properties ({err})") from err
+
+    def describe(self) -> dict[str, Any]:
+        """What the report records of the forward model."""
+        return {"batch": self.batch, "batch_members": [f"{s.split}/{s.name}" for s in self.specs],
+                "device": resolve_device(self.config.device), "scene": self.spec.as_dict()["scene"],
+                "material": self.spec.as_dict()["material"], "solver": self.config.as_dict()}  # fmt: skip
+
+
+def _time_history(path: Path, name: str) -> tuple[float, float, int]:
+    """(initial dt, final dt, steps per frame) the generation recorded for trajectory ``name`` of split ``path``."""
+    with TrajectoryStore(path) as store:
+        scene = store.read(name, verify=False).scene
+    return float(scene["dt"]), float(scene["dt_final"]), int(scene["steps_per_frame"])
+
+
+def mpm_forward(data: Mapping[str, Any], mpm: Mapping[str, Any], dataset_dir: Path, split: str, name: str,
+                material_key: str, *, batch: str = "dataset", batch_size: int = 4, device: str = "cpu",
+                cache_dir: Path | None = None) -> MPMForward:  # fmt: skip
+    """Rebuild target ``split/name``'s MPM set-up from the preset's plan (``plan_dataset``).
+
+    The dataset must record exactly this plan (its ``plan_sha256``), else the rebuilt scene would not be the
+    target's. With ``batch=dataset`` the target is simulated among its generation batch (consecutive
+    ``batch_size`` trajectories of the plan): the solver adapts one time step to the fastest particle of a batch,
+    so a scene alone follows another time-step history (measured on data/cohesion_cpu, test/traj_00000 at its own
+    375 Pa: alone up to 3.7 cm off its stored frame 100, in its batch 0). The batch-mates' recorded time-step
+    histories must agree with the target's, which catches a ``batch_size`` that was not the generation's.
+    """
+    if batch not in MPM_BATCHES:
+        raise ValueError(f"mpm_forward.batch={batch!r}; allowed: {', '.join(MPM_BATCHES)}")
+    dataset_dir = Path(dataset_dir)
+    meta_path = dataset_dir / "metadata.json"
+    if not meta_path.is_file():
+        raise FileNotFoundError(f"forward=mpm: {meta_path} does not exist (generate the dataset first)")
+    if json.loads(meta_path.read_text()).get("plan_sha256") is None:
+        raise ValueError(f"forward=mpm: {dataset_dir} records no generation plan (an imported dataset), so "
+                         f"there is no scene to rebuild; allowed: a generate.py dataset, or forward=gns")  # fmt: skip
+    if not dataset_is_current(data, mpm, dataset_dir):
+        raise ValueError(f"forward=mpm: {dataset_dir} was generated from another plan than data={data.get('name')!r} "
+                         f"with these mpm / scale settings, so the rebuilt scenes would not be its trajectories; "
+                         f"pass the overrides it was generated with")  # fmt: skip
+    specs = plan_dataset(data, mpm)
+    position = next((k for k, s in enumerate(specs) if (s.split, s.name) == (split, name)), None)
+    if position is None:
+        raise ValueError(f"forward=mpm: the plan of data={data.get('name')!r} has no trajectory {split}/{name}")
+    if batch == "solo":
+        members, index = [specs[position]], 0
+    else:
+        if int(batch_size) < 1:
+            raise ValueError(f"mpm_forward.batch_size={batch_size} is outside the allowed range >= 1")
+        members = plan_batches(specs, int(batch_size))[position // int(batch_size)]
+        index = position % int(batch_size)
+        histories = {f"{s.split}/{s.name}": _time_history(dataset_dir / f"{s.split}.h5", s.name) for s in members}
+        if len(set(histories.values())) > 1:
+            raise ValueError(f"mpm_forward.batch_size={batch_size}: the trajectories planned in {split}/{name}'s "
+                             f"solver batch record different time-step histories (dt, final dt, steps per frame: "
+                             f"{histories}), so the dataset was not generated in batches of {batch_size}; set "
+                             f"mpm_forward.batch_size= its generation's batch_size (generate.py batch_size, train.py "
+                             f"generation.batch_size), or mpm_forward.batch=solo")  # fmt: skip
+    init_warp(cache_dir)  # the generation's kernel cache (Warp compiles only on a first use)
+    config = replace(solver_config(mpm), device=device)
+    return MPMForward(tuple(members), index, config, material_key, batch)
+
+
+def compared_steps(frames: int, horizon: int | None, input_frames: int = INPUT_FRAMES) -> int:
+    """The rollout steps after the ``input_frames`` whose last frame the objective compares (frame
+    ``input_frames - 1 + steps``; the target's last frame when ``horizon`` is null): one rule for both forward
+    models."""
+    if frames < input_frames + 1:
+        raise ValueError(f"the target has {frames} frames; an inversion needs the {input_frames} input frames + at "
+                         f"least 1")  # fmt: skip
+    steps = frames - input_frames if horizon is None else int(horizon)
+    if not 1 <= steps <= frames - input_frames:
+        raise ValueError(f"horizon={horizon} must be 1..{frames - input_frames} rollout steps (the target has "
+                         f"{frames} frames, {input_frames} of them inputs)")  # fmt: skip
+    return steps
+
+
+class MPMInverseProblem(TargetObjective):
+    """The inverse problem with the MPM itself as the forward model: each trial value is simulated from the
+    target's own scene (no surrogate error) and scored like the GNS path (same objectives, same frame).
+
+    The simulation starts from the column at rest (frame 0), not from the target's first frames. It is
+    deterministic, so each value is simulated once (``simulations`` records each run and its wall time); it has
+    no gradient, so ``loss`` is not differentiable.
+    """
+
+    def __init__(self, forward: MPMForward, positions: torch.Tensor, particle_type: torch.Tensor,
+                 parameter: Parameter, objective: str = "mean_distance", horizon: int | None = None,
+                 input_frames: int = INPUT_FRAMES):  # fmt: skip
+        positions = torch.as_tensor(positions, dtype=torch.float32).cpu()
+        particle_type = torch.as_tensor(particle_type, dtype=torch.long).cpu()
+        if positions.ndim != 3:
+            raise ValueError(f"target positions must be [frames, particles, dim]; got shape {tuple(positions.shape)}")
+        frames, n, _ = positions.shape
+        planned = len(forward.spec.scene.positions())
+        if n != planned or frames != int(forward.config.num_frames) + 1:
+            raise ValueError(f"forward=mpm: the target {forward.spec.split}/{forward.spec.name} has {n} particles and "
+                             f"{frames} frames; its planned scene has {planned} and the solver makes "
+                             f"{int(forward.config.num_frames) + 1}")  # fmt: skip
+        self.steps = compared_steps(frames, horizon, input_frames)
+        super().__init__(positions, particle_type, parameter, objective, input_frames + self.steps - 1)
+        self.forward = forward
+        self.simulations: list[dict[str, Any]] = []
+        self._finals: dict[float, torch.Tensor] = {}
+        self._evaluations = 0
+
+    def final(self, value: torch.Tensor | float) -> torch.Tensor:
+        value = float(value)
+        if value not in self._finals:
+            begin = time.perf_counter()
+            record: dict[str, Any] = {}
+            try:
+                frames, record = self.forward.simulate(value, self.final_frame)
+                final = torch.from_numpy(np.ascontiguousarray(frames[self.final_frame]))
+            except SimulationError as err:  # a failed trial for the optimiser, not the end of the search
+                log.warning("MPM at %s = %g %s failed: %s", self.parameter.material_key, value, self.parameter.unit,
+                            err)  # fmt: skip
+                final, record = torch.full_like(self.positions[0], math.nan), {"error": str(err)}
+            self.simulations.append({"simulation": len(self.simulations) + 1, "value": value,
+                                     "wall_time_s": time.perf_counter() - begin, **record})  # fmt: skip
+            self._finals[value] = final
+        return self._finals[value]
+
+    def _log(self, value: float, loss: float, simulated: bool) -> None:
+        self._evaluations += 1
+        run = self.simulations[-1]
+        how = f"{run['wall_time_s']:.2f} s, {run.get('steps_per_frame', '?')} steps/frame" if simulated else "cached"
+        log.info("MPM evaluation %d: %s = %.6g %s -> %s %.6g (%s)", self._evaluations, self.parameter.material_key,
+                 value, self.parameter.unit, self.objective, loss, how)  # fmt: skip
+
     def evaluate(self, value: float) -> float:
-        """The objective at ``value`` without a graph (Bayesian optimisation)."""
-        return float(self.loss(float(value)))
+        simulated = float(value) not in self._finals
+        loss = super().evaluate(value)
+        self._log(float(value), loss, simulated)
+        return loss
 
-    @torch.no_grad()
     def evaluate_all(self, value: float) -> dict[str, Any]:
-        """Every objective from one rollout at ``value``, plus its final frame (landscape, overlay)."""
-        final = self.rollout(float(value))[-1]
-        losses = {name: float(fn(final[self.mask], self.target)) for name, fn in self.objectives.items()}
-        return {"losses": losses, "final": final.cpu().numpy()}
+        simulated = float(value) not in self._finals
+        out = super().evaluate_all(value)
+        self._log(float(value), out["losses"][self.objective], simulated)
+        return out
+
+    def deviation(self, value: float) -> float:
+        """Max |simulated - stored| (m) over the compared frame at ``value``: 0 where the MPM reproduces the target."""
+        return float((self.final(value) - self.positions[self.final_frame]).abs().max())
+
+
+def mpm_parameter(keys: Sequence[str], feature: str | None = None) -> Parameter:
+    """The inverted parameter without a checkpoint (forward=mpm): a material feature of the preset
+    (``data.material_keys``, the keys a checkpoint would condition on), searched in physical units; kappa is
+    not used (mean 0, std 1). The other material properties stay as the target's planned ones."""
+    keys = list(keys)
+    if feature is None:
+        if len(keys) != 1:
+            raise ValueError(f"data.material_keys={keys}: set parameter= one of them (forward=mpm inverts one "
+                             f"material property; the others are held at the target's)")  # fmt: skip
+        feature = keys[0]
+    if feature not in MATERIAL_FEATURES:
+        raise ValueError(f"parameter={feature!r} cannot be inverted; allowed: {', '.join(MATERIAL_FEATURES)}")
+    material_key = MATERIAL_FEATURES[feature][0]
+    return Parameter(feature, material_key, PHYSICAL.get(material_key, ("", 0, 0))[0], 0.0, 1.0)
 
 
 # ------------------------------------------------------------------------------------------ optimisers
@@ -317,7 +562,9 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
         trial = study.ask()
         value = trial.suggest_float("value", low, high)
         cached = value in cache  # the GP re-proposes a bound it likes: no second rollout of a deterministic loss
+        begin = time.perf_counter()
         loss = cache[value] if cached else float(fn(value))
+        seconds = time.perf_counter() - begin
         cache[value] = loss
         finite = math.isfinite(loss)
         if finite:
@@ -328,7 +575,7 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
         if finite and (best is None or loss < best["loss"]):
             best = {"value": value, "loss": loss}
         trace.append({"evaluation": k + 1, "value": value, "loss": loss, "finite": finite, "cached": cached,
-                      "best_value": None if best is None else best["value"],
+                      "wall_time_s": seconds, "best_value": None if best is None else best["value"],
                       "best_loss": None if best is None else best["loss"]})  # fmt: skip
         bar.set_postfix(value=f"{value:.4g}", loss=f"{loss:.3g}")
     wall = time.perf_counter() - start
@@ -457,8 +704,15 @@ def report_markdown(report: Mapping[str, Any]) -> str:
     """The comparison table of ``inverse.md`` with the notes a reader needs to trust (or not) the numbers."""
     p, t = report["parameter"], report["target"]
     unit = p["unit"]
-    lines = [f"# Inverse problem: {p['material_key']} of `{t['name']}`", "",
-             f"- checkpoint: `{report['checkpoint']}` ({report['model']})",
+    if report.get("forward") == "mpm":
+        mpm = report["mpm"]
+        members = len(mpm["batch_members"])
+        model = (f"- forward model: the MPM itself (the target's scene rebuilt from the dataset plan, simulated "
+                 f"{'alone' if mpm['batch'] == 'solo' else f'in its generation batch of {members}'} on "
+                 f"{report['device']}; no checkpoint)")  # fmt: skip
+    else:
+        model = f"- checkpoint: `{report['checkpoint']}` ({report['model']})"
+    lines = [f"# Inverse problem: {p['material_key']} of `{t['name']}`", "", model,
              f"- target: `{t['name']}` from {t['source']}; true value {_fmt(t['true_value'])} {unit}",
              f"- objective: `{report['objective']}` at frame {t['final_frame']} ({t['horizon']} rollout steps)",
              f"- prior: [{p['prior'][0]:g}, {p['prior'][1]:g}] {unit}", "",
@@ -487,6 +741,8 @@ def report_markdown(report: Mapping[str, Any]) -> str:
     if truth is not None:
         loss = _fmt(truth[report["objective"]], ".6g")
         lines.append(f"| true value | {_fmt(t['true_value'])} | 0 | 0 % | {loss} | – | – |")
+    if report.get("wall_time_s") is not None:
+        lines += ["", f"Total wall time {report['wall_time_s']:.1f} s."]
     lines += ["", *[f"- {note}" for note in report.get("notes", [])]]
     return "\n".join(lines) + "\n"
 
@@ -495,6 +751,7 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
     """Plain-language warnings: an objective that prefers a wrong value, MPED, a stopped or clamped search."""
     notes = []
     objective, truth = report["objective"], report.get("at_truth")
+    forward = "MPM" if report.get("forward") == "mpm" else "surrogate"
     if objective == "mped":
         notes.append("MPED (max over all pairs) measures how spread out the two clouds are together, not whether "
                      "they agree: identical clouds score their diameter, not 0. Read its estimates with the "
@@ -505,7 +762,7 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
             continue
         if truth is not None and r["loss"] < truth[objective] and r["abs_error"]:
             notes.append(f"{method}: the loss at the estimate ({r['loss']:.6g}) is below the loss at the true value "
-                         f"({truth[objective]:.6g}): the surrogate and this objective prefer a wrong value, so no "
+                         f"({truth[objective]:.6g}): the {forward} and this objective prefer a wrong value, so no "
                          f"optimiser can recover the truth from them.")  # fmt: skip
         if r.get("at_prior_bound"):
             notes.append(f"{method}: the estimate sits on the prior's bound (the search was clamped there).")
@@ -513,6 +770,19 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
             notes.append(f"{method}: {r['note']}")
         if r.get("failed_evaluations"):
             notes.append(f"{method}: {r['failed_evaluations']} rollouts gave a non-finite loss (failed trials).")
+    mpm = report.get("mpm")
+    if mpm is not None and mpm.get("max_deviation_at_truth_m") is not None:
+        dev = mpm["max_deviation_at_truth_m"]
+        if dev == 0.0:
+            notes.append("forward=mpm: at the true value the MPM reproduces the stored target frame exactly "
+                         "(deterministic solver, the target's own scene and solver batch): the reference without "
+                         "surrogate error.")  # fmt: skip
+        else:
+            why = ("the scene was simulated alone (mpm_forward.batch=solo), so its adaptive time step differs from "
+                   "the generation batch's" if mpm["batch"] == "solo" else
+                   "another device or build than the generation's, or a batch_size other than its")  # fmt: skip
+            notes.append(f"forward=mpm: at the true value the MPM ends up to {dev:.3g} m from the stored target frame "
+                         f"({why}); that is the floor of this reference.")  # fmt: skip
     if truth is not None and not report["parameter"]["prior"][0] <= report["target"]["true_value"] <= \
             report["parameter"]["prior"][1]:  # fmt: skip
         notes.append("the true value lies outside the prior: no search inside it can reach it.")
@@ -659,6 +929,24 @@ def check_settings(cfg: DictConfig) -> None:
     methods = list(cfg.methods)
     if not methods or any(m not in METHODS for m in methods):
         raise ValueError(f"methods={methods}; allowed: a non-empty list of {', '.join(METHODS)}")
+    forward = str(cfg.get("forward", "gns"))
+    if forward not in FORWARDS:
+        raise ValueError(f"forward={forward!r}; allowed: {', '.join(FORWARDS)}")
+    if forward == "mpm":
+        if any(m not in MPM_METHODS for m in methods):
+            raise ValueError(f"methods={methods} with forward=mpm: gradient descent needs the differentiable GNS "
+                             f"rollout and the MPM gives no gradient in the material; allowed with forward=mpm: "
+                             f"methods=[{', '.join(MPM_METHODS)}]")  # fmt: skip
+        if cfg.get("target_file"):
+            raise ValueError(f"target_file={cfg.target_file} with forward=mpm: a file holds no scene to rebuild; "
+                             f"allowed with forward=mpm: target_file=null (a dataset target: split, material, "
+                             f"target_index)")  # fmt: skip
+        batch = cfg.get("mpm_forward") or {}
+        if str(batch.get("batch", "dataset")) not in MPM_BATCHES:
+            raise ValueError(f"mpm_forward.batch={batch.get('batch')!r}; allowed: {', '.join(MPM_BATCHES)}")
+        size = batch.get("batch_size", 4)
+        if isinstance(size, bool) or not isinstance(size, int) or size < 1:
+            raise ValueError(f"mpm_forward.batch_size={size!r} must be an integer >= 1 (the generation's batch_size)")
     if cfg.horizon is not None and int(cfg.horizon) < 1:
         raise ValueError(f"horizon={cfg.horizon} must be >= 1 rollout steps (or null: the whole target)")
     if int(cfg.bo.n_trials) < 1 or int(cfg.bo.startup_trials) < 0:
