@@ -2,9 +2,10 @@
 # Finding C5 at cpu scale (README "The paper's findings at cpu scale"): FiLM on the first 5 blocks (kappa =
 # normalised cohesion, data=cohesion's film_blocks) against the multi-task baseline on the cohesion sources 0.5-1.25
 # kPa, both from the shipped pretrained GNS (phi = 30 deg, c = 0.1 kPa). The baseline's stage 1 is the shipped model
-# (model.stage1.pretrained: the cpu budget), its stage 2 2,000 steps of 8 graphs at lr 1e-4. The FiLM model is also
-# the surrogate of finding C6 (invert.py). `python train.py -m experiment=findings_cohesion` (rerun after an
-# interruption: only unfinished points run), then `python analyze.py analysis=findings_cohesion`.
+# (model.stage1.pretrained: the cpu budget), its stage 2 1,000 steps of 8 graphs at lr 1e-4 (8,000 samples, 2.7x
+# FiLM's). The FiLM model is also the surrogate of finding C6 (invert.py).
+# `python train.py -m experiment=findings_cohesion` (rerun after an interruption: only unfinished points run), then
+# `python analyze.py analysis=findings_cohesion data=cohesion`.
 defaults:
   - override /hydra/sweeper: matgns_optuna
 
@@ -21,4 +22,4 @@ hydra:
       name: grid
     points:
       film: ["model=film", "data=cohesion", "model.pretrained=shipped"]
-      baseline: ["model=baseline", "data=cohesion", "model.stage1.pretrained=shipped", "model.max_steps=2000", "model.optimizer.lr=1.0e-4"]
+      baseline: ["model=baseline", "data=cohesion", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]

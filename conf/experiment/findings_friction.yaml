@@ -3,7 +3,8 @@
 # tan phi) against the multi-task baseline on the friction sources 20, 25, 35, 40 deg, both from the shipped
 # pretrained GNS; the first-block fine-tunings per angle come from experiment=findings_layers (20, 35, 40 deg) and
 # this study's finetune_l1_phi25. The baseline's stage 1 is the shipped model (model.stage1.pretrained: the cpu
-# budget; the paper trains it from scratch at 30 deg), its stage 2 2,000 steps of 8 graphs at lr 1e-4.
+# budget; the paper trains it from scratch at 30 deg), its stage 2 1,000 steps of 8 graphs at lr 1e-4 (8,000
+# samples, 2.7x FiLM's).
 # `python train.py -m experiment=findings_friction` (rerun after an interruption: only unfinished points run), then
 # `python analyze.py analysis=findings_friction`.
 defaults:
@@ -23,4 +24,4 @@ hydra:
     points:
       finetune_l1_phi25: ["model=finetune", "data=friction", "material=25", "ablation.layers=1", "model.pretrained=shipped"]
       film: ["model=film", "data=friction", "model.pretrained=shipped"]
-      baseline: ["model=baseline", "data=friction", "model.stage1.pretrained=shipped", "model.max_steps=2000", "model.optimizer.lr=1.0e-4"]
+      baseline: ["model=baseline", "data=friction", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]
