@@ -72,9 +72,10 @@ def _train_record(summary: dict) -> dict:
     return record
 
 
-def collect(finding: str, sources: list[str], studies: list[str]) -> Path:
-    """Copy the result files of ``sources`` (``DIR`` or ``DIR=SUBFOLDER``) and the training summaries of every
-    point of ``studies`` into docs/results/findings/<finding>/ (and its meta.json: the analyses' wall times)."""
+def collect(finding: str, sources: list[str], studies: list[str], runs: list[str] = ()) -> Path:
+    """Copy the result files of ``sources`` (``DIR`` or ``DIR=SUBFOLDER``), the training summaries of every point
+    of ``studies`` and of single ``runs`` (``DIR=NAME``) into docs/results/findings/<finding>/ (and its meta.json:
+    the analyses' wall times)."""
     out = RESULTS / finding
     out.mkdir(parents=True, exist_ok=True)
     meta_path = out / "meta.json"
@@ -103,6 +104,14 @@ def collect(finding: str, sources: list[str], studies: list[str]) -> Path:
             record = _train_record(json.loads(path.read_text()))
             (out / "train" / f"{path.parent.name}.json").write_text(json.dumps(record, indent=1) + "\n")
         print(f"{finding}: {len(summaries)} training summaries from {study}")
+    for run in runs:
+        folder, _, name = run.partition("=")
+        path = Path(folder) / "train_summary.json"
+        if not name or not path.is_file():
+            raise FileNotFoundError(f"--run {run}: want DIR=NAME with DIR/train_summary.json")
+        (out / "train").mkdir(exist_ok=True)
+        (out / "train" / f"{name}.json").write_text(json.dumps(_train_record(json.loads(path.read_text())), indent=1)
+                                                    + "\n")  # fmt: skip
     meta_path.write_text(json.dumps(meta, indent=1) + "\n")
     return out
 
@@ -226,6 +235,9 @@ def finding_c2() -> Finding | None:
     return ours, verdict, "\n".join(lines)
 
 
+EQUAL_SAMPLES = "full window 2 columns"  # C3's label of the full-window model trained on 2 columns per material
+
+
 def finding_c3() -> Finding | None:
     s = _summary("C3")
     if s is None:
@@ -238,9 +250,12 @@ def finding_c3() -> Finding | None:
     runs = _trainings("C3")
     ours = (f"equal gradient steps, {_m(angle)} deg: early / full window test rollout MSE {_g(r)}x "
             f"({_g(early)} vs {_g(full)}; pretrained {_g(pre)})")  # fmt: skip
+    few = s.get(EQUAL_SAMPLES, angle)
+    if few is not None:  # about as many one-step samples: 144 early (12 columns) against 190 (2 full columns)
+        ours += f"; about equal samples (144 early vs 190 full from 2 columns): {_g(_ratio(early, few))}x ({_g(few)})"
     lines = ["| model | train min | rollout MSE (m^2) | runout error at 1 s | one-step error |",
              "|---|---:|---:|---:|---:|"]
-    names = {"early window": "early", "full window": "full"}
+    names = {"early window": "early", "full window": "full", EQUAL_SAMPLES: "full_n2"}
     for method in s.methods:
         own = [r for n, r in runs.items() if method in names and n.endswith("_" + names[method])]
         wall = f"{_minutes(own[0]):.1f}" if own else "-"
@@ -411,11 +426,12 @@ def main() -> int:
     c.add_argument("finding", choices=list(FINDINGS))
     c.add_argument("--from", dest="sources", action="append", default=[], metavar="DIR[=SUBFOLDER]")
     c.add_argument("--study", dest="studies", action="append", default=[], metavar="DIR")
+    c.add_argument("--run", dest="runs", action="append", default=[], metavar="DIR=NAME")
     r = sub.add_parser("readme", help="rebuild the README section from docs/results/findings/")
     r.add_argument("--check", action="store_true", help="only check; exit 1 if the README differs")
     args = parser.parse_args()
     if args.command == "collect":
-        collect(args.finding, args.sources, args.studies)
+        collect(args.finding, args.sources, args.studies, args.runs)
         return 0
     return readme(args.check)
 
