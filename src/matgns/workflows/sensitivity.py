@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import torch
+from scipy.special import ndtri
 
 from matgns.atomic import atomic_path, atomic_write
 from matgns.lit.checkpoints import load_state  # noqa: F401  (the checkpoints' weights, as the notebooks load them)
@@ -105,17 +106,25 @@ def write_report(result: Mapping[str, Any], out_dir: str | Path) -> dict[str, Pa
     fig = Figure(figsize=(10, 4), layout="constrained")
     FigureCanvasAgg(fig)
     ax_cdf, ax_share = fig.subplots(1, 2)
-    groups: dict[str, list[np.ndarray]] = {}
+    # The finding's own picture: the share of the total update carried by the largest-moving fraction of the
+    # parameters (a Lorenz curve), against what equally spread (Gaussian) updates would give.
+    groups: dict[str, list[np.ndarray]] = {"all": list(result["_deltas"].values())}
     for c, d in result["_deltas"].items():
-        key = "processor" if c.startswith("block") else c.split(".")[0]
-        groups.setdefault(key, []).append(d)
+        groups.setdefault("processor" if c.startswith("block") else c.split(".")[0], []).append(d)
     for key, arrays in groups.items():
-        d = np.sort(np.concatenate(arrays))
-        ax_cdf.plot(d, np.arange(1, len(d) + 1) / len(d), label=key)
-    ax_cdf.set(xscale="symlog", xlabel="|delta theta|", ylabel="CDF",
-               title=f"{100 * result['fraction_for_share']:.2f} % of parameters carry {100 * result['share']:.0f} % "
-               "of the update")  # fmt: skip
-    ax_cdf.legend()
+        d = np.sort(np.abs(np.concatenate(arrays)))[::-1]
+        fraction = np.arange(1, len(d) + 1) / len(d)
+        ax_cdf.plot(fraction, np.cumsum(d) / max(float(d.sum()), 1e-30), label=key, lw=2 if key == "all" else 1)
+    f = np.logspace(-4, 0, 200)
+    ax_cdf.plot(f, np.exp(-0.5 * ndtri(1 - f / 2) ** 2), "k:", label="Gaussian updates")
+    share, found = float(result["share"]), float(result["fraction_for_share"])
+    ax_cdf.axhline(share, color="0.6", lw=0.8)
+    ax_cdf.plot([found], [share], "ko", ms=4)
+    ax_cdf.plot([0.0628], [0.85], "r*", ms=9, label="the paper: 6.28 % carry 85 %")
+    ax_cdf.set(xscale="log", xlim=(1e-4, 1), ylim=(0, 1.02), xlabel="fraction of the parameters (largest |delta theta| "
+               "first)", ylabel="share of the total update",
+               title=f"{100 * found:.2f} % of the parameters carry {100 * share:.0f} % of the update")  # fmt: skip
+    ax_cdf.legend(fontsize=7, loc="upper left")
     names = list(result["components"])
     ax_share.bar(range(len(names)), [result["components"][c]["update_share"] for c in names])
     ax_share.set_xticks(range(len(names)), names, rotation=90, fontsize=6)
