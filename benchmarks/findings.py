@@ -306,31 +306,36 @@ def finding_c5() -> Finding | None:
     return ours, verdict, _per_material_table(s, "Pa")
 
 
+C6_RUNS = {"gns": ("FiLM surrogate", "mped"), "mpm": ("our MPM", "mped"),
+           "gns_mean_distance": ("FiLM surrogate", "mean_distance"), "mpm_mean_distance": ("our MPM", "mean_distance")}
+
+
 def finding_c6() -> Finding | None:
-    reports = {sub: _load("C6", "inverse.json", sub) for sub in ("gns", "mpm")}
+    reports = {sub: _load("C6", "inverse.json", sub) for sub in C6_RUNS}
     gns = reports["gns"]
     if gns is None:
         return None
-    lines = ["| forward model | method | estimate (Pa) | error | evaluations | wall time (s) |",
-             "|---|---|---:|---:|---:|---:|"]
+    lines = ["| forward model | objective | method | estimate (Pa) | error | evaluations | wall time (s) |",
+             "|---|---|---|---:|---:|---:|---:|"]  # fmt: skip
     for sub, report in reports.items():
-        if report is None:
-            continue
+        forward, objective = C6_RUNS[sub]
         for method in ("bo", "gradient"):
-            r = report.get(method)
+            r = (report or {}).get(method)
             if r:
                 rel = 100 * float(r.get("rel_error", float("nan")))
-                forward = "FiLM surrogate" if sub == "gns" else "our MPM"
-                lines.append(f"| {forward} | {method} | {r['estimate']:.1f} | {rel:.1f} % | {r['evaluations']} | "
-                             f"{float(r.get('wall_time_s', 0.0)):.0f} |")  # fmt: skip
+                lines.append(f"| {forward} | {objective} | {method} | {r['estimate']:.1f} | {rel:.1f} % | "
+                             f"{r['evaluations']} | {float(r.get('wall_time_s', 0.0)):.0f} |")  # fmt: skip
     bo = gns.get("bo") or {}
     rel = 100 * float(bo.get("rel_error", float("nan")))
     verdict = "reproduced" if rel <= 5 else "partly" if rel <= 15 else "not reproduced"
     truth = gns["target"]["true_value"]
-    ours = f"BO through FiLM: {bo.get('estimate', float('nan')):.1f} Pa for a true {truth:.0f} Pa ({rel:.1f} %)"
-    mpm = (reports["mpm"] or {}).get("bo")
-    if mpm:
-        ours += f"; through our MPM: {mpm['estimate']:.1f} Pa ({100 * float(mpm['rel_error']):.1f} %)"
+    ours = f"BO through FiLM, the paper's MPED: {bo.get('estimate', float('nan')):.0f} Pa for a true {truth:.0f} Pa " \
+        f"({rel:.1f} %)"  # fmt: skip
+    for sub, label in (("mpm", "through our MPM, MPED"), ("gns_mean_distance", "through FiLM, mean distance"),
+                       ("mpm_mean_distance", "through our MPM, mean distance")):  # fmt: skip
+        r = (reports[sub] or {}).get("bo")
+        if r:
+            ours += f"; {label}: {r['estimate']:.0f} Pa ({100 * float(r['rel_error']):.1f} %)"
     return ours, verdict, "\n".join(lines)
 
 
@@ -362,7 +367,8 @@ COMMANDS = {
     "C5": ["python train.py -m experiment=findings_cohesion",
            "python analyze.py analysis=findings_cohesion data=cohesion"],
     "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film data=cohesion material=1125",
-           "python invert.py forward=mpm data=cohesion material=1125 methods=[bo] landscape_points=0"],
+           "python invert.py forward=mpm data=cohesion material=1125 methods=[bo]",
+           "(both again with objective=mean_distance)"],
 }  # fmt: skip
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6}
