@@ -45,8 +45,8 @@ VERDICTS = {
           "beats the pretrained model at every interpolated and extrapolated angle; partly if one of the two",
     "C5": "reproduced if the pretrained model's median rollout error is >= 5x FiLM's on both extrapolated values; "
           "partly if > 1.5x on both",
-    "C6": "reproduced if Bayesian optimisation through FiLM comes within 5 % of the true cohesion; partly within "
-          "15 %",
+    "C6": "reproduced if Bayesian optimisation through FiLM with the paper's objective (MPED) comes within 5 % of the "
+          "true cohesion; partly within 15 %",
 }  # fmt: skip
 
 

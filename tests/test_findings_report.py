@@ -86,3 +86,30 @@ def test_collect_copies_results_and_training_summaries_and_reads_the_analysis_wa
     record = json.loads((out / "train" / "film.json").read_text())
     assert record == {"method": "film", "wall_time_s": 420.0, "trainable_parameters": 9, "stage1_wall_time_s": 0.0}
     assert findings._wall("C4") == "7.0 min training (1 runs), 2.9 min analysis"
+
+
+def test_the_film_friction_verdict_weighs_the_sources_against_fine_tuning_and_the_unseen_angles(findings):
+    rows = [_row("pretrained", v, 4e-3, c) for v, c in ((20, "source"), (22.5, "interpolated"), (42.5, "extrapolated"))]
+    rows += [_row("first block", 20, 1e-3), _row("baseline", 20, 2e-3)]
+    rows += [_row("FiLM", 20, 1.2e-3), _row("FiLM", 22.5, 2e-3, "interpolated"),
+             _row("FiLM", 42.5, 3e-3, "extrapolated")]
+    _write(findings, "C4", rows)
+    ours, verdict, table = findings.finding_c4()
+    assert verdict == "reproduced" and "1.2x (median)" in ours and "at 2 of 2 unseen angles" in ours
+    assert "| 22.5 deg | interpolated |" in table
+    rows[-1] = _row("FiLM", 42.5, 5e-3, "extrapolated")  # worse than the pretrained model where it extrapolates
+    _write(findings, "C4", rows)
+    assert findings.finding_c4()[1] == "partly"
+
+
+def test_the_inversion_verdict_is_the_surrogate_bo_error_with_the_papers_objective(findings):
+    def report(estimate):
+        return {"target": {"true_value": 1125.0}, "bo": {"estimate": estimate, "rel_error": abs(estimate - 1125) / 1125,
+                                                         "evaluations": 9, "wall_time_s": 30.0}}  # fmt: skip
+
+    for sub, estimate in (("gns", 1375.0), ("mpm_mean_distance", 1130.0)):
+        (findings.RESULTS / "C6" / sub).mkdir(parents=True)
+        (findings.RESULTS / "C6" / sub / "inverse.json").write_text(json.dumps(report(estimate)))
+    ours, verdict, table = findings.finding_c6()
+    assert verdict == "not reproduced" and "1375 Pa for a true 1125 Pa (22.2 %)" in ours
+    assert "through our MPM, mean distance: 1130 Pa (0.4 %)" in ours and "| our MPM | mean_distance | bo |" in table
