@@ -93,6 +93,8 @@ def collect(finding: str, sources: list[str], studies: list[str], runs: list[str
             shutil.copy2(path, target / path.name)
         logs = sorted(folder.glob("*.log"))
         wall = _wall_seconds(logs[0]) if logs else None
+        if (folder / "inverse.json").is_file():  # an inversion records its own wall time
+            wall = json.loads((folder / "inverse.json").read_text()).get("wall_time_s", wall)
         meta.setdefault("analysis_wall_s", {})[sub or "."] = wall
         print(f"{finding}: {len(copied)} files from {folder} -> {target} (wall {wall} s)")
     for study in map(Path, studies):
@@ -403,7 +405,12 @@ def section() -> str:
         details += [f"#### {fid}: {claim}", "", f"Verdict rule: {VERDICTS[fid]}. Results: "
                     f"`docs/results/findings/{fid}/`.", "", table, ""]  # fmt: skip
         details += [f"![{fid}: {f}](docs/results/findings/{fid}/{f})\n" for f in figures]
-    return "\n".join([BEGIN, "", *rows, "", *details, END])
+    train = sum(_minutes(r) for fid in FINDINGS for r in _trainings(fid).values())
+    walls = [float(v or 0.0) for fid in FINDINGS
+             for v in ((_load(fid, "meta.json") or {}).get("analysis_wall_s") or {}).values()]  # fmt: skip
+    total = (f"Measured wall time of the committed runs, all findings together: {train:.0f} min of training and "
+             f"{sum(walls) / 60:.0f} min of analyses and inversions recorded (budget: about 6 hours).")  # fmt: skip
+    return "\n".join([BEGIN, "", *rows, "", total, "", *details, END])
 
 
 def readme(check: bool) -> int:
