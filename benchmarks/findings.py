@@ -205,6 +205,9 @@ def finding_c1() -> Finding | None:
         f"{sum(beats.values())} of {len(angles)} angles)"  # fmt: skip
     prefix = {"first 1": "finetune_l1", "first 2": "finetune_l2", "first 3": "finetune_l3", "first 5": "finetune_l5",
               "first 10": "finetune_l10", "block 5 alone": "finetune_b4", "block 10 alone": "finetune_b9"}  # fmt: skip
+    missing = [m for m in prefix if m not in s.methods]
+    if missing:
+        ours += "; not run yet: " + ", ".join(missing)
     head = "| configuration | trainable parameters | train min (median) | " + " | ".join(
         f"{_m(a)} deg: rollout MSE (m^2) | runout error at 1 s" for a in angles) + " |"  # fmt: skip
     lines = [head, "|---|---:|---:|" + "---:|---:|" * len(angles)]
