@@ -404,6 +404,12 @@ def section() -> str:
             continue
         ours, verdict, table = result
         rows.append(f"| {fid} | {claim} | {number} | {ours} | **{verdict}** | {commands} | {_wall(fid)} |")
+        pca = _load(fid, "film_pca.json", "pca")
+        if pca:
+            table += "\n\nPCA of FiLM's (gamma, beta) over a material sweep (`analysis=film_pca`): " + "; ".join(
+                f"{_part(k)}: PC1 {100 * v['explained_variance'][0]:.0f} % of the variance, |rank correlation of PC1 "
+                f"with the material| {abs(v['pc1_material_rank_correlation']):.2f}"
+                for k, v in pca.items() if isinstance(v, dict))  # fmt: skip
         figures = [f for f in FIGURES.get(fid, []) if (RESULTS / fid / f).is_file()]
         details += [f"#### {fid}: {claim}", "", f"Verdict rule: {VERDICTS[fid]}. Results: "
                     f"`docs/results/findings/{fid}/`.", "", table, ""]  # fmt: skip
