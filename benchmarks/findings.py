@@ -363,10 +363,10 @@ COMMANDS = {
            "ablation.decoder=true model.pretrained=shipped",
            "python analyze.py analysis=sensitivity analysis.pretrained=shipped analysis.finetuned=<that run>"],
     "C3": ["python train.py model=finetune data=friction material=40 ablation.layers=1 model.pretrained=shipped "
-           "window=early (and window=full)",
+           "window=early (and window=full, and window=full data.n_per_material=2)",
            'python analyze.py analysis=materials data=friction material=40 "analysis.methods={pretrained: shipped, '
-           'early window: <early run>, full window: <full run>}" analysis.per_material=3 '
-           "analysis.wall_projection=true"],
+           'early window: <early run>, full window: <full run>, full window 2 columns: <that run>}" '
+           "analysis.per_material=3 analysis.wall_projection=true"],
     "C4": ["python train.py -m experiment=findings_friction (after C1)",
            "python analyze.py analysis=findings_friction"],
     "C5": ["python train.py -m experiment=findings_cohesion",
