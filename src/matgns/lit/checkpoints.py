@@ -180,10 +180,14 @@ def recorded_method(checkpoint: Mapping[str, Any]) -> str:
     return str(adaptation.get("method", "pretrain"))
 
 
+def _network_weights(checkpoint: str | Path) -> dict[str, torch.Tensor]:
+    """The GNS network's weights of a checkpoint (the LightningModule's ``gns.`` entries, prefix removed)."""
+    return {k.removeprefix("gns."): v for k, v in load_state(checkpoint).items() if k.startswith("gns.")}
+
+
 def load_pretrained(module, checkpoint: str | Path) -> None:
     """Copy a pretraining checkpoint's network into ``module`` (FiLM's conditioner keeps its identity init)."""
-    state = load_state(checkpoint)
-    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
+    weights = _network_weights(checkpoint)
     try:
         missing, unexpected = module.gns.load_state_dict(weights, strict=False)
     except RuntimeError as err:  # shape mismatches
@@ -201,8 +205,7 @@ def load_pretrained_adding_material_input(module, checkpoint: str | Path) -> Non
     to convergence on the one pretraining material may be (there the material input is a constant, which a bias
     absorbs), without training it again (``model.stage1.pretrained``; README "Adapting to new materials").
     """
-    state = load_state(checkpoint)
-    weights = {k.removeprefix("gns."): v for k, v in state.items() if k.startswith("gns.")}
+    weights = _network_weights(checkpoint)
     key = "node_encoder.linears.0.weight"
     ours = module.gns.state_dict()[key]
     theirs = weights.get(key)

@@ -25,6 +25,7 @@ import logging
 import math
 import time
 import warnings
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -254,7 +255,7 @@ def differentiable_rollout(
     return torch.stack(frames)
 
 
-class TargetObjective:
+class TargetObjective(ABC):
     """A target trajectory's compared frame and the objectives on it, whatever forward model makes a trial's frame.
 
     The surrogate (``InverseProblem``: a GNS rollout) and the simulator (``MPMInverseProblem``) differ only in
@@ -276,9 +277,9 @@ class TargetObjective:
         initial = self.positions[0][self.mask]
         self.objectives = {name: make_objective(name, initial) for name in OBJECTIVES}
 
+    @abstractmethod
     def final(self, value: torch.Tensor | float) -> torch.Tensor:
         """[N, D] positions at ``final_frame`` made by the forward model at ``value`` (physical units)."""
-        raise NotImplementedError
 
     def loss(self, value: torch.Tensor | float) -> torch.Tensor:
         """The objective at the final frame (differentiable in a tensor ``value`` where the forward model is)."""
@@ -305,8 +306,6 @@ class InverseProblem(TargetObjective):
 
     def __init__(self, model, positions: torch.Tensor, particle_type: torch.Tensor, parameter: Parameter,
                  objective: str = "mean_distance", horizon: int | None = None, checkpoint: bool = True):  # fmt: skip
-        if objective not in OBJECTIVES:
-            raise ValueError(f"objective={objective!r}; allowed: {', '.join(OBJECTIVES)}")
         self.kind = check_model(model)
         device = model.bounds.device
         positions = torch.as_tensor(positions, dtype=torch.float32).to(device)
