@@ -3,6 +3,8 @@ rebuild the README section "The paper's findings at cpu scale" from them, so tex
 
   python benchmarks/findings.py collect C1 --from outputs/findings/c1_analysis \
       --study outputs/studies/findings_layers_cpu
+  python benchmarks/findings.py collect C1 --from outputs/findings/c1_single_blocks=single_blocks \
+      --study outputs/studies/findings_layers_cpu
   python benchmarks/findings.py collect C6 --from outputs/findings/c6_gns=gns --from outputs/findings/c6_mpm=mpm
   python benchmarks/findings.py readme            # rewrite the README section from the committed results
   python benchmarks/findings.py readme --check    # exit 1 if the README is not what the results give (a test runs it)
@@ -33,7 +35,7 @@ RESULT_FILES = ("materials_summary.json", "materials_summary.csv", "materials.cs
                 "sensitivity.json", "sensitivity.csv", "sensitivity_cdf.png", "film_pca.json", "film_pca.png",
                 "inverse.json", "inverse.md", "landscape.png", "traces.png", "overlay.png")  # fmt: skip
 TRAIN_KEYS = ("method", "material", "n_per_material", "window", "parameters", "trainable_parameters", "global_step",
-              "wall_time_s", "best_score", "initialized_from_kind")  # fmt: skip
+              "wall_time_s", "best_score", "initialized_from_kind", "precision", "device")  # fmt: skip
 VERDICTS = {
     "C1": "reproduced if the first block alone comes within 1.25x of fine-tuning all 10 blocks (test rollout MSE) "
           "at every angle; partly if at some angle, or if it beats the pretrained model at every angle",
@@ -189,8 +191,19 @@ def _ratio(a: float | None, b: float | None) -> float | None:
 Finding = tuple[str, str, str]
 
 
+def _c1_summary() -> Summary | None:
+    """C1's depth grid and, where committed, its single-block grid (``C1/single_blocks``, analysed in a later
+    session: its pretrained rows are a rerun of the same rollouts, and only its own methods are added)."""
+    depth = _load("C1", "materials_summary.json")
+    if not depth:
+        return None
+    single = _load("C1", "materials_summary.json", "single_blocks") or []
+    ours = {r["method"] for r in depth}
+    return Summary(depth + [r for r in single if r["method"] not in ours])
+
+
 def finding_c1() -> Finding | None:
-    s = _summary("C1")
+    s = _c1_summary()
     if s is None or "first 10" not in s.methods:
         return None
     runs = _trainings("C1")
@@ -357,7 +370,7 @@ PAPER = {
            "1.1171 kPa for a true 1.125 kPa (0.7 %) at iteration 9"),
 }  # fmt: skip
 COMMANDS = {
-    "C1": ["python train.py -m experiment=findings_layers",
+    "C1": ["python train.py -m experiment=findings_layers", "python train.py -m experiment=findings_single_blocks",
            'python analyze.py analysis=findings_layers "material=[20,35,40]"'],
     "C2": ["python train.py model=finetune data=friction material=40 ablation.layers=10 ablation.encoder=true "
            "ablation.decoder=true model.pretrained=shipped",
@@ -378,7 +391,8 @@ COMMANDS = {
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
-FIGURES = {"C1": ["materials_rollout_mse.png"], "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
+FIGURES = {"C1": ["materials_rollout_mse.png", "single_blocks/materials_rollout_mse.png"],
+           "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
            "C4": FILM_FIGURES, "C5": FILM_FIGURES, "C6": ["gns/landscape.png", "mpm/landscape.png"]}  # fmt: skip
 
 

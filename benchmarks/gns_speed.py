@@ -32,6 +32,7 @@ from matgns.data.trajectory import SAND_TYPE
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
 from matgns.models.reference import concatenated_block_forward
 from matgns.rollout import rollout
+from matgns.tasks.builders import native_bf16_cpu
 
 SCALES = {
     # name: (point spacing m, connectivity radius m, latent, blocks, particles per graph)
@@ -62,10 +63,13 @@ def column(n: int, spacing: float, seed: int = 0) -> torch.Tensor:
     return torch.tensor(np.stack([pts + k * v for k in range(6)], 1), dtype=torch.float32)
 
 
-def matmul_peak(dtype: torch.dtype, repeats: int = 20) -> float:
+PEAK_SHAPES = ((138_000, 128, 128), (10_000, 64, 64), (4_608, 256, 128), (2_048, 2_048, 2_048))
+
+
+def matmul_peak(dtype: torch.dtype, repeats: int = 20, shapes=PEAK_SHAPES) -> float:
     """The best matrix-product rate (FLOP/s) of this machine in ``dtype`` over the model's shapes and a square one."""
     best = 0.0
-    for m, k, n in ((138_000, 128, 128), (10_000, 64, 64), (4_608, 256, 128), (2_048, 2_048, 2_048)):
+    for m, k, n in shapes:
         a, b = torch.randn(m, k, dtype=dtype), torch.randn(k, n, dtype=dtype)
         seconds = time_it(lambda a=a, b=b: a @ b, repeats if m * k * n < 1e10 else 3)
         best = max(best, 2.0 * m * k * n / seconds)
@@ -232,13 +236,22 @@ def main() -> None:
     if args.quick:
         args.repeats = 2
     torch.manual_seed(0)
-    peaks = {"float32": matmul_peak(torch.float32), "bf16": matmul_peak(torch.bfloat16)}
+    native = native_bf16_cpu()
+    print(f"measuring the matrix-product peaks (native bfloat16: {native}) ...", flush=True)
+    # Without native bfloat16 PyTorch emulates it (~100x slower products): the model's small shapes only, 3 each.
+    bf16_peak = matmul_peak(torch.bfloat16) if native else matmul_peak(torch.bfloat16, 3, PEAK_SHAPES[1:3])
+    peaks = {"float32": matmul_peak(torch.float32), "bf16": bf16_peak}
+    default = "compiled-bf16" if native else "float32"
     lines = [
         f"# GNS speed ({platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads, "
-        f"torch {torch.__version__}, device cpu)",
+        f"torch {torch.__version__}, device cpu, vector ISA {torch.backends.cpu.get_cpu_capability()}, native "
+        f"bfloat16 (AMX / AVX-512 BF16): {'yes' if native else 'no'})",
         "",
         f"Measured matrix-product peak on this machine: float32 {peaks['float32'] / 1e12:.2f} TFLOP/s, "
-        f"bfloat16 {peaks['bf16'] / 1e12:.2f} TFLOP/s (best over the model's shapes and a 2048^3 product).",
+        f"bfloat16 {peaks['bf16'] / 1e12:.3f} TFLOP/s (best over the model's shapes"
+        f"{' and a 2048^3 product' if native else '; bfloat16 emulated'}).",
+        f"scale=cpu trains here in `{default}` (scale.precision=auto, scale.compile=auto: "
+        f"matgns.tasks.builders.speed_mode).",
         "",
     ]
     print("\n".join(lines), flush=True)

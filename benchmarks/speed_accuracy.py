@@ -583,7 +583,7 @@ def main(argv: list[str] | None = None) -> int:
     device = device_line()
 
     cfg = project_config()
-    from matgns.workflows.training import ensure_dataset
+    from matgns.tasks.builders import ensure_dataset
 
     ensure_dataset(cfg, cfg.data, Path(cfg.dataset_dir))  # data/pretrain_cpu: generated (~11 s) if missing
     train_c, train_ppc = float(cfg.mpm.courant), int(cfg.scale.particles_per_cell)

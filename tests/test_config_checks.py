@@ -5,6 +5,7 @@ checkpoint with pickled objects is refused without running them."""
 from __future__ import annotations
 
 import json
+import logging
 import os
 import re
 import subprocess
@@ -166,7 +167,7 @@ def test_a_bad_value_of_the_other_commands_names_key_value_and_allowed_range(tmp
 
 
 def test_invert_reports_its_own_settings_first(tmp_path):
-    """validate_config(invert) runs inverse.check_settings before anything that needs a checkpoint."""
+    """validate_config(invert) runs config_checks.check_invert_settings before anything that needs a checkpoint."""
     with pytest.raises(ValueError, match="objective='mse'; allowed"):
         validate_config(compose_cfg("invert", tmp_path, "experiment=smoke", "objective=mse"), "invert")
 
@@ -223,19 +224,27 @@ def test_every_paper_study_point_passes(tmp_path, study):
 
 
 def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp_path):
-    """experiment=findings_layers (finding C1): 3 unseen angles x (first 1, 2, 3, 5, 10 blocks; block 5 or 10
-    alone), each point a valid fine-tuning of the shipped model; its analysis preset names every depth."""
-    base = compose_cfg("train", tmp_path, "experiment=findings_layers", hydra_config=True)
-    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
-    assert len(points) == 21 and "finetune_b9_phi35" in points and "finetune_l5_phi20" in points
+    """experiment=findings_layers + findings_single_blocks (finding C1): 3 unseen angles x (first 1, 2, 3, 5, 10
+    blocks | block 5 or 10 alone), two studies in one folder, each point a valid fine-tuning of the shipped model;
+    its analysis preset reads that folder and names every point of both grids."""
+    points, folders, studies = {}, set(), set()
+    for grid, count in (("findings_layers", 15), ("findings_single_blocks", 6)):
+        base = compose_cfg("train", tmp_path, f"experiment={grid}", hydra_config=True)
+        own = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+        assert len(own) == count and not set(own) & set(points)
+        points.update({name: (grid, overrides) for name, overrides in own.items()})
+        folders.add(base.hydra.sweep.dir)
+        studies.add(base.hydra.sweeper.study_name)
+    assert len(folders) == 1 and len(studies) == 2
     blocks = {}
-    for name, overrides in points.items():
-        cfg = compose_cfg("train", tmp_path, "experiment=findings_layers", *overrides)
+    for name, (grid, overrides) in points.items():
+        cfg = compose_cfg("train", tmp_path, f"experiment={grid}", *overrides)
         validate_config(cfg, "train")
         assert cfg.model.method == "finetune" and cfg.model.pretrained == "shipped" and cfg.material in (20, 35, 40)
         blocks[name] = cfg.ablation.layers or tuple(cfg.ablation.blocks)
-    assert blocks["finetune_l3_phi40"] == 3 and blocks["finetune_b4_phi20"] == (4,)
+    assert blocks["finetune_l3_phi40"] == 3 and blocks["finetune_b4_phi20"] == (4,) and "finetune_b9_phi35" in blocks
     analysis = compose_cfg("analyze", tmp_path, "analysis=findings_layers").analysis
+    assert Path(analysis.study_dir).name == Path(next(iter(folders))).name
     assert {p.format(prefix="phi", m=40) for p in analysis.study_methods.values()} <= set(points)
     assert len(analysis.study_methods) == 7
 
@@ -471,11 +480,11 @@ def test_train_script_with_an_unknown_preset_fails_with_hydras_list_of_options(t
 
 
 def test_compile_without_a_cxx_compiler_is_refused_at_start_up(tmp_path, monkeypatch):
-    """scale=cpu compiles its blocks; with no C++ compiler the run is refused before any work, naming the way out
-    (scale.compile=false), instead of failing inside Inductor at the first step."""
-    from matgns.tasks import config_checks
+    """Compiled blocks with no C++ compiler are refused before any work, naming the way out (scale.compile=false),
+    instead of failing inside Inductor at the first step; scale.compile=auto needs one only where it compiles."""
+    from matgns.tasks import builders, config_checks
 
-    cfg = compose_cfg("train", tmp_path)
+    cfg = compose_cfg("train", tmp_path, "scale.compile=true")
     assert cfg.model.compile is True
     config_checks.check_compile(cfg)  # this machine has one
     monkeypatch.delenv("CXX", raising=False)
@@ -484,5 +493,37 @@ def test_compile_without_a_cxx_compiler_is_refused_at_start_up(tmp_path, monkeyp
                                           r"scale.compile=false"):  # fmt: skip
         config_checks.check_compile(cfg)
     config_checks.check_compile(compose_cfg("train", tmp_path, "scale.compile=false"))  # eager needs none
-    with pytest.raises(ConfigError, match=r"model.compile='yes'.*allowed: true or false"):
+    auto = compose_cfg("train", tmp_path, "trainer.accelerator=cpu")
+    assert auto.model.compile == "auto"
+    monkeypatch.setattr(builders, "native_bf16_cpu", lambda: False)
+    config_checks.check_compile(auto)  # auto on a CPU without native bf16: eager, no compiler needed
+    monkeypatch.setattr(builders, "native_bf16_cpu", lambda: True)
+    with pytest.raises(ConfigError, match=r"needs a C\+\+ compiler"):
+        config_checks.check_compile(auto)
+    with pytest.raises(ConfigError, match=r"model.compile='yes'.*allowed: true, false or auto"):
         config_checks.check_compile(compose_cfg("train", tmp_path, "scale.compile=yes"))
+
+
+@pytest.mark.parametrize(("gpu", "native", "expected"), [
+    (False, True, ("bf16-mixed", True)),   # AMX / AVX-512 BF16: the fastest mode measured (README "Training speed")
+    (False, False, ("32-true", False)),    # bf16 emulated: 11x slower, compile 1.15x slower (measured, AVX2)
+    (True, True, ("32-true", False)),      # a GPU: not measured, the reference numerics
+])  # fmt: skip
+def test_the_cpu_scale_speed_mode_is_chosen_for_the_machine_and_logged(tmp_path, monkeypatch, caplog, gpu, native,
+                                                                      expected):  # fmt: skip
+    """scale=cpu's precision / compile are ``auto``: bf16 + compile only on a CPU with native bfloat16; the
+    decision is logged; an explicit setting is never changed."""
+    from matgns.tasks import builders
+
+    monkeypatch.setattr(builders, "native_bf16_cpu", lambda: native)
+    monkeypatch.setattr(builders.torch.cuda, "is_available", lambda: gpu)
+    caplog.set_level(logging.INFO, logger="matgns")
+    cfg = compose_cfg("train", tmp_path)
+    assert (cfg.trainer.precision, cfg.model.compile) == ("auto", "auto")
+    builders.resolve_speed_mode(cfg)
+    assert (cfg.trainer.precision, cfg.model.compile) == expected
+    assert "speed mode: trainer.precision=auto, model.compile=auto -> trainer.precision=" in caplog.text
+    caplog.clear()
+    cfg = compose_cfg("train", tmp_path, "scale.precision=bf16-mixed", "scale.compile=false")
+    builders.resolve_speed_mode(cfg)
+    assert (cfg.trainer.precision, cfg.model.compile) == ("bf16-mixed", False) and "speed mode" not in caplog.text

@@ -11,9 +11,9 @@ import pytest
 from omegaconf import OmegaConf
 from tiny import compose_train, tiny
 
+from matgns.tasks.builders import offline_wandb
 from matgns.tasks.train import optimized_metric, run_train, sweeper_needs_value
 from matgns.workflows import training
-from matgns.workflows.training import offline_wandb
 
 
 def _wandb_cfg(offline: bool):

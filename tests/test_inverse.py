@@ -24,6 +24,7 @@ from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig
 from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
 from matgns.rollout import rollout
+from matgns.tasks.invert import load_target
 from matgns.workflows.inverse import (
     TORCH_FEATURES,
     InverseProblem,
@@ -34,7 +35,6 @@ from matgns.workflows.inverse import (
     check_target,
     differentiable_rollout,
     gradient_optimize,
-    load_target,
     make_parameter,
 )
 

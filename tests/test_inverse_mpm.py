@@ -16,8 +16,9 @@ from test_inverse import compose_invert
 
 from matgns.data.store import TrajectoryStore
 from matgns.objectives import mped
+from matgns.tasks.invert import load_target
 from matgns.workflows.generation import generate_dataset
-from matgns.workflows.inverse import MPMInverseProblem, load_target, mpm_forward, mpm_parameter
+from matgns.workflows.inverse import MPMInverseProblem, mpm_forward, mpm_parameter
 
 TRUE_C = 1125.0
 # The cpu scale's frame interval (smoke uses 0.0025 s): 20 frames of 0.01 s are long enough for the solver to

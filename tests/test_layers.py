@@ -107,3 +107,21 @@ def test_the_package_docstring_names_the_layers():
 
     for name in ("tasks", "workflows", "lit", "models", "data", "mpm", "graph", "viz"):
         assert f"``{name}``" in matgns.__doc__, name
+
+
+# The Hydra sweeper's own logic parses Hydra's override grammar; it is the one module below tasks that may.
+READS_HYDRA_GRAMMAR = {"matgns.workflows.sweeps"}
+
+
+def test_only_the_tasks_read_a_hydra_config():
+    """Below ``tasks`` nothing imports omegaconf or hydra: workflows take objects and plain values (the tasks
+    build them, ``tasks/builders.py``), so they run without a composed config."""
+    found = []
+    for name, path in modules().items():
+        if layer(name) == 0 or name in READS_HYDRA_GRAMMAR:
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            targets = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                       [node.module] if isinstance(node, ast.ImportFrom) and node.module else [])  # fmt: skip
+            found += [f"{name} imports {t}" for t in targets if t.split(".")[0] in ("omegaconf", "hydra")]
+    assert not found, "\n".join(found)

@@ -163,19 +163,20 @@ def test_a_checkpoint_save_that_fails_midway_keeps_the_previous_checkpoint(tmp_p
 
 def test_training_uses_the_atomic_checkpoint_io(dataset):
     from matgns.lit.checkpoints import AtomicCheckpointIO
-    from matgns.workflows.training import _trainer
+    from matgns.tasks.builders import make_trainer
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[*tiny(), f"paths.log_dir={dataset / 'logs'}",
                                           f"paths.output_dir={dataset / 'io_run'}"])  # fmt: skip
-    trainer, _ = _trainer(cfg, dataset / "io_run", 2, [])
+    trainer, _ = make_trainer(cfg, dataset / "io_run", 2, [])
     assert isinstance(trainer.strategy.checkpoint_io, AtomicCheckpointIO)
 
 
 def test_parallel_jobs_that_miss_a_dataset_generate_it_once(tmp_path, monkeypatch):
     import threading
 
-    from matgns.workflows import generation, training
+    from matgns.tasks import builders
+    from matgns.workflows import generation
 
     generated: list[str] = []
     done = threading.Event()
@@ -186,11 +187,11 @@ def test_parallel_jobs_that_miss_a_dataset_generate_it_once(tmp_path, monkeypatc
         done.set()
 
     monkeypatch.setattr(generation, "dataset_is_current", lambda data, mpm, folder: done.is_set())
-    monkeypatch.setattr(generation, "generate_from_config", slow_generate)
+    monkeypatch.setattr(builders, "generate_from_config", slow_generate)
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[*tiny(), f"paths.data_dir={tmp_path}"])
     args = (cfg, cfg.data, tmp_path / "smoke_cpu")
-    jobs = [threading.Thread(target=training.ensure_dataset, args=args, name=f"job{i}") for i in range(2)]
+    jobs = [threading.Thread(target=builders.ensure_dataset, args=args, name=f"job{i}") for i in range(2)]
     for job in jobs:
         job.start()
     for job in jobs:

@@ -1,10 +1,11 @@
 # @package _global_
 # Finding C1 at cpu scale (README "The paper's findings at cpu scale"): fine-tune the pretrained GNS (by default
-# the shipped one) on friction angles it never saw, training the first 1, 2, 3, 5 or 10 blocks, or the fifth or the
-# last block alone (block 1 alone is the first point of the depth grid). One Optuna grid study, sqlite storage:
-# `python train.py -m experiment=findings_layers` runs every point once, and rerunning it after an interruption runs
-# only the unfinished ones, each in outputs/studies/findings_layers_<scale>/<point>. Then
-# `python analyze.py analysis=findings_layers` rolls every model out on the test trajectories of its material.
+# the shipped one) on friction angles it never saw, training the first 1, 2, 3, 5 or 10 blocks (15 points); the
+# fifth or the last block alone are experiment=findings_single_blocks (6 points, same folder, its own study; block 1
+# alone is the first point here). One Optuna grid study, sqlite storage: `python train.py -m
+# experiment=findings_layers` runs every point once, and rerunning it after an interruption runs only the unfinished
+# ones, each in outputs/studies/findings_layers_<scale>/<point>. Then `python analyze.py analysis=findings_layers`
+# rolls every model of both grids found there out on the test trajectories of its material.
 defaults:
   - override /hydra/sweeper: matgns_optuna
 
@@ -23,6 +24,3 @@ hydra:
       finetune_l{ablation.layers}_phi{material}:
         overrides: ["model=finetune", "data=friction", "model.pretrained=shipped"]
         product: {material: [20, 35, 40], ablation.layers: [1, 2, 3, 5, 10]}
-      finetune_b{ablation.blocks}_phi{material}:
-        overrides: ["model=finetune", "data=friction", "model.pretrained=shipped"]
-        product: {material: [20, 35, 40], ablation.blocks: [[4], [9]]}

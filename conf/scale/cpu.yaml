@@ -13,11 +13,12 @@ num_frames: 100
 # Training columns of the pretraining preset (data=pretrain): 100, where the paper has 26; with 26 the rollouts left
 # the box (README "A usable cpu-scale GNS"). Generating them takes about a minute here.
 pretrain_columns: 100
-# Training speed mode (README "Training speed", benchmarks/gns_speed.py): bfloat16 autocast (node encoder and
-# decoder stay float32) and every interaction block under torch.compile: 2x the float32 concatenated block here.
-# Rollouts (evaluate.py) stay float32 and eager: there bf16 and compile gain nothing at this size.
-precision: bf16-mixed   # trainer.precision
-compile: true           # model.compile
+# Training speed mode (README "Training speed", benchmarks/gns_speed.py), chosen per machine and logged: on a CPU
+# with native bfloat16 (AMX / AVX-512 BF16) bf16 autocast (node encoder and decoder stay float32) and every
+# interaction block under torch.compile, 2x the float32 concatenated block there; on any other CPU (bf16 emulated,
+# 11x slower) and on GPUs float32, eager. Rollouts (evaluate.py) stay float32 and eager.
+precision: auto         # trainer.precision: bf16-mixed with native bf16, else 32-true (tasks/builders.speed_mode)
+compile: auto           # model.compile: true with native bf16, else false
 # GNS sizes and the training budget at this scale (model/gns.yaml and trainer/default.yaml read them).
 model:
   latent_dim: 64

@@ -5,11 +5,15 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
-from matgns.lit.checkpoints import load_state
+from matgns.lit.checkpoints import find_checkpoint, load_state
+from matgns.models.film import FiLMGNS
+from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
 from matgns.workflows import analyses
@@ -47,6 +51,101 @@ def _run(cfg: DictConfig) -> dict:
         print(f"{len(rows)} runs of {sweep} ({failed} without a summary): wrote {paths['csv']} and {paths['md']}\n"
               + paths["md"].read_text())  # fmt: skip
         return {"rows": rows, "paths": paths}
-    if name in ("materials", "film_pca", "timing"):
-        return getattr(analyses, f"run_{name}")(cfg)
+    if name == "materials":
+        return run_materials(cfg)
+    if name == "film_pca":
+        return run_film_pca(cfg)
+    if name == "timing":
+        return run_timing(cfg)
     raise ValueError(f"analysis.name={name!r}; allowed: sensitivity, collect, materials, film_pca, timing")
+
+
+# ----------------------------------------------------------------------- materials, film_pca, timing
+def resolve_checkpoint(spec: str, cfg: DictConfig) -> str:
+    """``task:best`` / ``task:last`` (newest run of that method), a run folder or a checkpoint file."""
+    spec = str(spec)
+    task, sep, which = spec.partition(":")
+    if sep and which in ("best", "last") and "/" not in task:
+        return str(find_checkpoint(which, cfg.paths.log_dir, task))
+    return str(find_checkpoint(spec, cfg.paths.log_dir))
+
+
+def method_specs(cfg: DictConfig) -> dict[str, Any]:
+    """label -> checkpoint spec, or {material value: spec}; from ``analysis.methods`` and ``analysis.study_dir``
+    (each ``analysis.study_methods`` pattern whose folder exists there)."""
+    specs: dict[str, Any] = OmegaConf.to_container(cfg.analysis.methods, resolve=True) if cfg.analysis.methods else {}
+    study = cfg.analysis.get("study_dir")
+    if study:
+        study = Path(study)
+        if not study.is_dir():
+            raise FileNotFoundError(f"analysis.study_dir={study} is not a folder (a paper study's output folder)")
+        prefix = str(cfg.data.get("point_prefix", ""))
+        for label, pattern in OmegaConf.to_container(cfg.analysis.study_methods, resolve=True).items():
+            if "{m}" not in pattern:
+                if (study / pattern).is_dir():
+                    specs.setdefault(label, str(study / pattern))
+                continue
+            per: dict = {}
+            for value in cfg.data.source:
+                folder = study / pattern.format(prefix=prefix, m=f"{float(value):g}")
+                if folder.is_dir():
+                    per[float(value)] = str(folder)
+            if per:
+                specs.setdefault(label, per)
+    if not specs:
+        raise ValueError("analysis=materials needs analysis.methods (label: checkpoint) or analysis.study_dir")
+    return specs
+
+
+def _checkpoints(cfg: DictConfig, **overrides) -> analyses.Checkpoints:
+    """Each checkpoint loaded once, with the analysed dataset (``dataset_dir``) in its material features."""
+    def make(norm, keys):
+        return build_datamodule(cfg, Path(cfg.dataset_dir), norm, material_keys=keys, **overrides)
+
+    return analyses.Checkpoints(make)
+
+
+def run_materials(cfg: DictConfig) -> dict:
+    """analysis=materials: every method of ``method_specs`` on the split's trajectories of its material."""
+    resolved: dict[str, Any] = {}
+    for label, spec in method_specs(cfg).items():
+        if isinstance(spec, Mapping):
+            resolved[label] = {analyses.value_key(k): resolve_checkpoint(v, cfg) for k, v in spec.items()}
+        else:
+            resolved[label] = resolve_checkpoint(spec, cfg)
+    a = cfg.analysis
+    return analyses.run_materials(
+        resolved, _checkpoints(cfg, rollout_max_frames=a.get("max_frames")), plain(cfg.data),
+        Path(cfg.paths.output_dir), split=str(a.split), per_material=a.get("per_material"),
+        one_step_frames=int(a.one_step_frames), horizon=int(a.horizon),
+        wall_projection=bool(a.get("wall_projection", False)), times=list(a.times),
+        qualitative_material=plain(a.get("qualitative_material")),
+        progress=bool(cfg.get("progress", True)))  # fmt: skip
+
+
+def run_film_pca(cfg: DictConfig) -> dict:
+    """analysis=film_pca: PCA of a FiLM checkpoint's (gamma, beta) over a sweep of its material key."""
+    a = cfg.analysis
+    loader = _checkpoints(cfg, rollout_max_frames=a.get("max_frames"))
+    path = resolve_checkpoint(a.checkpoint, cfg)
+    module = loader.module(path)
+    if not isinstance(module.gns, FiLMGNS):
+        raise ValueError(f"analysis.checkpoint={path} is not a FiLM model (model=film); it is {module.hparams}")
+    dataset = loader.dataset(module, str(a.split), None)
+    return analyses.run_film_pca(module, dataset, plain(cfg.data), Path(cfg.paths.output_dir),
+                                 sweep_values=plain(a.sweep_values), extend=float(a.extend), count=int(a.count),
+                                 trajectories=int(a.trajectories), frames=int(a.frames),
+                                 rows_per_state=int(a.rows_per_state), seed=int(cfg.get("seed", 0)))  # fmt: skip
+
+
+def run_timing(cfg: DictConfig) -> dict:
+    """analysis=timing: the runs' wall times, and one MPM trajectory against one GNS rollout of it."""
+    a = cfg.analysis
+    path = resolve_checkpoint(a.checkpoint, cfg)
+    loader = _checkpoints(cfg)
+    module = loader.module(path)
+    item = loader.dataset(module, "test", None)[0]
+    timing = analyses.simulation_times(plain(cfg.data), plain(cfg.mpm), Path(cfg.paths.cache_dir) / "warp", module,
+                                       item, path)  # fmt: skip
+    root = Path(a.study_dir) if a.get("study_dir") else Path(cfg.paths.log_dir)
+    return analyses.run_timing(root, timing, Path(cfg.paths.output_dir))

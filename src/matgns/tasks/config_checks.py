@@ -2,7 +2,7 @@
 written or any step is trained, with the config key, the value and what is allowed.
 
 The checks reuse the objects that own the rules (``MohrCoulomb``, ``SolverConfig``, ``plan_dataset``,
-``GNSConfig``, each method class's ``trained_parts``, ``check_window``, ``inverse.check_settings``): they are
+``GNSConfig``, each method class's ``trained_parts``, ``check_window``, ``check_invert_settings``): they are
 built here from the config, cheaply (no simulation, no dataset read beyond ``metadata.json``), and their messages
 get the config key path. Checkpoints named by the config are opened with ``weights_only=True`` and their
 hyperparameters compared with what this run would build, so an architecture or dataset mismatch names the
@@ -31,8 +31,10 @@ from matgns.lit import METHODS, method_class
 from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
 from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
+from matgns.objectives import OBJECTIVES
+from matgns.tasks.builders import speed_mode
+from matgns.workflows import inverse
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
-from matgns.workflows.inverse import check_settings
 
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
 PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
@@ -280,7 +282,7 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
 
 
 def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
-    """The GNSConfig ``training.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
+    """The GNSConfig ``builders.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
     net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
                                    "material_dim": material_dim}  # fmt: skip
     try:
@@ -370,8 +372,11 @@ def check_compile(cfg: DictConfig) -> None:
     Triton its launchers) with one, and without it the run would fail at its first step, not at start-up."""
     value = cfg.model.get("compile", False)
     origin = _origin(cfg, "model.compile")
-    if not isinstance(value, bool):
-        raise ConfigError(f"model.compile={value!r}{origin}; allowed: true or false")
+    if not isinstance(value, bool) and value != "auto":
+        raise ConfigError(f"model.compile={value!r}{origin}; allowed: true, false or auto (compiled where the CPU "
+                          f"has native bfloat16, tasks/builders.speed_mode)")  # fmt: skip
+    if value == "auto":
+        value = speed_mode(cfg)[1]
     if value and not (os.environ.get("CXX") or any(shutil.which(c) for c in CXX_COMPILERS)):
         raise ConfigError(f"model.compile=true{origin} needs a C++ compiler for torch.compile, and none of "
                           f"{', '.join(CXX_COMPILERS)} is on PATH (nor $CXX): install one, or train eager with "
@@ -598,7 +603,7 @@ def _evaluate(cfg: DictConfig) -> None:
 
 def _invert(cfg: DictConfig) -> None:
 
-    check_settings(cfg)  # the inversion's own settings first (objective, methods, budgets, device)
+    check_invert_settings(cfg)  # the inversion's own settings first (objective, methods, budgets, device)
     _rollout_settings(cfg)
     check_key(cfg, "target_index", lambda v: v >= 0, ">= 0", integer=True)
     specs = check_data(cfg.data, cfg.mpm)
@@ -643,3 +648,42 @@ def _analyze(cfg: DictConfig) -> None:
         raise ConfigError(f"analysis.wall_projection={cfg.analysis.wall_projection!r}; allowed: true or false")
     if _plan_is_dataset(cfg, dataset_dir):
         check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [split], cfg.data.name)
+
+
+def check_invert_settings(cfg: DictConfig) -> None:
+    """Every inversion setting before any work, with the key, the value and what is allowed."""
+    if cfg.objective not in OBJECTIVES:
+        raise ValueError(f"objective={cfg.objective!r}; allowed: {', '.join(OBJECTIVES)}")
+    methods = list(cfg.methods)
+    if not methods or any(m not in inverse.METHODS for m in methods):
+        raise ValueError(f"methods={methods}; allowed: a non-empty list of {', '.join(inverse.METHODS)}")
+    forward = str(cfg.get("forward", "gns"))
+    if forward not in inverse.FORWARDS:
+        raise ValueError(f"forward={forward!r}; allowed: {', '.join(inverse.FORWARDS)}")
+    if forward == "mpm":
+        if any(m not in inverse.MPM_METHODS for m in methods):
+            raise ValueError(f"methods={methods} with forward=mpm: gradient descent needs the differentiable GNS "
+                             f"rollout and the MPM gives no gradient in the material; allowed with forward=mpm: "
+                             f"methods=[{', '.join(inverse.MPM_METHODS)}]")  # fmt: skip
+        if cfg.get("target_file"):
+            raise ValueError(f"target_file={cfg.target_file} with forward=mpm: a file holds no scene to rebuild; "
+                             f"allowed with forward=mpm: target_file=null (a dataset target: split, material, "
+                             f"target_index)")  # fmt: skip
+        batch = cfg.get("mpm_forward") or {}
+        if str(batch.get("batch", "dataset")) not in inverse.MPM_BATCHES:
+            raise ValueError(f"mpm_forward.batch={batch.get('batch')!r}; allowed: {', '.join(inverse.MPM_BATCHES)}")
+        size = batch.get("batch_size", 4)
+        if isinstance(size, bool) or not isinstance(size, int) or size < 1:
+            raise ValueError(f"mpm_forward.batch_size={size!r} must be an integer >= 1 (the generation's batch_size)")
+    if cfg.horizon is not None and int(cfg.horizon) < 1:
+        raise ValueError(f"horizon={cfg.horizon} must be >= 1 rollout steps (or null: the whole target)")
+    if int(cfg.bo.n_trials) < 1 or int(cfg.bo.startup_trials) < 0:
+        raise ValueError(f"bo.n_trials={cfg.bo.n_trials} must be >= 1, bo.startup_trials={cfg.bo.startup_trials} >= 0")
+    if cfg.gradient.optimizer not in inverse.OPTIMIZERS:
+        raise ValueError(f"gradient.optimizer={cfg.gradient.optimizer!r}; allowed: {', '.join(inverse.OPTIMIZERS)}")
+    if int(cfg.gradient.steps) < 1 or (cfg.gradient.lr is not None and not float(cfg.gradient.lr) > 0):
+        raise ValueError(f"gradient.steps={cfg.gradient.steps} must be >= 1 and gradient.lr={cfg.gradient.lr} > 0")
+    if int(cfg.landscape_points) < 0:
+        raise ValueError(f"landscape_points={cfg.landscape_points} must be >= 0 (0: no landscape)")
+    if cfg.device not in ("cpu", "cuda", "auto"):
+        raise ValueError(f"device={cfg.device!r}; allowed: cpu, cuda, auto")

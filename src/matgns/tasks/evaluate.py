@@ -9,10 +9,10 @@ import torch
 from omegaconf import DictConfig
 
 from matgns.lit.checkpoints import load_module
+from matgns.tasks.builders import build_datamodule
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
 from matgns.tasks.preflight import preflight
-from matgns.workflows.datamodules import build_datamodule
 from matgns.workflows.evaluation import evaluate_split
 
 log = logging.getLogger("matgns")

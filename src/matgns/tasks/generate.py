@@ -10,9 +10,10 @@ from omegaconf import DictConfig
 
 from matgns.data.convert import hdf5_to_npz
 from matgns.data.store import TrajectoryStore
+from matgns.tasks.builders import generate_from_config
 from matgns.tasks.config_checks import validate_config
 from matgns.tasks.preflight import preflight
-from matgns.workflows.generation import check_sharding, generate_from_config
+from matgns.workflows.generation import check_sharding
 
 log = logging.getLogger("matgns")
 

@@ -5,15 +5,19 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.data.npz_format import load_npz
+from matgns.data.store import TrajectoryStore
 from matgns.lit.checkpoints import load_module
+from matgns.tasks.builders import build_datamodule
 from matgns.tasks.common import resolve_ckpt
-from matgns.tasks.config_checks import validate_config
+from matgns.tasks.config_checks import check_invert_settings, validate_config
 from matgns.tasks.preflight import preflight
 from matgns.workflows.inverse import (
     METHODS,
@@ -24,10 +28,8 @@ from matgns.workflows.inverse import (
     bayesian_optimize,
     check_model,
     check_prior,
-    check_settings,
     gradient_optimize,
     landscape,
-    load_target,
     make_parameter,
     mpm_forward,
     mpm_parameter,
@@ -141,7 +143,7 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     mpm = str(cfg.get("forward", "gns")) == "mpm"
     validate_config(cfg, "invert")  # forward=mpm: without the checkpoint checks (it reads none)
     preflight(cfg, "invert")  # the run folder writable, room on its disk
-    check_settings(cfg)
+    check_invert_settings(cfg)
     problem, report, low, high, true_value = _mpm_problem(cfg) if mpm else _gns_problem(cfg)
     parameter = problem.parameter
     progress = bool(cfg.progress)
@@ -182,3 +184,41 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     paths = write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
     print(report_markdown(report) + f"\nwrote {', '.join(str(p) for p in paths.values())}")
     return report
+
+
+def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | None) -> dict[str, Any]:
+    """The target trajectory: ``target_file`` (a matgns .h5 split or a reference / plain .npz) or trajectory
+    ``target_index`` of ``split`` of the dataset, restricted to ``material=`` values."""
+    index = int(cfg.target_index)
+    if index < 0:
+        raise ValueError(f"target_index={index} must be >= 0")
+    keys = list(material.get("keys") or [])
+    if cfg.get("target_file"):
+        path = Path(cfg.target_file)
+        if not path.is_file():
+            raise FileNotFoundError(f"target_file={path} does not exist")
+        if path.suffix == ".h5":
+            with TrajectoryStore(path) as store:
+                if index >= len(store):
+                    raise ValueError(f"target_index={index}: {path} holds {len(store)} trajectories")
+                traj = store.read(index)
+        elif path.suffix == ".npz":
+            trajs = load_npz(path, allow_pickle=bool(cfg.allow_pickle), material_feature=feature or keys[0],
+                             min_frames=1)  # fmt: skip
+            if index >= len(trajs):
+                raise ValueError(f"target_index={index}: {path} holds {len(trajs)} trajectories")
+            traj = trajs[index]
+        else:
+            raise ValueError(f"target_file={path}: allowed suffixes .h5 (matgns split) or .npz (reference format)")
+        return {"positions": torch.from_numpy(traj.positions), "particle_type": torch.from_numpy(traj.particle_type),
+                "material": dict(traj.material), "name": traj.name, "source": str(path)}  # fmt: skip
+    datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
+                                  material_keys=keys, allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
+    dataset = datamodule.trajectory_dataset(str(cfg.split))
+    if index >= len(dataset):
+        raise ValueError(f"target_index={index}: split {cfg.split} holds {len(dataset)} trajectories with "
+                         f"material={cfg.material}")  # fmt: skip
+    item = dataset[index]
+    return {"positions": item["positions"], "particle_type": item["particle_type"],
+            "material": dataset.source.material(dataset.trajectory_ids[index]), "name": item["name"],
+            "source": f"{cfg.dataset_dir} ({cfg.split})"}  # fmt: skip

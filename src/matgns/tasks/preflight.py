@@ -23,8 +23,8 @@ from omegaconf import DictConfig, OmegaConf
 from matgns.diskcheck import SMALL, MiB, PreflightError, Target, _size, check_targets, probe_writable  # noqa: F401
 from matgns.lit import build_network, method_class
 from matgns.models.gns import GNSConfig
+from matgns.tasks.builders import adaptation, material_keys, method_of
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset
-from matgns.workflows.training import adaptation, material_keys, method_of
 
 log = logging.getLogger("matgns")
 

@@ -12,12 +12,12 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
-from matgns.lit.checkpoints import load_pretrained, newest_run, resume_point
+from matgns.lit.checkpoints import find_checkpoint, load_pretrained, newest_run, resume_point
+from matgns.tasks import builders
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
 from matgns.tasks.preflight import preflight
 from matgns.workflows import training
-from matgns.workflows.datamodules import build_datamodule
 
 log = logging.getLogger("matgns")
 
@@ -27,23 +27,25 @@ def run_train(cfg: DictConfig) -> dict:
     (checkpoints, metrics, parameter counts), also written as ``train_summary.json`` in the run folder."""
     validate_config(cfg, "train")
     log.info("%s", describe_run(cfg))  # the first line of the run's log: what it runs
-    training.check_ddp_launch(cfg)
+    builders.resolve_speed_mode(cfg)  # scale.precision / scale.compile = auto: chosen for this machine, logged
+    builders.check_ddp_launch(cfg)
     preflight(cfg, "train")  # every output folder writable, room on its disk
     L.seed_everything(int(cfg.seed), workers=True)
     method = str(cfg.model.method)
-    cls = training.method_of(cfg)  # what the method trains and which inputs it needs
+    cls = builders.method_of(cfg)  # what the method trains and which inputs it needs
+    stages = builders.stages(cfg)
     if cls.stages > 1:  # the baseline: a staged run, resumed as a whole
         run_dir = _baseline_run_dir(cfg)
-        stages = training.train_baseline(cfg, run_dir, build_datamodule)
-        module, datamodule, summary = stages["module"], stages["datamodule"], dict(stages["stage2"])
-        summary["stage1"] = stages["stage1"]
+        done = training.train_baseline(stages, baseline_plan(cfg), run_dir)
+        module, datamodule, summary = done["module"], done["datamodule"], dict(done["stage2"])
+        summary["stage1"] = done["stage1"]
     else:
         dataset_dir = Path(cfg.dataset_dir)
-        training.ensure_dataset(cfg, cfg.data, dataset_dir)
-        keys = training.material_keys(cfg)
-        datamodule = build_datamodule(cfg, dataset_dir, material_keys=keys)
+        builders.ensure_dataset(cfg, cfg.data, dataset_dir)
+        keys = builders.material_keys(cfg)
+        datamodule = builders.build_datamodule(cfg, dataset_dir, material_keys=keys)
         datamodule.setup("fit")
-        module = training.build_module(cfg, datamodule, keys)
+        module = builders.build_module(cfg, datamodule, keys)
         if cls.from_pretrained:
             pretrained = resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", shipped_fallback=True)
             if pretrained is None:
@@ -51,7 +53,7 @@ def run_train(cfg: DictConfig) -> dict:
             load_pretrained(module, pretrained)
             log.info("%s from %s", method, pretrained)
         run_dir = Path(cfg.paths.output_dir)
-        summary = training.fit_stage(cfg, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
+        summary = training.fit_stage(stages, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
     if summary.get("global_rank", 0) != 0:  # DDP: the other ranks stop here; rank 0 checks and reports
         return summary
     if int(cfg.final_check_steps) > 0 and not summary["fast_dev_run"]:
@@ -74,7 +76,7 @@ def run_train(cfg: DictConfig) -> dict:
 def describe_run(cfg: DictConfig) -> str:
     """One line of what a training run does: its method, where it starts from, its data and what it trains (the
     method class's ``title`` and ``run_summary``)."""
-    cls = training.method_of(cfg)
+    cls = builders.method_of(cfg)
     material = cfg.get("material")
     data = f"data={cfg.data.name} ({'all its materials' if material is None else f'material={material}'})"
     start = (f"from the pretrained model {cfg.model.pretrained} (model.pretrained) on a new material,"
@@ -83,6 +85,20 @@ def describe_run(cfg: DictConfig) -> str:
     summary = cls.run_summary(OmegaConf.to_container(cfg.model, resolve=True), ablation)
     study = "the layer ablation (ablation=layers): " if _group_choice("ablation") == "layers" else ""
     return f"{cls.method}: {study}{cls.title} {start} {data}" + (f", {summary}" if summary else "")
+
+
+def baseline_plan(cfg: DictConfig) -> training.BaselinePlan:
+    """The baseline's stages from ``model.stage1`` and the data preset (``model.stage1.pretrained`` resolved)."""
+    spec = cfg.model.stage1.get("pretrained")
+    spec = None if spec in (None, "", "null") else str(spec)
+    stand_in = None if spec is None else str(find_checkpoint(spec, cfg.paths.log_dir, "pretrain",
+                                                             shipped_fallback=True))  # fmt: skip
+    source = cfg.model.stage1.data
+    return training.BaselinePlan(
+        keys=builders.material_keys(cfg), target_data=cfg.data, target_dir=Path(cfg.dataset_dir),
+        source_data=source, source_dir=Path(cfg.paths.data_dir) / f"{source.name}_{cfg.scale.name}",
+        stand_in=stand_in, stand_in_spec=spec, max_steps=int(cfg.model.stage1.max_steps),
+        patience=int(cfg.model.stage1.patience), min_delta=float(cfg.model.stage1.min_delta))  # fmt: skip
 
 
 def _group_choice(group: str) -> str | None:

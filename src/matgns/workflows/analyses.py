@@ -1,27 +1,25 @@
-"""What ``python analyze.py analysis=materials | film_pca | timing`` run: load checkpoints and the preset's data,
-call the analysis modules (``per_material``, ``film_pca``), write into the run folder."""
+"""What ``python analyze.py analysis=materials | film_pca | timing`` run, given checkpoints, data and settings as
+plain values (``tasks/analyze.py`` reads them from the config): load each checkpoint once, call the analysis
+modules (``per_material``, ``film_pca``), write into the run folder."""
 
 from __future__ import annotations
 
 import logging
 import platform
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
-from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import atomic_write, write_json
 from matgns.data.datamodule import material_id, vary_keys
 from matgns.data.samples import material_features
 from matgns.lit import load_module
-from matgns.lit.checkpoints import find_checkpoint
 from matgns.models.film import FiLMGNS
 from matgns.rollout import rollout
-from matgns.workflows.datamodules import build_datamodule
 from matgns.workflows.film_pca import analyse, collect_modulations
 from matgns.workflows.film_pca import write_report as write_pca_report
 from matgns.workflows.generation import plan_dataset, solver_config
@@ -31,20 +29,12 @@ from matgns.workflows.per_material import write_report as write_materials_report
 log = logging.getLogger("matgns")
 
 
-def resolve_checkpoint(spec: str, cfg: DictConfig) -> str:
-    """``task:best`` / ``task:last`` (newest run of that method), a run folder or a checkpoint file."""
-    spec = str(spec)
-    task, sep, which = spec.partition(":")
-    if sep and which in ("best", "last") and "/" not in task:
-        return str(find_checkpoint(which, cfg.paths.log_dir, task))
-    return str(find_checkpoint(spec, cfg.paths.log_dir))
-
-
 class Checkpoints:
-    """Loads each checkpoint once, with the test split prepared for its material keys and normalisation."""
+    """Loads each checkpoint once, with a split prepared for its material keys and normalisation;
+    ``make_datamodule(normalization, keys)`` builds the data module of the analysed dataset."""
 
-    def __init__(self, cfg: DictConfig):
-        self.cfg = cfg
+    def __init__(self, make_datamodule: Callable[[dict | None, list[str]], Any]):
+        self.make_datamodule = make_datamodule
         self.modules: dict[str, Any] = {}
         self.datasets: dict[tuple, Any] = {}
 
@@ -61,62 +51,28 @@ class Checkpoints:
         norm = material.get("normalization") or None
         cache_key = (keys, repr(norm), split, n_per_material)
         if cache_key not in self.datasets:
-            dm = build_datamodule(self.cfg, Path(self.cfg.dataset_dir), norm, material_keys=list(keys),
-                                  rollout_max_frames=self.cfg.analysis.get("max_frames"))  # fmt: skip
+            dm = self.make_datamodule(norm, list(keys))
             self.datasets[cache_key] = dm.trajectory_dataset(split, n_per_material)
         return self.datasets[cache_key]
 
 
-def _value_key(value: Any) -> tuple:
+def value_key(value: Any) -> tuple:
     return tuple(round(float(v), 6) for v in np.atleast_1d(value))
 
 
-def method_specs(cfg: DictConfig) -> dict[str, Any]:
-    """label -> checkpoint spec, or {material value: spec}; from ``analysis.methods`` and ``analysis.study_dir``."""
-    specs: dict[str, Any] = OmegaConf.to_container(cfg.analysis.methods, resolve=True) if cfg.analysis.methods else {}
-    study = cfg.analysis.get("study_dir")
-    if study:
-        study = Path(study)
-        if not study.is_dir():
-            raise FileNotFoundError(f"analysis.study_dir={study} is not a folder (a paper study's output folder)")
-        prefix = str(cfg.data.get("point_prefix", ""))
-        for label, pattern in OmegaConf.to_container(cfg.analysis.study_methods, resolve=True).items():
-            if "{m}" not in pattern:
-                if (study / pattern).is_dir():
-                    specs.setdefault(label, str(study / pattern))
-                continue
-            per: dict = {}
-            for value in cfg.data.source:
-                folder = study / pattern.format(prefix=prefix, m=f"{float(value):g}")
-                if folder.is_dir():
-                    per[float(value)] = str(folder)
-            if per:
-                specs.setdefault(label, per)
-    if not specs:
-        raise ValueError("analysis=materials needs analysis.methods (label: checkpoint) or analysis.study_dir")
-    return specs
-
-
-def run_materials(cfg: DictConfig) -> dict:
-
-    loader = Checkpoints(cfg)
-    specs = method_specs(cfg)
-    resolved: dict[str, Any] = {}
-    for label, spec in specs.items():
-        if isinstance(spec, Mapping):
-            resolved[label] = {_value_key(k): resolve_checkpoint(v, cfg) for k, v in spec.items()}
-        else:
-            resolved[label] = resolve_checkpoint(spec, cfg)
-    log.info("methods: %s", resolved)
-    split, n = str(cfg.analysis.split), cfg.analysis.get("per_material")
+def run_materials(resolved: Mapping[str, Any], loader: Checkpoints, data: Mapping[str, Any], out: Path, *,
+                  split: str, per_material: int | None, one_step_frames: int, horizon: int, wall_projection: bool,
+                  times: Sequence[float], qualitative_material: Any = None, progress: bool = True) -> dict:  # fmt: skip
+    """Roll every method (label -> checkpoint, or -> {material key: checkpoint}) out on the split's trajectories
+    of its material; write the per-material table, box plots and energy curves into ``out``."""
+    log.info("methods: %s", dict(resolved))
     # Reference view of the split (no material features): names, materials, categories, figures.
     reference = None
     for path in (p for v in resolved.values() for p in (v.values() if isinstance(v, dict) else [v])):
-        reference = loader.dataset(loader.module(path), split, n)
+        reference = loader.dataset(loader.module(path), split, per_material)
         break
     vary = reference.source.metadata.get("vary") if hasattr(reference.source, "metadata") else None
-    vary = vary or cfg.data.get("vary")
-    data = cfg.data
+    vary = vary or data.get("vary")
     pretraining = 30.0 if "friction_angle" in vary_keys(vary) and len(vary_keys(vary)) == 1 else None
     trajectories = []
     for k in range(len(reference)):
@@ -130,71 +86,66 @@ def run_materials(cfg: DictConfig) -> dict:
 
     rows = []
     jobs = [(label, t) for label in resolved for t in trajectories]
-    for label, t in tqdm(jobs, desc="rollouts", unit="traj", disable=not cfg.get("progress", True)):
+    for label, t in tqdm(jobs, desc="rollouts", unit="traj", disable=not progress):
         spec = resolved[label]
-        path = spec.get(_value_key(t["value"])) if isinstance(spec, dict) else spec
+        path = spec.get(value_key(t["value"])) if isinstance(spec, dict) else spec
         if path is None:
             continue
         module = loader.module(path)
-        item = loader.dataset(module, split, n)[t["index"]]
+        item = loader.dataset(module, split, per_material)[t["index"]]
         row = {"method": label, "trajectory": t["name"], "material": t["value"], "category": t["category"]}
-        rows.append(row | evaluate_trajectory(module.gns, item, int(cfg.analysis.one_step_frames),
-                                              int(cfg.analysis.horizon),
-                                              bool(cfg.analysis.get("wall_projection", False))))  # fmt: skip
+        rows.append(row | evaluate_trajectory(module.gns, item, int(one_step_frames), int(horizon),
+                                              bool(wall_projection)))  # fmt: skip
     items = {t["name"]: reference[t["index"]] for t in trajectories}
-    qualitative = _qualitative_trajectory(cfg, trajectories)
-    out = Path(cfg.paths.output_dir)
-    paths = write_materials_report(rows, items, out, qualitative, list(cfg.analysis.times), int(cfg.analysis.horizon))
+    qualitative = _qualitative_trajectory(qualitative_material, trajectories, split)
+    paths = write_materials_report(rows, items, out, qualitative, list(times), int(horizon))
     print(f"{len(rows)} rollouts ({len(resolved)} methods x {len(trajectories)} trajectories); wrote "
           f"{paths['md']}\n" + paths["md"].read_text().split("\n# One-step")[0])  # fmt: skip
     return {"rows": rows, "paths": paths}
 
 
-def _qualitative_trajectory(cfg: DictConfig, trajectories: list[dict]) -> str | None:
-    wanted = cfg.analysis.get("qualitative_material")
+def _qualitative_trajectory(wanted: Any, trajectories: list[dict], split: str) -> str | None:
     if wanted is None:
         pool = [t for t in trajectories if t["category"] == "extrapolated"] or trajectories
         return pool[0]["name"] if pool else None
     for t in trajectories:
-        if _value_key(t["value"]) == _value_key(wanted):
+        if value_key(t["value"]) == value_key(wanted):
             return t["name"]
-    raise ValueError(f"analysis.qualitative_material={wanted} is not a material of the {cfg.analysis.split} split")
+    raise ValueError(f"analysis.qualitative_material={wanted} is not a material of the {split} split")
 
 
-def run_film_pca(cfg: DictConfig) -> dict:
-
-    a = cfg.analysis
-    loader = Checkpoints(cfg)
-    path = resolve_checkpoint(a.checkpoint, cfg)
-    module = loader.module(path)
+def run_film_pca(module, dataset, data: Mapping[str, Any], out: Path, *, sweep_values: Sequence[float] | None,
+                 extend: float, count: int, trajectories: int, frames: int, rows_per_state: int,
+                 seed: int = 0) -> dict:  # fmt: skip
+    """PCA of a FiLM model's (gamma, beta) over a sweep of its material key (``sweep_values``, else ``count``
+    values over the sources widened by ``extend`` of their range), on states of ``trajectories`` trajectories."""
     if not isinstance(module.gns, FiLMGNS):
-        raise ValueError(f"analysis.checkpoint={path} is not a FiLM model (model=film); it is {module.hparams}")
+        raise ValueError(f"analysis.checkpoint is not a FiLM model (model=film); it is {module.hparams}")
     material = module.hparams["material"]
     keys, norm = list(material["keys"]), material["normalization"]
-    vary = vary_keys(cfg.data.get("vary"))
+    vary = vary_keys(data.get("vary"))
     if len(vary) != 1:
         raise ValueError(f"analysis=film_pca sweeps one material key; data.vary={list(vary)}")
-    if a.sweep_values:
-        values = np.asarray(list(a.sweep_values), dtype=float)
+    if sweep_values:
+        values = np.asarray(list(sweep_values), dtype=float)
     else:
-        lo, hi = float(min(cfg.data.source)), float(max(cfg.data.source))
-        pad = float(a.extend) * (hi - lo)
-        values = np.linspace(lo - pad, hi + pad, int(a.count))
-    base = dict(cfg.data.get("material") or {})
+        lo, hi = float(min(data["source"])), float(max(data["source"]))
+        pad = float(extend) * (hi - lo)
+        values = np.linspace(lo - pad, hi + pad, int(count))
+    base = dict(data.get("material") or {})
     kappas = torch.as_tensor(np.stack([material_features(base | {vary[0]: float(v)}, keys, norm) for v in values]))
-    dataset = loader.dataset(module, str(a.split), None)
     states = []
     length = module.gns.config.input_sequence_length
-    for k in range(min(int(a.trajectories), len(dataset))):
+    for k in range(min(int(trajectories), len(dataset))):
         item = dataset[k]
         positions = item["positions"]
-        for t in np.linspace(length, positions.shape[0] - 1, int(a.frames)).astype(int):
+        for t in np.linspace(length, positions.shape[0] - 1, int(frames)).astype(int):
             states.append({"position_seq": positions[t - length : t].transpose(0, 1),
                            "particle_type": item["particle_type"]})  # fmt: skip
-    modulations = collect_modulations(module.gns, states, kappas, int(a.rows_per_state), int(cfg.get("seed", 0)))
+    modulations = collect_modulations(module.gns, states, kappas, int(rows_per_state), int(seed))
     result = analyse(modulations, values)
     label = {"friction_angle": "friction angle (deg)", "cohesion": "cohesion (Pa)"}.get(vary[0], vary[0])
-    paths = write_pca_report(result, Path(cfg.paths.output_dir), label)
+    paths = write_pca_report(result, out, label)
     for name, r in result.items():
         ev = r["explained_variance"]
         print(f"{name}: PC1 {100 * ev[0]:.1f} %, PC2 {100 * ev[1]:.1f} %, |rank corr(PC1, material)| "
@@ -220,14 +171,11 @@ def device_name() -> str:
     return f"{cpu} ({os.cpu_count()} cores, torch {torch.get_num_threads()} threads)"
 
 
-def run_timing(cfg: DictConfig) -> dict:
-    """Wall time and epochs of the runs (their train_summary.json), and the time of one MPM trajectory against
-    one GNS rollout of the same trajectory on this machine."""
+def run_timing(root: Path, timing: Mapping[str, Any], out: Path) -> dict:
+    """Wall time and epochs of the runs under ``root`` (their train_summary.json), beside ``timing``: one MPM
+    trajectory against one GNS rollout of the same trajectory on this machine (``simulation_times``)."""
     import json
 
-
-    a = cfg.analysis
-    root = Path(a.study_dir) if a.get("study_dir") else Path(cfg.paths.log_dir)
     rows = []
     for summary in sorted(root.glob("**/train_summary.json"), key=lambda p: p.stat().st_mtime):
         if summary.parent.name in ("stage1", "stage2"):
@@ -243,7 +191,6 @@ def run_timing(cfg: DictConfig) -> dict:
     for r in rows:
         per_method.setdefault(r["method"], r)  # newest last: keep the newest of each method
         per_method[r["method"]] = r
-    timing = _simulation_times(cfg)
     device = device_name()
     lines = [f"Device: {device}", "", "| stage | wall time | steps | epochs | trainable parameters |",
              "|---|---:|---:|---:|---:|"]  # fmt: skip
@@ -255,37 +202,28 @@ def run_timing(cfg: DictConfig) -> dict:
     for name, key in (("MPM (ground truth)", "mpm_s"), (f"GNS rollout ({timing['checkpoint_name']})", "gns_s")):
         lines.append(f"| {name} | {timing['frames']} | {timing[key]:.2f} s | "
                      f"{1e3 * timing[key] / timing['frames']:.2f} ms |")  # fmt: skip
-    out = Path(cfg.paths.output_dir)
     text = "\n".join(lines) + "\n"
-    report = {"device": device, "runs": rows, "trajectory": timing}
+    report = {"device": device, "runs": rows, "trajectory": dict(timing)}
     paths = {"md": atomic_write(out / "timing.md", lambda tmp: tmp.write_text(text)),
              "json": write_json(out / "timing.json", report)}  # fmt: skip
     print(text)
-    return {"runs": rows, "trajectory": timing, "paths": paths}
+    return {"runs": rows, "trajectory": dict(timing), "paths": paths}
 
 
-def _simulation_times(cfg: DictConfig) -> dict[str, Any]:
-    """Simulate the first test trajectory's scene with the MPM and roll the GNS out over the same frames."""
+def simulation_times(data: Mapping[str, Any], mpm: Mapping[str, Any], cache_dir: Path, module, item: dict,
+                     checkpoint: str) -> dict[str, Any]:  # fmt: skip
+    """Simulate the first test trajectory's scene of preset ``data`` with the MPM and roll the GNS ``module`` out
+    over the same frames of ``item`` (that trajectory as the module sees it)."""
     from matgns.mpm.solver import simulate
     from matgns.mpm.warp_setup import init_warp
 
-    a = cfg.analysis
-    data = OmegaConf.to_container(cfg.data, resolve=True)
-    mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
-    spec = next(s for s in plan_dataset(data, mpm) if s.split == "test")
-    config = solver_config(mpm)
-    init_warp(Path(cfg.paths.cache_dir) / "warp")
+    spec = next(s for s in plan_dataset(dict(data), dict(mpm)) if s.split == "test")
+    config = solver_config(dict(mpm))
+    init_warp(cache_dir)
     simulate([spec.scene], [spec.material], config)  # warm-up: kernel compilation is not the method's cost
     start = time.perf_counter()
     [traj] = simulate([spec.scene], [spec.material], config)
     mpm_s = time.perf_counter() - start
-    path = resolve_checkpoint(a.checkpoint, cfg)
-    loader = Checkpoints(cfg)
-    module = loader.module(path)
-    material = module.hparams.get("material") or {}
-    dm = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
-                          material_keys=list(material.get("keys", [])))  # fmt: skip
-    item = dm.trajectory_dataset("test")[0]
     positions = item["positions"]
     kappa = item["material"][None] if item["material"].numel() else None
     batch = torch.zeros(positions.shape[1], dtype=torch.long)
@@ -296,4 +234,5 @@ def _simulation_times(cfg: DictConfig) -> dict[str, Any]:
     frames = out.num_frames - module.gns.config.input_sequence_length
     return {"frames": int(frames), "mpm_s": mpm_s * frames / max(1, traj.num_frames - 1), "gns_s": gns_s,
             "mpm_particles": int(traj.positions.shape[1]), "gns_particles": int(positions.shape[1]),
-            "checkpoint": path, "checkpoint_name": Path(path).parents[1].name, "failure": out.failure}  # fmt: skip
+            "checkpoint": checkpoint, "checkpoint_name": Path(checkpoint).parents[1].name,
+            "failure": out.failure}  # fmt: skip

@@ -29,7 +29,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from omegaconf import OmegaConf
 from tqdm.auto import tqdm
 
 from matgns.atomic import file_lock
@@ -568,34 +567,3 @@ def generate_dataset(
     simulate_parts(data, mpm, out_dir, workers=workers, batch_size=batch_size, cache_dir=cache_dir,
                    progress=progress)  # fmt: skip
     return merge_dataset(data, mpm, out_dir, batch_size=batch_size)
-
-
-def generate_from_config(cfg, data, out: Path, workers: int, batch_size: int, *,
-                         shard: int | None = None, num_shards: int = 1, merge: bool = False) -> dict:  # fmt: skip
-    """Generate the dataset of preset ``data`` with the solver ``cfg.mpm`` into ``out`` (resumable).
-
-    With ``shard`` only that shard's trajectories are simulated into ``out/parts`` (returns {}); with ``merge``
-    nothing is simulated: every part is verified, then the split files are assembled.
-    """
-    from matgns.mpm.warp_setup import init_warp  # Warp starts (and compiles) only when simulating
-
-    data_dict = OmegaConf.to_container(data, resolve=True)
-    mpm = OmegaConf.to_container(cfg.mpm, resolve=True)
-    if merge:
-        files = merge_dataset(data_dict, mpm, out, batch_size=batch_size, num_shards=num_shards if num_shards > 1
-                              else None)  # fmt: skip
-        log.info("merged dataset %s: %s", data_dict["name"], {k: str(v) for k, v in files.items()})
-        return files
-    cache = Path(cfg.paths.cache_dir) / "warp"
-    init_warp(cache)
-    if shard is not None:
-        written = simulate_parts(data_dict, mpm, out, workers=workers, batch_size=batch_size, cache_dir=cache,
-                                 progress=bool(cfg.progress), shard=shard, num_shards=num_shards)  # fmt: skip
-        log.info("shard %d of %d of dataset %s done (%d trajectories simulated now) in %s; when every shard is "
-                 "done: python generate.py <the same overrides> merge=true", shard, num_shards, data_dict["name"],
-                 len(written), out / "parts")  # fmt: skip
-        return {}
-    files = generate_dataset(data_dict, mpm, out, workers=workers, batch_size=batch_size, cache_dir=cache,
-                             progress=bool(cfg.progress))  # fmt: skip
-    log.info("dataset %s: %s", data_dict["name"], {k: str(v) for k, v in files.items()})
-    return files

@@ -33,12 +33,10 @@ from typing import Any
 
 import numpy as np
 import torch
-from omegaconf import DictConfig
 from torch.utils.checkpoint import checkpoint as activation_checkpoint
 from tqdm.auto import tqdm
 
 from matgns.atomic import atomic_path, atomic_write, write_json
-from matgns.data.npz_format import load_npz
 from matgns.data.samples import MATERIAL_FEATURES, material_features
 from matgns.data.store import TrajectoryStore
 from matgns.data.trajectory import KINEMATIC_TYPE
@@ -48,7 +46,6 @@ from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.solver import MPMSolver, SimulationError, SolverConfig
 from matgns.mpm.warp_setup import init_warp, resolve_device
 from matgns.objectives import OBJECTIVES, make_objective
-from matgns.workflows.datamodules import build_datamodule
 from matgns.workflows.generation import TrajectorySpec, dataset_is_current, plan_batches, plan_dataset, solver_config
 
 log = logging.getLogger("matgns")
@@ -877,84 +874,3 @@ def write_outputs(report: dict[str, Any], target_final: np.ndarray, finals: Mapp
     paths["overlay"] = plot_overlay(target_final, finals, labels, out / "overlay.png")
     return paths
 
-
-# ------------------------------------------------------------------------------------------------ entry
-
-
-def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | None) -> dict[str, Any]:
-    """The target trajectory: ``target_file`` (a matgns .h5 split or a reference / plain .npz) or trajectory
-    ``target_index`` of ``split`` of the dataset, restricted to ``material=`` values."""
-    index = int(cfg.target_index)
-    if index < 0:
-        raise ValueError(f"target_index={index} must be >= 0")
-    keys = list(material.get("keys") or [])
-    if cfg.get("target_file"):
-        path = Path(cfg.target_file)
-        if not path.is_file():
-            raise FileNotFoundError(f"target_file={path} does not exist")
-        if path.suffix == ".h5":
-
-            with TrajectoryStore(path) as store:
-                if index >= len(store):
-                    raise ValueError(f"target_index={index}: {path} holds {len(store)} trajectories")
-                traj = store.read(index)
-        elif path.suffix == ".npz":
-
-            trajs = load_npz(path, allow_pickle=bool(cfg.allow_pickle), material_feature=feature or keys[0],
-                             min_frames=1)  # fmt: skip
-            if index >= len(trajs):
-                raise ValueError(f"target_index={index}: {path} holds {len(trajs)} trajectories")
-            traj = trajs[index]
-        else:
-            raise ValueError(f"target_file={path}: allowed suffixes .h5 (matgns split) or .npz (reference format)")
-        return {"positions": torch.from_numpy(traj.positions), "particle_type": torch.from_numpy(traj.particle_type),
-                "material": dict(traj.material), "name": traj.name, "source": str(path)}  # fmt: skip
-    datamodule = build_datamodule(cfg, Path(cfg.dataset_dir), material.get("normalization") or None,
-                                  material_keys=keys, allow_pickle=bool(cfg.allow_pickle))  # fmt: skip
-    dataset = datamodule.trajectory_dataset(str(cfg.split))
-    if index >= len(dataset):
-        raise ValueError(f"target_index={index}: split {cfg.split} holds {len(dataset)} trajectories with "
-                         f"material={cfg.material}")  # fmt: skip
-    item = dataset[index]
-    return {"positions": item["positions"], "particle_type": item["particle_type"],
-            "material": dataset.source.material(dataset.trajectory_ids[index]), "name": item["name"],
-            "source": f"{cfg.dataset_dir} ({cfg.split})"}  # fmt: skip
-
-
-def check_settings(cfg: DictConfig) -> None:
-    """Every inversion setting before any work, with the key, the value and what is allowed."""
-    if cfg.objective not in OBJECTIVES:
-        raise ValueError(f"objective={cfg.objective!r}; allowed: {', '.join(OBJECTIVES)}")
-    methods = list(cfg.methods)
-    if not methods or any(m not in METHODS for m in methods):
-        raise ValueError(f"methods={methods}; allowed: a non-empty list of {', '.join(METHODS)}")
-    forward = str(cfg.get("forward", "gns"))
-    if forward not in FORWARDS:
-        raise ValueError(f"forward={forward!r}; allowed: {', '.join(FORWARDS)}")
-    if forward == "mpm":
-        if any(m not in MPM_METHODS for m in methods):
-            raise ValueError(f"methods={methods} with forward=mpm: gradient descent needs the differentiable GNS "
-                             f"rollout and the MPM gives no gradient in the material; allowed with forward=mpm: "
-                             f"methods=[{', '.join(MPM_METHODS)}]")  # fmt: skip
-        if cfg.get("target_file"):
-            raise ValueError(f"target_file={cfg.target_file} with forward=mpm: a file holds no scene to rebuild; "
-                             f"allowed with forward=mpm: target_file=null (a dataset target: split, material, "
-                             f"target_index)")  # fmt: skip
-        batch = cfg.get("mpm_forward") or {}
-        if str(batch.get("batch", "dataset")) not in MPM_BATCHES:
-            raise ValueError(f"mpm_forward.batch={batch.get('batch')!r}; allowed: {', '.join(MPM_BATCHES)}")
-        size = batch.get("batch_size", 4)
-        if isinstance(size, bool) or not isinstance(size, int) or size < 1:
-            raise ValueError(f"mpm_forward.batch_size={size!r} must be an integer >= 1 (the generation's batch_size)")
-    if cfg.horizon is not None and int(cfg.horizon) < 1:
-        raise ValueError(f"horizon={cfg.horizon} must be >= 1 rollout steps (or null: the whole target)")
-    if int(cfg.bo.n_trials) < 1 or int(cfg.bo.startup_trials) < 0:
-        raise ValueError(f"bo.n_trials={cfg.bo.n_trials} must be >= 1, bo.startup_trials={cfg.bo.startup_trials} >= 0")
-    if cfg.gradient.optimizer not in OPTIMIZERS:
-        raise ValueError(f"gradient.optimizer={cfg.gradient.optimizer!r}; allowed: {', '.join(OPTIMIZERS)}")
-    if int(cfg.gradient.steps) < 1 or (cfg.gradient.lr is not None and not float(cfg.gradient.lr) > 0):
-        raise ValueError(f"gradient.steps={cfg.gradient.steps} must be >= 1 and gradient.lr={cfg.gradient.lr} > 0")
-    if int(cfg.landscape_points) < 0:
-        raise ValueError(f"landscape_points={cfg.landscape_points} must be >= 0 (0: no landscape)")
-    if cfg.device not in ("cpu", "cuda", "auto"):
-        raise ValueError(f"device={cfg.device!r}; allowed: cpu, cuda, auto")
