@@ -202,13 +202,45 @@ def _c1_summary() -> Summary | None:
     return Summary(depth + [r for r in single if r["method"] not in ours])
 
 
+C1_POINTS = {"first 1": "finetune_l1", "first 2": "finetune_l2", "first 3": "finetune_l3", "first 5": "finetune_l5",
+             "first 10": "finetune_l10", "block 5 alone": "finetune_b4", "block 10 alone": "finetune_b9"}  # fmt: skip
+# Training records without a "precision" key predate it: they trained in the scale=cpu default of then, bf16
+# autocast with compiled blocks, on the 2-core Xeon with AMX.
+UNRECORDED_PRECISION = "bf16-mixed"
+
+
+def _c1_table(s: Summary, runs: dict[str, dict], prefixes: tuple[str, ...]) -> str:
+    """One row per configuration: trainable parameters, the precision and median minutes it trained in, and per
+    angle the test rollout MSE (median [quartiles]) and the runout error at 1 s; training records are looked up
+    under each of ``prefixes`` + the study point's name, first found first."""
+    angles = s.materials
+    head = "| configuration | trainable parameters | trained in | train min (median) | " + " | ".join(
+        f"{_m(a)} deg: rollout MSE (m^2) | runout error at 1 s" for a in angles) + " |"  # fmt: skip
+    lines = [head, "|---|---:|---|---:|" + "---:|---:|" * len(angles)]
+    for method in s.methods:
+        own = []
+        for prefix in prefixes:
+            point = prefix + C1_POINTS.get(method, "-") + "_"
+            own = own or [r for name, r in runs.items() if method in C1_POINTS and name.startswith(point)]
+        params = str(own[0]["trainable_parameters"]) if own else "0"
+        precision = ", ".join(sorted({r.get("precision", UNRECORDED_PRECISION) for r in own})) or "-"
+        wall = f"{statistics.median(_minutes(r) for r in own):.1f}" if own else "-"
+        cells = [f"{s.cell(method, a)} | {_g(s.get(method, a, 'final_runout_error'))}" for a in angles]
+        lines.append(f"| {method} | {params} | {precision} | {wall} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _first_over_all(s: Summary) -> dict[float, float | None]:
+    return {a: _ratio(s.get("first 1", a), s.get("first 10", a)) for a in s.materials}
+
+
 def finding_c1() -> Finding | None:
     s = _c1_summary()
     if s is None or "first 10" not in s.methods:
         return None
     runs = _trainings("C1")
     angles = s.materials
-    ratios = {a: _ratio(s.get("first 1", a), s.get("first 10", a)) for a in angles}
+    ratios = _first_over_all(s)
     beats = {a: (s.get("first 1", a) or 1e9) < (s.get("pretrained", a) or 0.0) for a in angles}
     close = [a for a, r in ratios.items() if r is not None and r <= 1.25]
     verdict = ("reproduced" if len(close) == len(angles) else
@@ -216,21 +248,22 @@ def finding_c1() -> Finding | None:
     ours = "first block / all 10 blocks, test rollout MSE: " + ", ".join(
         f"{_m(a)} deg {_g(ratios[a])}x" for a in angles) + " (pretrained beaten by the first block at " + \
         f"{sum(beats.values())} of {len(angles)} angles)"  # fmt: skip
-    prefix = {"first 1": "finetune_l1", "first 2": "finetune_l2", "first 3": "finetune_l3", "first 5": "finetune_l5",
-              "first 10": "finetune_l10", "block 5 alone": "finetune_b4", "block 10 alone": "finetune_b9"}  # fmt: skip
-    missing = [m for m in prefix if m not in s.methods]
+    missing = [m for m in C1_POINTS if m not in s.methods]
     if missing:
         ours += "; not run yet: " + ", ".join(missing)
-    head = "| configuration | trainable parameters | train min (median) | " + " | ".join(
-        f"{_m(a)} deg: rollout MSE (m^2) | runout error at 1 s" for a in angles) + " |"  # fmt: skip
-    lines = [head, "|---|---:|---:|" + "---:|---:|" * len(angles)]
-    for method in s.methods:
-        own = [r for name, r in runs.items() if method in prefix and name.startswith(prefix[method] + "_")]
-        params = str(own[0]["trainable_parameters"]) if own else "0"
-        wall = f"{statistics.median(_minutes(r) for r in own):.1f}" if own else "-"
-        cells = [f"{s.cell(method, a)} | {_g(s.get(method, a, 'final_runout_error'))}" for a in angles]
-        lines.append(f"| {method} | {params} | {wall} | " + " | ".join(cells) + " |")
-    return ours, verdict, "\n".join(lines)
+    details = _c1_table(s, runs, ("",))
+    rows = _load("C1", "materials_summary.json", "float32")
+    if rows:  # the same configurations all trained in float32 on one machine: the comparison without the confound
+        f32 = Summary(rows)
+        f32_ratios = _first_over_all(f32)
+        ours += "; all in float32 on one machine: " + ", ".join(f"{_m(a)} deg {_g(r)}x" for a, r in f32_ratios.items())
+        single = {a: min((f32.get(m, a) or 1e9) for m in ("block 5 alone", "block 10 alone")) for a in f32.materials}
+        better = [a for a in f32.materials if single[a] < (f32.get("first 1", a) or 0.0)]
+        ours += f", a later block alone better than the first block at {len(better)} of {len(f32.materials)} angles"
+        details += ("\n\nThe same configurations, every one trained in float32 on the same machine "
+                    "(`docs/results/findings/C1/float32/`; the first 1 and all 10 blocks retrained there):\n\n"
+                    + _c1_table(f32, runs, ("f32_", "")))  # fmt: skip
+    return ours, verdict, details
 
 
 def finding_c2() -> Finding | None:
@@ -324,8 +357,11 @@ def finding_c5() -> Finding | None:
     return ours, verdict, _per_material_table(s, "Pa")
 
 
+# gns: the C5 FiLM model (bf16, AMX Xeon); gns_float32*: the same preset retrained in float32 on another CPU.
 C6_RUNS = {"gns": ("FiLM surrogate", "mped"), "mpm": ("our MPM", "mped"),
-           "gns_mean_distance": ("FiLM surrogate", "mean_distance"), "mpm_mean_distance": ("our MPM", "mean_distance")}
+           "gns_float32": ("FiLM surrogate, retrained in float32", "mped"),
+           "gns_float32_mean_distance": ("FiLM surrogate, retrained in float32", "mean_distance"),
+           "mpm_mean_distance": ("our MPM", "mean_distance")}  # fmt: skip
 
 
 def finding_c6() -> Finding | None:
@@ -349,7 +385,8 @@ def finding_c6() -> Finding | None:
     truth = gns["target"]["true_value"]
     ours = f"BO through FiLM, the paper's MPED: {bo.get('estimate', float('nan')):.0f} Pa for a true {truth:.0f} Pa " \
         f"({rel:.1f} %)"  # fmt: skip
-    for sub, label in (("mpm", "through our MPM, MPED"), ("gns_mean_distance", "through FiLM, mean distance"),
+    for sub, label in (("mpm", "through our MPM, MPED"), ("gns_float32", "through FiLM retrained in float32, MPED"),
+                       ("gns_float32_mean_distance", "the same FiLM, mean distance"),
                        ("mpm_mean_distance", "through our MPM, mean distance")):  # fmt: skip
         r = (reports[sub] or {}).get("bo")
         if r:
@@ -386,14 +423,15 @@ COMMANDS = {
            "python analyze.py analysis=findings_cohesion data=cohesion"],
     "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film data=cohesion material=1125",
            "python invert.py forward=mpm data=cohesion material=1125 methods=[bo]",
-           "(both again with objective=mean_distance)"],
+           "(both again with methods=[bo] objective=mean_distance)"],
 }  # fmt: skip
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
-FIGURES = {"C1": ["materials_rollout_mse.png", "single_blocks/materials_rollout_mse.png"],
+FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],
            "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
-           "C4": FILM_FIGURES, "C5": FILM_FIGURES, "C6": ["gns/landscape.png", "mpm/landscape.png"]}  # fmt: skip
+           "C4": FILM_FIGURES, "C5": FILM_FIGURES,
+           "C6": ["gns/landscape.png", "mpm/landscape.png", "mpm_mean_distance/landscape.png"]}  # fmt: skip
 
 
 def _wall(finding: str) -> str:
