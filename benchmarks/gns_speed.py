@@ -6,8 +6,7 @@ Modes (same parameters and function; bf16 differs by its rounding only):
 
 * ``before``: the interaction block as concatenations (``matgns.models.reference``), Adam unfused, float32:
   the code before the factorised block, for the speed-up column;
-* ``float32-index_add``: the factorised block, fused Adam, edges summed per receiver with ``index_add_``;
-* ``float32``: the same with the segment sum over receiver-sorted edges (``matgns.models.gns.segment_sum``);
+* ``float32``: the factorised block, fused Adam;
 * ``bf16``: the same under ``torch.autocast("cpu", bfloat16)`` (node encoder and decoder stay float32);
 * ``compiled``: float32 with every interaction block under ``torch.compile(dynamic=True)``;
 * ``compiled-bf16``: both.
@@ -30,7 +29,6 @@ import torch
 
 from matgns.atomic import atomic_write
 from matgns.data.trajectory import SAND_TYPE
-from matgns.models import gns as gns_module
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
 from matgns.models.reference import concatenated_block_forward
 from matgns.rollout import rollout
@@ -41,7 +39,7 @@ SCALES = {
     "cpu": (0.0125, 0.0225, 64, 10, 576),
     "paper": (0.00625, 0.020, 128, 10, 2304),
 }
-MODES = ("before", "float32-index_add", "float32", "bf16", "compiled", "compiled-bf16")
+MODES = ("before", "float32", "bf16", "compiled", "compiled-bf16")
 # A box large enough for the biggest column at a fixed spacing, so the neighbour count stays that of the scale.
 META = {
     "dim": 2,
@@ -106,9 +104,6 @@ def time_it(fn, repeats: int) -> float:
 def mode_context(model: GNS, mode: str):
     """Switch the blocks to the mode's implementation (and back), and autocast for the bf16 modes."""
     originals = [block.forward for block in model.processor]
-    segment_sum = gns_module.segment_sum
-    if mode == "float32-index_add":
-        gns_module.segment_sum = lambda v, i, size: v.new_zeros((size, v.shape[-1])).index_add_(0, i, v)
     for block in model.processor:
         if mode == "before":
             block.forward = lambda *a, block=block, **k: concatenated_block_forward(block, *a, **k)
@@ -119,7 +114,6 @@ def mode_context(model: GNS, mode: str):
         with autocast:
             yield
     finally:
-        gns_module.segment_sum = segment_sum
         for block, forward in zip(model.processor, originals):
             block.forward = forward
         torch._dynamo.reset()

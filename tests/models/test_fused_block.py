@@ -134,25 +134,3 @@ def test_compiled_film_block_agrees_with_eager():
     compiled = torch.compile(block.forward, dynamic=True)
     assert_same(forward_and_gradients(block, compiled, x, edge_index, e, film=film, cond=cond),
                 forward_and_gradients(block, block, x, edge_index, e, film=film, cond=cond), 1e-5)  # fmt: skip
-
-
-@pytest.mark.parametrize("order", ["sorted", "shuffled", "empty"])
-def test_segment_sum_equals_index_add_forward_and_backward(order):
-    """The aggregation: on receiver-sorted edges a segment sum, bit-identical to ``index_add_`` (same order of
-    additions) with nodes that receive nothing summed to 0; any other order takes ``index_add_`` itself."""
-    from matgns.models.gns import segment_sum
-
-    g = torch.Generator().manual_seed(3)
-    edges = 0 if order == "empty" else 500
-    index = torch.sort(torch.randint(0, 37, (edges,), generator=g)).values  # nodes 37-39 receive nothing
-    if order == "shuffled":
-        index = index[torch.randperm(edges, generator=g)]
-    values = torch.randn((edges, 8), generator=g, requires_grad=True)
-    weights = torch.randn((40, 8), generator=g)
-    out = segment_sum(values, index, 40)
-    (out * weights).sum().backward()
-    grad, values.grad = values.grad, None
-    want = values.new_zeros((40, 8)).index_add_(0, index, values)
-    (want * weights).sum().backward()
-    assert out.shape == (40, 8) and torch.equal(out, want) and torch.equal(out[37:], torch.zeros(3, 8))
-    assert torch.equal(grad, values.grad)

@@ -141,21 +141,9 @@ class InteractionBlock(MessagePassing):
         return e
 
     def aggregate(self, inputs: torch.Tensor, index: torch.Tensor, ptr=None, dim_size: int | None = None):
-        """Sum of the incoming edges per receiver (``segment_sum``)."""
-        return segment_sum(inputs, index, int(dim_size))
-
-
-def segment_sum(values: torch.Tensor, index: torch.Tensor, size: int) -> torch.Tensor:
-    """``out[n] = sum of values[k] with index[k] == n``, [size, D].
-
-    Our graphs list edges sorted by receiver (``graph.radius_graph``), so the sum runs over contiguous segments
-    (``torch.segment_reduce``): in the same order as ``index_add_`` but 2-2.5x faster forward and backward on CPU
-    (measured at cpu scale, 10K edges x 64). Any other order takes ``index_add_`` (one index per row, rather than
-    PyG's ``scatter_add_`` over an index expanded to every element)."""
-    if index.numel() == 0 or bool((index[1:] < index[:-1]).any()):
-        return values.new_zeros((size, values.shape[-1])).index_add_(0, index, values)
-    lengths = torch.bincount(index, minlength=size)
-    return torch.segment_reduce(values, "sum", lengths=lengths, unsafe=True)
+        """Sum of the incoming edges per receiver; ``index_add_`` (one index per row) rather than PyG's default
+        ``scatter_add_`` over an index expanded to every element."""
+        return inputs.new_zeros((dim_size, inputs.shape[-1])).index_add_(0, index, inputs)
 
 
 class GNS(nn.Module):
