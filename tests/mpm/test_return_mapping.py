@@ -18,7 +18,6 @@ import zlib
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
 
 from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.return_mapping import FALLBACK, return_plane_strain, return_principal
@@ -305,10 +304,12 @@ def test_every_kind_of_return_is_exercised():
 
 # ------------------------------------------------------------------ closest-point oracle (associated flow)
 def closest_point_oracle(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray:
-    """argmin (s - s_tr)^T D^-1 (s - s_tr) over all 6 MC plane permutations + 3 cutoff planes (SLSQP).
+    """argmin (s - s_tr)^T D^-1 (s - s_tr) over all 6 MC plane permutations + 3 cutoff planes, exactly.
 
-    Variables are y = L^T s / S with 2G D^-1 = L L^T, so the objective is a plain squared distance (SLSQP's
-    initial identity Hessian is then exact and the QP converges to round-off).
+    Variables are y = L^T s / S with 2G D^-1 = L L^T, so the objective is a plain squared distance, and the
+    projection onto the polyhedron is its KKT point: found by trying every active set of at most 3 planes (a
+    normal cone in 3-D needs no more, Caratheodory) with non-negative multipliers and a feasible result. (SLSQP,
+    used before, stopped with "Positive directional derivative for linesearch" at the 60 deg apex on some CPUs.)
     """
     phi = math.radians(material.friction_angle)
     sp = math.sin(phi)
@@ -333,18 +334,33 @@ def closest_point_oracle(trial: np.ndarray, material: MohrCoulomb) -> np.ndarray
         scale = max(np.abs(s_tr).max(), material.cohesion, material.effective_tension_cutoff, 1.0)
         b = np.array(limits) / scale
         y_tr = chol.T @ (s_tr / scale)
-        res = minimize(
-            lambda y, y_tr=y_tr: 0.5 * np.sum((y - y_tr) ** 2),
-            y_tr,
-            jac=lambda y, y_tr=y_tr: y - y_tr,
-            constraints=[{"type": "ineq", "fun": lambda y, b=b: b - a_y @ y, "jac": lambda y: -a_y}],
-            method="SLSQP",
-            options={"ftol": 1e-15, "maxiter": 500},
-        )
-        assert res.success, res.message
-        assert np.all(b - a_y @ res.x >= -1e-9)
-        out[idx] = np.sort(to_s @ res.x)[::-1] * scale
+        y = _projection(y_tr, a_y, b)
+        assert y is not None, "no KKT point found"
+        res_x = y
+        assert np.all(b - a_y @ res_x >= -1e-9)
+        out[idx] = np.sort(to_s @ res_x)[::-1] * scale
     return out
+
+
+def _projection(y_tr: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+    """argmin |y - y_tr|^2 subject to a y <= b: the KKT point over active sets of at most 3 planes."""
+    if np.all(a @ y_tr <= b):
+        return y_tr
+    best, best_d = None, np.inf
+    for size in (1, 2, 3):
+        for act in itertools.combinations(range(len(b)), size):
+            rows = a[list(act)]
+            gram = rows @ rows.T
+            if abs(np.linalg.det(gram)) < 1e-12 * max(1.0, np.abs(gram).max() ** size):
+                continue  # dependent planes: another subset spans the same cone
+            lam = np.linalg.solve(gram, rows @ y_tr - b[list(act)])
+            if np.any(lam < -1e-12):
+                continue
+            y = y_tr - rows.T @ lam
+            d = float(np.sum((y - y_tr) ** 2))
+            if np.all(a @ y <= b + 1e-12) and d < best_d:
+                best, best_d = y, d
+    return best
 
 
 @pytest.mark.parametrize("phi", PHIS)
