@@ -378,7 +378,7 @@ def test_bf16_mixed_training_runs_with_finite_losses_close_to_float32(trained):
 
 
 def test_cpu_speed_mode_compiled_bf16_training_is_close_to_float32(trained, caplog):
-    """The scale=cpu default (``scale.precision=bf16-mixed``, ``scale.compile=true``; the smoke preset pins float32
+    """The scale=cpu mode on CPUs with native bfloat16 (bf16-mixed, compiled; the smoke preset pins float32
     eager): the compiled bf16 run trains on the same seed and data with finite losses within 2 % of float32."""
     tmp = trained["tmp"]
     with caplog.at_level("INFO", logger="matgns"):
@@ -392,8 +392,9 @@ def test_cpu_speed_mode_compiled_bf16_training_is_close_to_float32(trained, capl
 
 
 def test_speed_modes_compose_per_scale():
-    """scale=cpu trains in bf16 with compiled blocks, scale=paper in float32 eager (the reference), smoke runs
-    in float32 eager (seconds long: compiling would dominate them)."""
+    """scale=cpu chooses its mode per machine (``auto``: bf16 with compiled blocks where the CPU has native
+    bfloat16, else float32 eager; tests/test_config_checks.py checks the choice), scale=paper trains in float32
+    eager (the reference), smoke runs in float32 eager (seconds long: compiling would dominate them)."""
     from hydra import compose, initialize_config_dir
 
     with initialize_config_dir(config_dir=str(Path(__file__).resolve().parents[1] / "conf"), version_base="1.3"):
@@ -401,5 +402,5 @@ def test_speed_modes_compose_per_scale():
                  {"cpu": [], "paper": ["scale=paper"], "smoke": ["experiment=smoke"],
                   "film": ["model=film", "data=cohesion"]}.items()}  # fmt: skip
     got = {name: (c.trainer.precision, c.model.compile) for name, c in modes.items()}
-    assert got == {"cpu": ("bf16-mixed", True), "paper": ("32-true", False), "smoke": ("32-true", False),
-                   "film": ("bf16-mixed", True)}  # fmt: skip
+    assert got == {"cpu": ("auto", "auto"), "paper": ("32-true", False), "smoke": ("32-true", False),
+                   "film": ("auto", "auto")}  # fmt: skip
