@@ -21,9 +21,9 @@ from matgns.workflows.training import Stages, dataset_lock, wandb_credentials, w
 log = logging.getLogger("matgns")
 
 
-def plain(node: Any) -> Any:
-    """A config node as plain containers (resolved), anything else as it is."""
-    return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
+def plain(node: Any, resolve: bool = True) -> Any:
+    """A config node as plain containers (resolved unless ``resolve=False``), anything else as it is."""
+    return OmegaConf.to_container(node, resolve=resolve) if OmegaConf.is_config(node) else node
 
 
 # ----------------------------------------------------------------------------------------------- data
@@ -111,7 +111,6 @@ def adaptation(cfg: DictConfig) -> dict:
 
 def build_module(cfg: DictConfig, datamodule, keys: list[str]):
     """The LightningModule of ``cfg.model.method`` on the data module's metadata and material normalisation."""
-    resolve_speed_mode(cfg)
     cls = method_of(cfg)
     meta = datamodule.metadata
     net = OmegaConf.to_container(cfg.model.net, resolve=True) | {

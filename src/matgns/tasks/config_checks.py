@@ -32,7 +32,7 @@ from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
 from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
 from matgns.objectives import OBJECTIVES
-from matgns.tasks.builders import speed_mode
+from matgns.tasks.builders import plain, speed_mode
 from matgns.workflows import inverse
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
 
@@ -65,10 +65,6 @@ def validate_config(cfg: DictConfig, task: str) -> None:
 
 
 # ------------------------------------------------------------------------------------------------ small helpers
-
-
-def _plain(node: Any, resolve: bool = True) -> Any:
-    return OmegaConf.to_container(node, resolve=resolve) if OmegaConf.is_config(node) else node
 
 
 def _origin(cfg: DictConfig, key: str) -> str:
@@ -195,7 +191,7 @@ def _check_named_materials(data: Mapping, raw: Mapping, mpm: Mapping, prefix: st
 def check_data(data_node: DictConfig, mpm_node: DictConfig, prefix: str = "data") -> list:
     """The preset's plan (``plan_dataset``): materials, scenes, solver settings and the CFL limit of every
     material it would simulate. Returns the trajectory specs."""
-    data, raw, mpm = _plain(data_node), _plain(data_node, resolve=False), _plain(mpm_node)
+    data, raw, mpm = plain(data_node), plain(data_node, resolve=False), plain(mpm_node)
     check_number("mpm.particles_per_cell", mpm.get("particles_per_cell"), lambda v: v >= 1, ">= 1 (points per cell "
                  "side)", integer=True)  # fmt: skip
     check_number(f"{prefix}.connectivity_radius", data.get("connectivity_radius", 0.025), lambda v: v > 0, "> 0 m")
@@ -257,7 +253,7 @@ def _plan_is_dataset(cfg: DictConfig, dataset_dir: Path, regenerated: bool = Fal
         return regenerated
     if meta.get("plan_sha256") is None:
         return False
-    return regenerated or dataset_is_current(_plain(cfg.data), _plain(cfg.mpm), dataset_dir)
+    return regenerated or dataset_is_current(plain(cfg.data), plain(cfg.mpm), dataset_dir)
 
 
 def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits: Sequence[str], name: str) -> None:
@@ -265,16 +261,16 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
     if selection is None:
         return
     try:
-        wanted = _as_material_ids(_plain(selection), vary)
+        wanted = _as_material_ids(plain(selection), vary)
     except (TypeError, ValueError) as err:
-        raise ConfigError(f"material={_plain(selection)!r}: {err}") from err
+        raise ConfigError(f"material={plain(selection)!r}: {err}") from err
     for split in splits:
         held = sorted({material_id(asdict(s.material), vary) for s in specs if s.split == split})
         missing = sorted(wanted - set(held))
         if missing:
             allowed = [v[0] if len(v) == 1 else list(v) for v in held]
             missing = [v[0] if len(v) == 1 else list(v) for v in missing]
-            raise ConfigError(f"material={_plain(selection)!r}: {missing} not in split {split} of data preset "
+            raise ConfigError(f"material={plain(selection)!r}: {missing} not in split {split} of data preset "
                               f"{name!r}; allowed: {allowed}")  # fmt: skip
 
 
@@ -283,7 +279,7 @@ def check_material_selection(selection: Any, specs: Sequence, vary: Any, splits:
 
 def build_net_config(cfg: DictConfig, facts: Mapping, material_dim: int):
     """The GNSConfig ``builders.build_module`` will build (its own checks, with ``model.net.*`` keys)."""
-    net = _plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
+    net = plain(cfg.model.net) | {"dim": facts["dim"], "connectivity_radius": facts["radius"],
                                    "material_dim": material_dim}  # fmt: skip
     try:
         return GNSConfig.from_dict(net)
@@ -414,7 +410,7 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     check_key(cfg, "generation.batch_size", *positive_int, integer=True)
     check_key(cfg, "seed", lambda v: 0 <= v < 2**32, "0..4294967295", integer=True)
     if not OmegaConf.is_dict(cfg.get("window")):
-        raise ConfigError(f"window={_plain(cfg.get('window'))!r}: training needs a window group (which frames give "
+        raise ConfigError(f"window={plain(cfg.get('window'))!r}: training needs a window group (which frames give "
                           f"one-step samples); allowed: window=full or window=early")  # fmt: skip
     try:
         check_window(str(cfg.window.kind), cfg.window.get("bound"))
@@ -444,7 +440,7 @@ def _check_ablation(cfg: DictConfig, cls) -> None:
     """``ablation.*`` chooses what layer-restricted fine-tuning trains: any other method would ignore it."""
     if cls.reads_ablation:
         return
-    ablation = _plain(cfg.get("ablation")) or {}
+    ablation = plain(cfg.get("ablation")) or {}
     used = {k: ablation.get(k) for k in ABLATION_KEYS if ablation.get(k) not in (None, False)}
     if used:
         settings = ", ".join(f"ablation.{k}={v!r}" for k, v in used.items())
@@ -458,8 +454,8 @@ def _check_ablation(cfg: DictConfig, cls) -> None:
 
 def _adaptation(cfg: DictConfig, cls, num_blocks: int) -> dict:
     """What this run trains, as comparable values (block ids, FiLM sizes)."""
-    ablation = _plain(cfg.get("ablation")) or {}
-    adaptation = cls.adaptation_hparams(ablation, _plain(cfg.model), list(cfg.material_keys or []))
+    ablation = plain(cfg.get("ablation")) or {}
+    adaptation = cls.adaptation_hparams(ablation, plain(cfg.model), list(cfg.material_keys or []))
     hint = " (model.film.blocks defaults to the data preset's data.film_blocks)"
     return _trained_parts(cls, adaptation, num_blocks, {"film": "model.film", "ablation": "ablation"}, hint)
 
@@ -513,7 +509,7 @@ def _train(cfg: DictConfig) -> None:
         check_key(cfg, "mpm.num_frames", lambda v: v >= 6, ">= 6 to train (frame 0 + 6 frames: 6 inputs and a "
                   "target)", integer=True)  # fmt: skip
         rollout_split = "valid" if counts["valid"] else "test"
-        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), ["train", rollout_split],
+        check_material_selection(cfg.get("material"), specs, plain(cfg.data.vary), ["train", rollout_split],
                                  cfg.data.name)  # fmt: skip
     facts = _expected_facts(cfg, cfg.data, dataset_dir)
     cls = method_class(method)  # what the method trains and which inputs it needs
@@ -540,8 +536,8 @@ def _train(cfg: DictConfig) -> None:
     if stand_in not in (None, "", "null"):  # the baseline's stage 1 replaced by a pretraining checkpoint
         path = _resolve_ckpt(stand_in, cfg, "pretrain", "model.stage1.pretrained", shipped_fallback=True)
         hparams = _load_hparams(path, "model.stage1.pretrained")
-        plain = build_net_config(cfg, facts, 0)  # the checkpoint has no material input; the baseline adds it
-        pairs = _net_pairs(plain, hparams, facts)
+        without_material = build_net_config(cfg, facts, 0)  # the checkpoint has no material input; the baseline adds it
+        pairs = _net_pairs(without_material, hparams, facts)
         theirs = _checkpoint_adaptation(hparams, int(hparams["model"].get("num_message_passing", 10)))
         if method_class(theirs["method"]).adds_modules:
             pairs.append(("model.method (one without added modules)", "pretrain", theirs["method"]))
@@ -596,7 +592,7 @@ def _evaluate(cfg: DictConfig) -> None:
     specs = check_data(cfg.data, cfg.mpm)
     dataset_dir = Path(cfg.dataset_dir)
     if _plan_is_dataset(cfg, dataset_dir):
-        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
+        check_material_selection(cfg.get("material"), specs, plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
     path = _resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task), "ckpt_path")
     _check_dataset_fit("ckpt_path", path, _load_hparams(path, "ckpt_path"), dataset_dir)
 
@@ -610,7 +606,7 @@ def _invert(cfg: DictConfig) -> None:
     dataset_dir = Path(cfg.dataset_dir)
     from_dataset = not cfg.get("target_file")
     if from_dataset and _plan_is_dataset(cfg, dataset_dir):
-        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
+        check_material_selection(cfg.get("material"), specs, plain(cfg.data.vary), [str(cfg.split)], cfg.data.name)
     if str(cfg.get("forward", "gns")) == "mpm":  # the MPM forward reads no checkpoint; its scene is checked later
         return
     if cfg.ckpt_path in (None, "", "null"):
@@ -647,7 +643,7 @@ def _analyze(cfg: DictConfig) -> None:
     if not isinstance(cfg.analysis.get("wall_projection", False), bool):
         raise ConfigError(f"analysis.wall_projection={cfg.analysis.wall_projection!r}; allowed: true or false")
     if _plan_is_dataset(cfg, dataset_dir):
-        check_material_selection(cfg.get("material"), specs, _plain(cfg.data.vary), [split], cfg.data.name)
+        check_material_selection(cfg.get("material"), specs, plain(cfg.data.vary), [split], cfg.data.name)
 
 
 def check_invert_settings(cfg: DictConfig) -> None:

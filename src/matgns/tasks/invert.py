@@ -10,12 +10,12 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from matgns.data.npz_format import load_npz
 from matgns.data.store import TrajectoryStore
 from matgns.lit.checkpoints import load_module
-from matgns.tasks.builders import build_datamodule
+from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import check_invert_settings, validate_config
 from matgns.tasks.preflight import preflight
@@ -44,16 +44,12 @@ log = logging.getLogger("matgns")
 MPM_DEVICES = {"cpu": "cpu", "cuda": "cuda:0", "auto": "auto"}  # invert's `device` -> the MPM solver's
 
 
-def _plain(node: Any) -> Any:
-    return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
-
-
 def _prior(cfg: DictConfig, parameter: Parameter) -> tuple[float, float]:
     """``prior``, else ``priors[<material key>]``, checked against the parameter's physical range."""
     prior = cfg.prior if cfg.prior is not None else (cfg.priors or {}).get(parameter.material_key)
     if prior is None:
         raise ValueError(f"no prior for {parameter.material_key}: set prior=[low,high] ({parameter.unit})")
-    return check_prior(_plain(prior), parameter)
+    return check_prior(plain(prior), parameter)
 
 
 def _true_value(target: dict[str, Any], parameter: Parameter, low: float, high: float) -> float | None:
@@ -113,7 +109,7 @@ def _mpm_problem(cfg: DictConfig) -> tuple[MPMInverseProblem, dict[str, Any], fl
     parameter = mpm_parameter(list(cfg.data.get("material_keys") or []), feature)
     target = load_target(cfg, {}, feature)
     settings = cfg.get("mpm_forward") or {}
-    forward = mpm_forward(_plain(cfg.data), _plain(cfg.mpm), Path(cfg.dataset_dir), str(cfg.split), target["name"],
+    forward = mpm_forward(plain(cfg.data), plain(cfg.mpm), Path(cfg.dataset_dir), str(cfg.split), target["name"],
                           parameter.material_key, batch=str(settings.get("batch", "dataset")),
                           batch_size=int(settings.get("batch_size", 4)), device=MPM_DEVICES[str(cfg.device)],
                           cache_dir=Path(cfg.paths.cache_dir) / "warp")  # fmt: skip
