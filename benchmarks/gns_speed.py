@@ -4,15 +4,20 @@ particle count (it must grow linearly).
 
 Modes (same parameters and function; bf16 differs by its rounding only):
 
-* ``before``: the interaction block as concatenations (``matgns.models.reference``), Adam unfused, float32:
-  the code before the factorised block, for the speed-up column;
-* ``float32``: the factorised block, fused Adam;
+* ``before``: the interaction block as concatenations (``matgns.models.reference``), Adam unfused, float32,
+  glibc's default allocator: the code before issue 11, for the speed-up column;
+* ``float32-system-allocator``: the factorised block, fused Adam, glibc's default allocator;
+* ``float32``: the same with ``runtime.allocator=retain`` (``matgns.runtime``: freed memory is kept, so big
+  tensors are not page-faulted in every step), as every mode below and every run;
 * ``bf16``: the same under ``torch.autocast("cpu", bfloat16)`` (node encoder and decoder stay float32);
 * ``compiled``: float32 with every interaction block under ``torch.compile(dynamic=True)``;
 * ``compiled-bf16``: both.
 
     python benchmarks/gns_speed.py            # ~10 min on 2 CPU cores; --quick for a smoke run
-    python benchmarks/gns_speed.py --scales cpu --modes before,float32,bf16
+    python benchmarks/gns_speed.py --scales cpu --modes before,float32,bf16 --rounds 3
+
+Each (scale, mode) is measured in its own process (the allocator setting is per process and cannot be undone),
+``--rounds`` times in turn, so a drift of a shared machine spreads over every mode; the table shows medians.
 """
 
 from __future__ import annotations
@@ -21,6 +26,9 @@ import argparse
 import contextlib
 import json
 import platform
+import resource
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -32,6 +40,7 @@ from matgns.data.trajectory import SAND_TYPE
 from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
 from matgns.models.reference import concatenated_block_forward
 from matgns.rollout import rollout
+from matgns.runtime import configure_allocator
 from matgns.tasks.builders import native_bf16_cpu
 
 SCALES = {
@@ -39,7 +48,7 @@ SCALES = {
     "cpu": (0.0125, 0.0225, 64, 10, 576),
     "paper": (0.00625, 0.020, 128, 10, 2304),
 }
-MODES = ("before", "float32", "bf16", "compiled", "compiled-bf16")
+MODES = ("before", "float32-system-allocator", "float32", "bf16", "compiled", "compiled-bf16")
 # A box large enough for the biggest column at a fixed spacing, so the neighbour count stays that of the scale.
 META = {
     "dim": 2,
@@ -154,41 +163,74 @@ def measure(model: GNS, seq: torch.Tensor, batch: torch.Tensor, mode: str, repea
             "first_step_s": warmup}  # fmt: skip
 
 
+def scale_setup(name: str) -> tuple[GNSConfig, GNS, torch.Tensor, torch.Tensor]:
+    """The scale's model (seed 0) and a batch of two jittered columns."""
+    spacing, radius, latent, blocks, n = SCALES[name]
+    torch.manual_seed(0)
+    config = GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius)
+    model = GNS(config, META)
+    a, b = column(n, spacing, 0), column(n, spacing, 1)
+    batch = torch.repeat_interleave(torch.arange(2), torch.tensor([len(a), len(b)]))
+    return config, model, torch.cat([a, b]), batch
+
+
+def mode_allocator(mode: str) -> str:
+    """The ``runtime.allocator`` a mode runs under: glibc's default for the code as it was, else ``retain``."""
+    return "system" if mode in ("before", "float32-system-allocator") else "retain"
+
+
+def worker(name: str, mode: str, repeats: int, frames: int) -> dict:
+    """One (scale, mode) measurement in this process (``--worker``): the allocator first, then the model."""
+    configure_allocator(mode_allocator(mode))
+    config, model, seq, batch = scale_setup(name)
+    edges = int(model.build_graph(seq[:, -1], batch).shape[1])
+    r = measure(model, seq, batch, mode, repeats, frames)
+    flops = 3.0 * matmul_flops(config, seq.shape[0], edges, concatenated=mode == "before")
+    return r | {"particles": int(seq.shape[0]), "edges": edges, "flops": flops,
+                "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}  # fmt: skip
+
+
+def run_worker(name: str, mode: str, repeats: int, frames: int) -> dict:
+    cmd = [sys.executable, __file__, "--worker", f"{name}:{mode}:{repeats}:{frames}"]
+    done = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if done.returncode:
+        raise RuntimeError(f"{name} / {mode} failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
 def scale_rows(args, peaks: dict[str, float], record: dict) -> list[str]:
     lines = [
-        "| scale | mode | particles | edges | train step ms (batch 2) | samples/s | speed-up | rollout ms/frame | "
-        "matmul GFLOP/s | share of peak | first step s |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| scale | mode | allocator | particles | edges | train step ms (batch 2) | samples/s | speed-up | "
+        "rollout ms/frame | matmul GFLOP/s | share of peak | peak RSS MB | first step s |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name in args.scales:
-        spacing, radius, latent, blocks, n = SCALES[name]
-        torch.manual_seed(0)
-        config = GNSConfig(latent_dim=latent, hidden_dim=latent, num_message_passing=blocks, connectivity_radius=radius)
-        model = GNS(config, META)
-        a, b = column(n, spacing, 0), column(n, spacing, 1)
-        seq = torch.cat([a, b])
-        batch = torch.repeat_interleave(torch.arange(2), torch.tensor([len(a), len(b)]))
-        edges = int(model.build_graph(seq[:, -1], batch).shape[1])
         repeats = args.repeats if name == "cpu" else max(2, args.repeats // 3)
         frames = 5 if args.quick else (20 if name == "cpu" else 8)
+        runs: dict[str, list[dict]] = {mode: [] for mode in args.modes}
+        for k in range(args.rounds):
+            order = args.modes if k % 2 == 0 else args.modes[::-1]
+            for mode in order:
+                runs[mode].append(run_worker(name, mode, repeats, frames))
+                print(f"  {name} / {mode}, round {k + 1}: {runs[mode][-1]['step_ms']:.0f} ms", flush=True)
         before = None
         for mode in args.modes:
-            state = {k: v.clone() for k, v in model.state_dict().items()}
-            r = measure(model, seq, batch, mode, repeats, frames)
-            model.load_state_dict(state)  # every mode starts from the same weights
-            flops = 3.0 * matmul_flops(config, seq.shape[0], edges, concatenated=mode == "before")
-            achieved = flops / (r["step_ms"] / 1e3)
+            r = dict(runs[mode][-1])
+            for key in ("step_ms", "rollout_ms_per_frame", "first_step_s", "peak_rss_mb"):
+                r[key] = float(np.median([run[key] for run in runs[mode]]))
+            r["step_ms_rounds"] = [run["step_ms"] for run in runs[mode]]
+            r["samples_per_s"] = 2.0 / (r["step_ms"] / 1e3)
+            achieved = r["flops"] / (r["step_ms"] / 1e3)
             peak = peaks["bf16" if mode.endswith("bf16") else "float32"]
             before = r["step_ms"] if mode == "before" else before
             speedup = f"{before / r['step_ms']:.2f}x" if before else "-"
-            r |= {"particles": int(seq.shape[0]), "edges": edges, "matmul_gflops": achieved / 1e9,
-                  "share_of_peak": achieved / peak}  # fmt: skip
-            r["speedup"] = None if before is None else before / r["step_ms"]
+            r |= {"matmul_gflops": achieved / 1e9, "share_of_peak": achieved / peak,
+                  "speedup": None if before is None else before / r["step_ms"], "allocator": mode_allocator(mode)}
             record.setdefault(name, {})[mode] = r
             lines.append(
-                f"| {name} | {mode} | {seq.shape[0]} | {edges} | {r['step_ms']:.0f} | {r['samples_per_s']:.2f} | "
-                f"{speedup} | {r['rollout_ms_per_frame']:.1f} | {achieved / 1e9:.0f} | "
-                f"{100 * achieved / peak:.0f} % | {r['first_step_s']:.1f} |"
+                f"| {name} | {mode} | {r['allocator']} | {r['particles']} | {r['edges']} | {r['step_ms']:.0f} | "
+                f"{r['samples_per_s']:.2f} | {speedup} | {r['rollout_ms_per_frame']:.1f} | {achieved / 1e9:.0f} | "
+                f"{100 * achieved / peak:.0f} % | {r['peak_rss_mb']:.0f} | {r['first_step_s']:.1f} |"
             )
             print(lines[-1], flush=True)
     return lines
@@ -226,15 +268,24 @@ def main() -> None:
     ap.add_argument("--scales", default="cpu,paper")
     ap.add_argument("--modes", default=",".join(MODES))
     ap.add_argument("--no-scaling", action="store_true", help="skip the cost-per-particle table")
+    ap.add_argument("--rounds", type=int, default=1, help="measure every (scale, mode) this many times, in turn")
     ap.add_argument("--out", default="outputs/benchmarks")
+    ap.add_argument("--worker", help=argparse.SUPPRESS)  # scale:mode:repeats:frames, one measurement (internal)
     args = ap.parse_args()
+    if args.worker:
+        name, mode, repeats, frames = args.worker.split(":")
+        print(json.dumps(worker(name, mode, int(repeats), int(frames))))
+        return
     args.scales = [s for s in args.scales.split(",") if s]
     args.modes = [m for m in args.modes.split(",") if m]
     bad = [s for s in args.scales if s not in SCALES] + [m for m in args.modes if m not in MODES]
     if bad:
         ap.error(f"unknown scale(s) / mode(s) {bad}; allowed scales {list(SCALES)}, modes {list(MODES)}")
+    if args.rounds < 1:
+        ap.error(f"--rounds={args.rounds}; allowed: >= 1")
     if args.quick:
         args.repeats = 2
+    print(configure_allocator("retain"), "(the peaks and the cost-per-particle table)", flush=True)
     torch.manual_seed(0)
     native = native_bf16_cpu()
     print(f"measuring the matrix-product peaks (native bfloat16: {native}) ...", flush=True)

@@ -4,6 +4,7 @@ defaults:
   - _self_
   - paths: default
   - hydra: default
+  - runtime: default       # process settings (the allocator): matgns.runtime
   - mpm: default
   - scale: cpu
   - data: friction

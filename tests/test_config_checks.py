@@ -125,6 +125,7 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["callbacks.lr_monitor._target_=builtins.eval"], "callbacks.lr_monitor._target_", "builtins.eval", "Callback"),
     (["+logger.x._target_=subprocess.Popen"], "logger.x._target_", "subprocess.Popen", "Logger"),
     (["+trainer.strategy._target_=shutil.rmtree"], "trainer.strategy._target_", "shutil.rmtree", "a class"),
+    (["runtime.allocator=jemalloc"], "runtime.allocator", "jemalloc", "retain, system"),
 ]  # fmt: skip
 
 
@@ -155,6 +156,9 @@ BAD_OTHER = [  # (primary config, overrides, key, value, allowed)
     ("analyze", ["analysis=materials", "analysis.split=dev"], "analysis.split", "dev", "train, valid, test"),
     ("invert", ["split=dev", "ckpt_path=x.ckpt"], "split", "dev", "train, valid, test"),
     ("invert", ["data.source=[-1.0,750.0]", "ckpt_path=x.ckpt"], "data.source", "-1", ">= 0 Pa"),
+    ("evaluate", ["runtime.allocator=none"], "runtime.allocator", "none", "retain, system"),
+    ("analyze", ["runtime.allocator=none"], "runtime.allocator", "none", "retain, system"),
+    ("invert", ["runtime.allocator=none", "ckpt_path=x.ckpt"], "runtime.allocator", "none", "retain, system"),
 ]  # fmt: skip
 
 

@@ -11,7 +11,8 @@ Layers, top to bottom, each importing only the ones below it (tests/test_layers.
 - ``models`` (GNS, FiLM), ``data`` (trajectories, HDF5 store, the reference ``.npz`` format), ``mpm`` (the
   ground-truth Material Point Method), ``graph`` (radius graphs), ``viz`` (animations, snapshot figures), and
   ``rollout``, ``metrics``, ``physics``, ``objectives``;
-- small utilities: ``atomic`` (whole-or-nothing writes), ``diskcheck``, ``validation``.
+- small utilities: ``atomic`` (whole-or-nothing writes), ``diskcheck``, ``runtime`` (the allocator setting),
+  ``validation``.
 """
 
 __version__ = "0.1.0"

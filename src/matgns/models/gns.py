@@ -114,7 +114,9 @@ class InteractionBlock(MessagePassing):
         layers 2 and 3 of both MLPs; edges take their receiver's row."""
         latent = self.latent_dim
         w_receiver, w_sender, w_edge = self.edge_mlp.first_layer_blocks((latent, latent, latent))
-        receiver_part, sender_part = x @ w_receiver.t(), x @ w_sender.t()  # two contiguous [N, hidden] for gathers
+        # Two contiguous [N, hidden] for the gathers; layer 1's bias rides on the receiver part (N rows, not E).
+        receiver_part = torch.addmm(self.edge_mlp.linears[0].bias, x, w_receiver.t())
+        sender_part = x @ w_sender.t()
         edge_cond = None if film is None else cond[edge_index[1]]
         e_new = self.edge_updater(edge_index, receiver_part=receiver_part, sender_part=sender_part, e=e,
                                   w_edge=w_edge, film=film, edge_cond=edge_cond)  # fmt: skip
@@ -130,8 +132,8 @@ class InteractionBlock(MessagePassing):
         self, receiver_part_i: torch.Tensor, sender_part_j: torch.Tensor, e: torch.Tensor, w_edge: torch.Tensor,
         film=None, edge_cond: torch.Tensor | None = None,
     ) -> torch.Tensor:  # fmt: skip
-        """f([x_i, x_j, e_ij]) with layer 1 as ``(W_i x)_i + (W_j x)_j + W_e e_ij + b``."""
-        h = torch.addmm(self.edge_mlp.linears[0].bias, e, w_edge.t())
+        """f([x_i, x_j, e_ij]) with layer 1 as ``(W_i x + b)_i + (W_j x)_j + W_e e_ij``."""
+        h = e @ w_edge.t()
         h += receiver_part_i
         h += sender_part_j
         modulate = None if film is None else film.modulator(edge_cond, "edge")

@@ -13,6 +13,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from matgns.lit.checkpoints import find_checkpoint, load_state
 from matgns.models.film import FiLMGNS
+from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
@@ -27,6 +28,7 @@ def run_analyze(cfg: DictConfig) -> dict:
     """Dispatch ``cfg.analysis.name``; each analysis writes its tables and plots into the run folder. The last log
     line gives its wall time (benchmarks/findings.py reads it)."""
     validate_config(cfg, "analyze")
+    apply_runtime(str(cfg.runtime.allocator))
     start = time.perf_counter()
     result = _run(cfg)
     log.info("analysis=%s done in %.1f s", cfg.analysis.name, time.perf_counter() - start)

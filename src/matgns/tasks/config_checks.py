@@ -32,6 +32,7 @@ from matgns.lit.checkpoints import find_checkpoint, read_hparams, resume_point
 from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
 from matgns.objectives import OBJECTIVES
+from matgns.runtime import ALLOCATOR_MODES
 from matgns.tasks.builders import plain, speed_mode
 from matgns.workflows import inverse
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
@@ -61,7 +62,14 @@ def validate_config(cfg: DictConfig, task: str) -> None:
                                                         "invert": _invert}  # fmt: skip
     if task not in checks:
         raise ValueError(f"task={task!r}; allowed: {', '.join(TASKS)}")
+    _runtime(cfg)
     checks[task](cfg)
+
+
+def _runtime(cfg: DictConfig) -> None:
+    allocator = (cfg.get("runtime") or {}).get("allocator", "system")
+    if str(allocator) not in ALLOCATOR_MODES:
+        raise ConfigError(f"runtime.allocator={allocator!r}; allowed: {', '.join(ALLOCATOR_MODES)} (matgns.runtime)")
 
 
 # ------------------------------------------------------------------------------------------------ small helpers

@@ -9,6 +9,7 @@ import torch
 from omegaconf import DictConfig
 
 from matgns.lit.checkpoints import load_module
+from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
@@ -21,6 +22,7 @@ log = logging.getLogger("matgns")
 def run_evaluate(cfg: DictConfig) -> dict:
     """Roll out a checkpoint on ``cfg.split`` of the dataset and write metrics, rollouts, GIFs and plots."""
     validate_config(cfg, "evaluate")
+    apply_runtime(str(cfg.runtime.allocator))
     preflight(cfg, "evaluate")  # every output folder writable, room on its disk
     ckpt = resolve_ckpt(cfg.ckpt_path, cfg, str(cfg.ckpt_task))
     if ckpt is None:

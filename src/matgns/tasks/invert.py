@@ -15,6 +15,7 @@ from omegaconf import DictConfig
 from matgns.data.npz_format import load_npz
 from matgns.data.store import TrajectoryStore
 from matgns.lit.checkpoints import load_module
+from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import check_invert_settings, validate_config
@@ -138,6 +139,7 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     begin = time.perf_counter()
     mpm = str(cfg.get("forward", "gns")) == "mpm"
     validate_config(cfg, "invert")  # forward=mpm: without the checkpoint checks (it reads none)
+    apply_runtime(str(cfg.runtime.allocator))
     preflight(cfg, "invert")  # the run folder writable, room on its disk
     check_invert_settings(cfg)
     problem, report, low, high, true_value = _mpm_problem(cfg) if mpm else _gns_problem(cfg)

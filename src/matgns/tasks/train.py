@@ -13,6 +13,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
 from matgns.lit.checkpoints import find_checkpoint, load_pretrained, newest_run, resume_point
+from matgns.runtime import apply_runtime
 from matgns.tasks import builders
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
@@ -26,6 +27,7 @@ def run_train(cfg: DictConfig) -> dict:
     """Generate the dataset if missing, train ``cfg.model.method``, check a rollout; returns the run summary
     (checkpoints, metrics, parameter counts), also written as ``train_summary.json`` in the run folder."""
     validate_config(cfg, "train")
+    apply_runtime(str(cfg.runtime.allocator))  # the allocator: logged
     log.info("%s", describe_run(cfg))  # the first line of the run's log: what it runs
     builders.resolve_speed_mode(cfg)  # scale.precision / scale.compile = auto: chosen for this machine, logged
     builders.check_ddp_launch(cfg)

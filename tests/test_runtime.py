@@ -1,0 +1,87 @@
+"""The allocator setting (``matgns.runtime``): what it asks glibc, what it leaves alone, and its physical effect
+(a freed big tensor is reused without new page faults)."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+
+import pytest
+
+from matgns import runtime
+
+
+class FakeGlibc:
+    """Records ``mallopt`` calls instead of changing this test process's allocator."""
+
+    def __init__(self, accept: bool = True):
+        self.calls: list[tuple[int, int]] = []
+        self.accept = accept
+
+    def mallopt(self, param: int, value: int) -> int:
+        self.calls.append((param, value))
+        return int(self.accept)
+
+
+@pytest.fixture
+def fake(monkeypatch):
+    libc = FakeGlibc()
+    monkeypatch.setattr(runtime, "_glibc", lambda: libc)
+    return libc
+
+
+def test_retain_serves_big_blocks_from_the_heap_and_never_trims_it(fake):
+    said = runtime.configure_allocator("retain", environ={})
+    assert fake.calls == [(runtime.M_MMAP_MAX, 0), (runtime.M_TRIM_THRESHOLD, 2**31 - 1)]
+    assert "retain" in said and "M_MMAP_MAX=0" in said
+
+
+def test_system_leaves_glibc_alone(fake):
+    assert "system" in runtime.configure_allocator("system", environ={})
+    assert fake.calls == []
+
+
+@pytest.mark.parametrize("env", [{"MALLOC_MMAP_MAX_": "65536"}, {"GLIBC_TUNABLES": "glibc.malloc.mmap_max=0"},
+                                 {"LD_PRELOAD": "/usr/lib/x86_64-linux-gnu/libjemalloc.so.2"}])  # fmt: skip
+def test_an_allocator_configured_in_the_environment_is_kept(fake, env):
+    said = runtime.configure_allocator("retain", environ=env)
+    assert fake.calls == [] and "left as configured" in said and next(iter(env.values())) in said
+
+
+def test_not_glibc_or_refused_is_reported_not_hidden(monkeypatch):
+    monkeypatch.setattr(runtime, "_glibc", lambda: None)
+    assert "not glibc" in runtime.configure_allocator("retain", environ={})
+    monkeypatch.setattr(runtime, "_glibc", lambda: FakeGlibc(accept=False))
+    assert "refused" in runtime.configure_allocator("retain", environ={})
+
+
+def test_a_bad_mode_names_the_value_and_the_allowed_ones():
+    with pytest.raises(ValueError, match=r"runtime.allocator='jemalloc'; allowed: retain, system"):
+        runtime.configure_allocator("jemalloc", environ={})
+
+
+PAGE_FAULTS = """
+import resource, sys, torch
+from matgns.runtime import configure_allocator
+print(configure_allocator(sys.argv[1], environ={}), file=sys.stderr)
+faults = []
+for _ in range(5):  # a "step": six 71 MB tensors alive together, then freed (activations, then backward)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    tensors = [torch.empty(138_000, 128).fill_(1.0) for _ in range(6)]
+    del tensors
+    faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+print(faults)
+"""
+
+
+@pytest.mark.skipif(runtime._glibc() is None, reason="the allocator setting applies to glibc only")
+def test_retain_reuses_freed_big_tensors_without_page_faults():
+    """A 71 MB tensor is 17,250 pages of 4 KiB. glibc's default maps and unmaps every such block, so each step
+    faults all 6 x 17,250 pages in again; retained, once the heap has grown to the step's size (2-3 steps), a
+    step reuses the freed blocks (under 1,000 faults)."""
+    faults = {mode: ast.literal_eval(subprocess.run([sys.executable, "-c", PAGE_FAULTS, mode], capture_output=True,
+                                                    text=True, check=True).stdout.strip().splitlines()[-1])
+              for mode in ("system", "retain")}  # fmt: skip
+    assert all(n >= 6 * 17_000 for n in faults["system"]), faults
+    assert all(n < 1_000 for n in faults["retain"][-2:]), faults
