@@ -27,8 +27,8 @@ def run_train(cfg: DictConfig) -> dict:
     """Generate the dataset if missing, train ``cfg.model.method``, check a rollout; returns the run summary
     (checkpoints, metrics, parameter counts), also written as ``train_summary.json`` in the run folder."""
     validate_config(cfg, "train")
-    apply_runtime(str(cfg.runtime.allocator))  # the allocator: logged
     log.info("%s", describe_run(cfg))  # the first line of the run's log: what it runs
+    apply_runtime(str(cfg.runtime.allocator))  # the allocator: logged
     builders.resolve_speed_mode(cfg)  # scale.precision / scale.compile = auto: chosen for this machine, logged
     builders.check_ddp_launch(cfg)
     preflight(cfg, "train")  # every output folder writable, room on its disk
