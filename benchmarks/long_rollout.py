@@ -15,8 +15,10 @@ bfloat16 autocast against float32.
     OMP_NUM_THREADS=1 python benchmarks/long_rollout.py            # ~10-20 min on a shared 2-core CPU
     OMP_NUM_THREADS=1 python benchmarks/long_rollout.py --quick    # 60-step rollouts, seconds
 
-Defaults name this project's cpu-scale checkpoints; pass ``--pretrained`` / ``--film`` (and their datasets) for
-others. Writes ``outputs/benchmarks/long_rollout.{json,md}`` and prints the tables.
+``--pretrained`` defaults to the shipped cpu-scale model (``shipped``); the FiLM parts need ``--film PATH`` (a
+checkpoint of ``python train.py model=film data=friction``) and are left out, with a note, without it. Pass the
+datasets (``--pretrained-data``, ``--film-data``) for other checkpoints. Writes
+``outputs/benchmarks/long_rollout.{json,md}`` and prints the tables.
 """
 
 from __future__ import annotations
@@ -37,13 +39,13 @@ from matgns.data.samples import TrajectoryDataset, material_features
 from matgns.data.store import TrajectoryStore
 from matgns.data.trajectory import KINEMATIC_TYPE
 from matgns.lit import load_module
+from matgns.lit.checkpoints import shipped_checkpoint
 from matgns.rollout import FAILURE_KINDS, rollout
-
-PRETRAINED = "/work/main/outputs/train/runs/2026-12-14_00-55-26/checkpoints/best-5000.ckpt"
-FILM = "/work/bgrun/outputs/film/film_friction/checkpoints/best-2000.ckpt"
 
 
 def load(path: str):
+    if path == "shipped":
+        path = shipped_checkpoint()
     if not Path(path).is_file():
         raise SystemExit(f"checkpoint {path} does not exist; pass --pretrained / --film PATH")
     module = load_module(path)
@@ -127,10 +129,10 @@ def rms(x: torch.Tensor) -> float:
 # ------------------------------------------------------------------------------------------------ sections
 def section_long(args) -> list[dict]:
     rows = []
-    for label, ckpt, data, picks, angles in (
-        ("pretrained", args.pretrained, args.pretrained_data, None, [None]),
-        ("FiLM", args.film, args.film_data, [args.film_trajectory], [None, *args.angles]),
-    ):
+    runs = [("pretrained", args.pretrained, args.pretrained_data, None, [None])]
+    if args.film is not None:
+        runs.append(("FiLM", args.film, args.film_data, [args.film_trajectory], [None, *args.angles]))
+    for label, ckpt, data, picks, angles in runs:
         model, material_hp = load(ckpt)
         seq_len = int(json.loads((Path(data) / "metadata.json").read_text())["sequence_length"])
         steps = args.steps or args.factor * seq_len
@@ -257,9 +259,9 @@ def markdown(report: dict) -> str:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--pretrained", default=PRETRAINED)
+    p.add_argument("--pretrained", default="shipped", help="a checkpoint, or `shipped` (the default)")
     p.add_argument("--pretrained-data", default="data/pretrain_cpu")
-    p.add_argument("--film", default=FILM)
+    p.add_argument("--film", default=None, help="a FiLM checkpoint (friction); without it the FiLM parts are left out")
     p.add_argument("--film-data", default="data/friction_cpu")
     p.add_argument("--film-trajectory", type=int, default=60, help="test trajectory (60: phi = 30, interpolated)")
     p.add_argument("--angles", type=float, nargs="*", default=[5.0, 60.0], help="far-out phi for FiLM (deg)")
@@ -267,9 +269,17 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=None, help="rollout steps (overrides --factor)")
     p.add_argument("--bf16-steps", type=int, default=100)
     p.add_argument("--quick", action="store_true", help="60-step rollouts, 20-step bf16 rollouts")
-    p.add_argument("--sections", nargs="+", choices=SECTIONS, default=list(SECTIONS), help="what to run")
+    p.add_argument("--sections", nargs="+", choices=SECTIONS, default=None,
+                   help="what to run (default: every section the given checkpoints allow)")
     p.add_argument("--out", default="outputs/benchmarks/long_rollout")
     args = p.parse_args()
+    if args.sections is None:
+        args.sections = [name for name in SECTIONS if args.film is not None or name != "film_one_step"]
+        if args.film is None:
+            print("no --film: the FiLM long rollouts and the section film_one_step are left out", flush=True)
+    elif "film_one_step" in args.sections and args.film is None:
+        p.error("--sections film_one_step needs --film PATH (a checkpoint of python train.py model=film "
+                "data=friction)")
     if args.quick:
         args.steps, args.bf16_steps = 60, 20
     t0 = time.perf_counter()
