@@ -201,8 +201,8 @@ def run_worker(name: str, mode: str, repeats: int, frames: int) -> dict:
 def scale_rows(args, peaks: dict[str, float], record: dict) -> list[str]:
     lines = [
         "| scale | mode | allocator | particles | edges | train step ms (batch 2) | samples/s | speed-up | "
-        "rollout ms/frame | matmul GFLOP/s | share of peak | peak RSS MB | first step s |",
-        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "speed-up per round | rollout ms/frame | matmul GFLOP/s | share of peak | peak RSS MB | first step s |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name in args.scales:
         repeats = args.repeats if name == "cpu" else max(2, args.repeats // 3)
@@ -224,13 +224,18 @@ def scale_rows(args, peaks: dict[str, float], record: dict) -> list[str]:
             peak = peaks["bf16" if mode.endswith("bf16") else "float32"]
             before = r["step_ms"] if mode == "before" else before
             speedup = f"{before / r['step_ms']:.2f}x" if before else "-"
+            # Each round's "before" against the same round's mode: the spread a drifting machine leaves.
+            paired = [b["step_ms"] / m["step_ms"] for b, m in zip(runs.get("before", []), runs[mode])]
+            r["speedup_rounds"] = paired
+            spread = f"{min(paired):.2f}-{max(paired):.2f}x" if paired else "-"
             r |= {"matmul_gflops": achieved / 1e9, "share_of_peak": achieved / peak,
                   "speedup": None if before is None else before / r["step_ms"], "allocator": mode_allocator(mode)}
             record.setdefault(name, {})[mode] = r
             lines.append(
                 f"| {name} | {mode} | {r['allocator']} | {r['particles']} | {r['edges']} | {r['step_ms']:.0f} | "
-                f"{r['samples_per_s']:.2f} | {speedup} | {r['rollout_ms_per_frame']:.1f} | {achieved / 1e9:.0f} | "
-                f"{100 * achieved / peak:.0f} % | {r['peak_rss_mb']:.0f} | {r['first_step_s']:.1f} |"
+                f"{r['samples_per_s']:.2f} | {speedup} | {spread} | {r['rollout_ms_per_frame']:.1f} | "
+                f"{achieved / 1e9:.0f} | {100 * achieved / peak:.0f} % | {r['peak_rss_mb']:.0f} | "
+                f"{r['first_step_s']:.1f} |"
             )
             print(lines[-1], flush=True)
     return lines
