@@ -4,10 +4,11 @@ glibc serves every block above its mmap threshold (at most 32 MiB) with a fresh 
 A paper-size edge tensor (~138K edges x 128 floats, 71 MB) is above it, so each of the hundreds of such tensors
 a training step allocates is faulted in by the kernel page by page (and zeroed) before PyTorch writes it: a
 71 MB copy then takes ~45 ms instead of ~7 ms. ``retain`` serves big blocks from the heap (``M_MMAP_MAX=0``)
-and never gives its free top back to the kernel (``M_TRIM_THRESHOLD`` at its maximum), so freed tensors are
-reused without new page faults; the process keeps its high-water mark of memory until it exits.
-Measured (README "Training speed", ``benchmarks/gns_speed.py``): a paper-size float32 step 2.2x faster, peak
-resident memory higher (heap fragmentation); cpu scale unchanged (its tensors are below the threshold).
+and gives its free top back to the kernel only beyond 2 GiB (``M_TRIM_THRESHOLD`` at its maximum), so freed
+tensors are reused without new page faults; the process keeps its high-water mark of memory.
+Measured (README "Training speed", ``benchmarks/gns_speed.py``, 2-core AMD EPYC): a paper-size float32 step
+12.3 s -> 7.5 s, peak resident memory 4.6 -> 8.0 GB (heap fragmentation); cpu scale unchanged (its tensors are
+below the threshold).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ log = logging.getLogger("matgns")
 ALLOCATOR_MODES = ("retain", "system")
 # mallopt parameters (glibc malloc.h)
 M_TRIM_THRESHOLD, M_MMAP_MAX = -1, -4
-NEVER_TRIM = 2**31 - 1  # the largest value mallopt takes (an int): the free top is kept
+NEVER_TRIM = 2**31 - 1  # the largest value mallopt takes (an int): up to 2 GiB of free top is kept
 # Environment through which a user already configures the allocator: then it is left alone.
 MALLOC_ENV = ("MALLOC_MMAP_MAX_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_TOP_PAD_")
 OTHER_ALLOCATORS = ("jemalloc", "tcmalloc", "mimalloc")
