@@ -85,3 +85,36 @@ def test_retain_reuses_freed_big_tensors_without_page_faults():
               for mode in ("system", "retain")}  # fmt: skip
     assert all(n >= 6 * 17_000 for n in faults["system"]), faults
     assert all(n < 1_000 for n in faults["retain"][-2:]), faults
+
+
+SAME_STEPS = """
+import hashlib, sys, torch
+from matgns.runtime import configure_allocator
+configure_allocator(sys.argv[1], environ={})
+from matgns.models.gns import GNS, GNSConfig, noisy_training_pair
+torch.manual_seed(0)
+torch.set_num_threads(1)
+meta = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [1e-3, 1e-3],
+        "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4]}
+model = GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.1), meta)
+seq = torch.rand(300, 1, 2) * 0.8 + 0.1 + torch.arange(6.0)[None, :, None] * 1e-3
+types = torch.full((300,), 5)
+batch = torch.zeros(300, dtype=torch.long)
+optimizer = torch.optim.Adam(model.parameters(), lr=1e-3, fused=True)
+for _ in range(3):
+    noisy, acc = noisy_training_pair(model, seq, seq[:, -1] + 1e-3, types)
+    loss = ((model(noisy, types, batch) - acc) ** 2).mean()
+    optimizer.zero_grad()
+    loss.backward()
+    optimizer.step()
+digest = hashlib.sha256(b"".join(p.detach().numpy().tobytes() for p in model.parameters())).hexdigest()
+print(f"{loss.item()!r} {digest}")
+"""
+
+
+def test_the_allocator_changes_no_result():
+    """Three training steps from the same seed end in the same loss and bit-identical weights either way."""
+    outputs = {mode: subprocess.run([sys.executable, "-c", SAME_STEPS, mode], capture_output=True, text=True,
+                                    check=True).stdout.strip().splitlines()[-1]
+               for mode in ("system", "retain")}  # fmt: skip
+    assert outputs["system"] == outputs["retain"], outputs
