@@ -14,7 +14,6 @@ below the threshold).
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import logging
 import os
 
@@ -30,13 +29,13 @@ OTHER_ALLOCATORS = ("jemalloc", "tcmalloc", "mimalloc")
 
 
 def _glibc() -> ctypes.CDLL | None:
-    """The process's C library if it is glibc (it has ``mallopt`` and ``gnu_get_libc_version``), else None."""
+    """The C library this process already runs on, if it is glibc (it has ``gnu_get_libc_version`` and
+    ``mallopt``), else None. ``CDLL(None)`` looks symbols up in the running process: no library search, and the
+    ``mallopt`` found is that of the malloc in use."""
     try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
-        libc.gnu_get_libc_version.restype = ctypes.c_char_p
-        libc.gnu_get_libc_version()
-        return libc if hasattr(libc, "mallopt") else None
-    except (OSError, AttributeError):
+        process = ctypes.CDLL(None)
+        return process if hasattr(process, "gnu_get_libc_version") and hasattr(process, "mallopt") else None
+    except OSError:
         return None
 
 
