@@ -34,6 +34,7 @@ import warp as wp
 from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.scene import ColumnScene
 from matgns.mpm.solver import MPMSolver, SimulationError, SolverConfig
+from matgns.runtime import cpu_name
 
 RESOLUTIONS = {"paper": 4, "cpu": 2}  # points per cell side
 STEP_TARGET_MS = 0.5  # per step at ~2.3K points
@@ -42,23 +43,13 @@ DEFAULT_VARIANT = ("linear", "usf", "flip")
 WARMUP_STEPS = 5
 
 
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.lower().startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine() or "unknown CPU"
-
-
 def device_info(device: str) -> dict:
     d = wp.get_device(device)
     return {
         "warp_device": str(device),
         "warp_device_name": d.name,
         "warp_version": wp.__version__,
-        "cpu": cpu_model(),
+        "cpu": cpu_name(),
         "cpu_count": os.cpu_count(),
         "python": platform.python_version(),
         "platform": platform.platform(),

@@ -42,7 +42,6 @@ import json
 import logging
 import math
 import os
-import platform
 import shutil
 import sys
 import time
@@ -60,6 +59,7 @@ import mpm_tradeoff as mt  # noqa: E402  (the trade-off benchmark's runs, cache 
 
 from matgns.atomic import atomic_path, atomic_write, write_json  # noqa: E402
 from matgns.models.gns import INPUT_SEQUENCE_LENGTH  # noqa: E402
+from matgns.runtime import cpu_name  # noqa: E402
 
 FRAMES_PER_SECOND = 400  # one 1 s trajectory
 QUICK_MPM = ((0.05, 4), (0.5, 2))  # the reference and the GNS's training resolution
@@ -83,17 +83,6 @@ def project_config():
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         return compose("train", overrides=["logger=none"])
-
-
-def cpu_name() -> str:
-    """``platform.processor()`` is often just the architecture on Linux; /proc/cpuinfo names the model."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def device_line() -> str:

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import ast
+import platform
 import subprocess
 import sys
 
@@ -118,3 +119,11 @@ def test_the_allocator_changes_no_result():
                                     check=True).stdout.strip().splitlines()[-1]
                for mode in ("system", "retain")}  # fmt: skip
     assert outputs["system"] == outputs["retain"], outputs
+
+
+def test_cpu_name_reads_the_model_name_and_falls_back_to_platform(tmp_path):
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nvendor_id\t: AuthenticAMD\nmodel name\t: AMD EPYC 7B13\nflags\t: avx2\n")
+    assert runtime.cpu_name(info) == "AMD EPYC 7B13"
+    fallback = runtime.cpu_name(tmp_path / "missing")
+    assert fallback and fallback == (platform.processor() or platform.machine() or "unknown CPU")

@@ -32,3 +32,31 @@ def test_bad_scales_and_modes_are_refused_with_the_allowed_ones():
     done = subprocess.run([sys.executable, str(SCRIPT), "--modes", "float64"], capture_output=True, text=True,
                           check=False, timeout=300)  # fmt: skip
     assert done.returncode == 2 and "float64" in done.stderr and "float32-system-allocator" in done.stderr
+
+
+DDP_SCRIPT = SCRIPT.parent / "ddp_speed.py"
+
+
+def test_the_ddp_benchmark_runs_valid_train_configs_with_the_same_global_batch(tmp_path):
+    """Both set-ups compose (the overrides name existing keys) and train on the same global batch."""
+    from hydra import compose, initialize_config_dir
+
+    sys.path.insert(0, str(DDP_SCRIPT.parent))
+    import ddp_speed
+
+    configs = {}
+    with initialize_config_dir(config_dir=str(SCRIPT.parents[1] / "conf"), version_base="1.3"):
+        for setup in ddp_speed.SETUPS:
+            overrides = ddp_speed.train_overrides("cohesion", 150, 8, setup, tmp_path / "run")
+            configs[setup] = compose("train", overrides=[o for o in overrides if not o.startswith("hydra.")])
+    one, ddp = (configs[s] for s in ddp_speed.SETUPS)
+    assert (one.trainer.devices, ddp.trainer.devices, ddp.trainer.strategy) == (1, 2, "ddp")
+    assert one.scale.train.batch_size == ddp.scale.train.batch_size * ddp.trainer.devices == 8
+    assert one.scale.train.max_steps == ddp.scale.train.max_steps == 150 and one.final_check_steps == 0
+
+
+def test_the_ddp_benchmark_refuses_an_odd_batch_and_short_runs_not_shorter():
+    for bad, named in ((["--batch", "7"], "--batch=7"), (["--short", "20", "--steps", "20"], "--short=20")):
+        done = subprocess.run([sys.executable, str(DDP_SCRIPT), *bad], capture_output=True, text=True, check=False,
+                              timeout=120)  # fmt: skip
+        assert done.returncode == 2 and named in done.stderr, done.stderr

@@ -1,4 +1,5 @@
-"""Process settings that change speed but not results: how glibc's malloc hands memory to big tensors.
+"""Process settings that change speed but not results: how glibc's malloc hands memory to big tensors; and the
+name of the CPU the numbers come from (``cpu_name``, for benchmark tables).
 
 glibc serves every block above its mmap threshold (at most 32 MiB) with a fresh ``mmap`` and unmaps it on free.
 A paper-size edge tensor (~138K edges x 128 floats, 71 MB) is above it, so each of the hundreds of such tensors
@@ -16,6 +17,8 @@ from __future__ import annotations
 import ctypes
 import logging
 import os
+import platform
+from pathlib import Path
 
 log = logging.getLogger("matgns")
 
@@ -75,3 +78,15 @@ def configure_allocator(mode: str, environ: dict[str, str] | None = None) -> str
 def apply_runtime(allocator: str) -> None:
     """Start-of-task process settings (``runtime`` config group), logged."""
     log.info("%s", configure_allocator(allocator))
+
+
+def cpu_name(cpuinfo: str | os.PathLike[str] = "/proc/cpuinfo") -> str:
+    """The CPU's model name (from ``cpuinfo``), else what ``platform`` knows: ``platform.processor()`` is often
+    only the architecture on Linux, and tables must name the machine their timings come from."""
+    try:
+        for line in Path(cpuinfo).read_text().splitlines():
+            if line.lower().startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine() or "unknown CPU"

@@ -5,7 +5,6 @@ modules (``per_material``, ``film_pca``), write into the run folder."""
 from __future__ import annotations
 
 import logging
-import platform
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -20,6 +19,7 @@ from matgns.data.samples import material_features
 from matgns.lit import load_module
 from matgns.models.film import FiLMGNS
 from matgns.rollout import rollout
+from matgns.runtime import cpu_name
 from matgns.workflows.film_pca import analyse, collect_modulations
 from matgns.workflows.film_pca import write_report as write_pca_report
 from matgns.workflows.generation import plan_dataset, solver_config
@@ -158,17 +158,9 @@ def device_name() -> str:
     """The machine the numbers come from, for tables."""
     if torch.cuda.is_available():
         return torch.cuda.get_device_name(0)
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
     import os
 
-    return f"{cpu} ({os.cpu_count()} cores, torch {torch.get_num_threads()} threads)"
+    return f"{cpu_name()} ({os.cpu_count()} cores, torch {torch.get_num_threads()} threads)"
 
 
 def run_timing(root: Path, timing: Mapping[str, Any], out: Path) -> dict:
