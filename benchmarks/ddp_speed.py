@@ -56,27 +56,26 @@ def timed_run(overrides: list[str], run_dir: Path) -> dict:
 
 
 def per_step(args, setup: str, run_dir: Path) -> dict:
-    """Seconds per training step of ``setup``: wall time of ``--steps`` minus that of ``--short``, per step."""
+    """Seconds per training step of ``setup``: wall time of the ``--steps`` run minus that of the ``--short`` run,
+    over the difference of the steps they ran."""
     short = timed_run(train_overrides(args.data, args.short, args.batch, setup, run_dir / "short"), run_dir / "short")
     long = timed_run(train_overrides(args.data, args.steps, args.batch, setup, run_dir / "long"), run_dir / "long")
-    return {"short": short, "long": long, "s_per_step": (long["wall_s"] - short["wall_s"]) / (args.steps - args.short)}
+    seconds = (long["wall_s"] - short["wall_s"]) / (long["steps"] - short["steps"])
+    return {"short": short, "long": long, "s_per_step": seconds}
 
 
 def table(rows: list[dict], batch: int) -> list[str]:
     """Markdown: median s per step and samples/s per set-up, and the speed-up of ddp_cpu in every round."""
     one = [r[SETUPS[0]]["s_per_step"] for r in rows]
     ddp = [r[SETUPS[1]]["s_per_step"] for r in rows]
-    ratios = [a / b for a, b in zip(one, ddp)]
-    out = ["| set-up | threads per process | s per step (median) | samples/s | speed-up | per round |",
-           "|---|---:|---:|---:|---:|---|"]  # fmt: skip
     cpus = os.cpu_count() or 1
-    for name, times, threads in ((SETUPS[0], one, cpus), (SETUPS[1], ddp, max(1, cpus // 2))):
-        med = float(np.median(times))
-        speed = float(np.median(one)) / med
-        shown = times if name == SETUPS[0] else ratios
-        per_round = ", ".join(f"{x:.3f} s" if name == SETUPS[0] else f"{x:.2f}x" for x in shown)
-        out.append(f"| {name} | {threads} | {med:.3f} | {batch / med:.1f} | {speed:.2f}x | {per_round} |")
-    return out
+    med_one, med_ddp = float(np.median(one)), float(np.median(ddp))
+    return ["| set-up | threads per process | s per step (median) | samples/s | speed-up | per round |",
+            "|---|---:|---:|---:|---:|---|",
+            f"| {SETUPS[0]} | {cpus} | {med_one:.3f} | {batch / med_one:.1f} | 1.00x | "
+            + ", ".join(f"{t:.3f} s" for t in one) + " |",
+            f"| {SETUPS[1]} | {max(1, cpus // 2)} | {med_ddp:.3f} | {batch / med_ddp:.1f} | {med_one / med_ddp:.2f}x | "
+            + ", ".join(f"{a / b:.2f}x" for a, b in zip(one, ddp)) + " |"]  # fmt: skip
 
 
 def main() -> None:
@@ -106,12 +105,12 @@ def main() -> None:
                 row[setup] = per_step(args, setup, run_dir)
                 print(f"round {k + 1}/{args.rounds} {setup}: {row[setup]['s_per_step']:.3f} s per step", flush=True)
             rows.append(row)
+    cpu = cpu_name()
     lines = [f"`python benchmarks/ddp_speed.py --data {args.data} --steps {args.steps} --short {args.short} "
-             f"--batch {args.batch} "
-             f"--rounds {args.rounds}` on {cpu_name()}, {os.cpu_count()} CPUs", "",
+             f"--batch {args.batch} --rounds {args.rounds}` on {cpu}, {os.cpu_count()} CPUs", "",
              *table(rows, args.batch)]  # fmt: skip
     print("\n".join(lines))
-    record = {"args": vars(args), "cpu": cpu_name(), "cpus": os.cpu_count(), "rounds": rows}
+    record = {"args": vars(args), "cpu": cpu, "cpus": os.cpu_count(), "rounds": rows}
     atomic_write(out / "ddp_speed.md", lambda p: p.write_text("\n".join(lines) + "\n"))
     atomic_write(out / "ddp_speed.json", lambda p: p.write_text(json.dumps(record, indent=2)))
 

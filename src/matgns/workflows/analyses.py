@@ -5,6 +5,7 @@ modules (``per_material``, ``film_pca``), write into the run folder."""
 from __future__ import annotations
 
 import logging
+import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -158,8 +159,6 @@ def device_name() -> str:
     """The machine the numbers come from, for tables."""
     if torch.cuda.is_available():
         return torch.cuda.get_device_name(0)
-    import os
-
     return f"{cpu_name()} ({os.cpu_count()} cores, torch {torch.get_num_threads()} threads)"
 
 
