@@ -60,7 +60,10 @@ def test_friction_and_cohesion_plans_match_the_paper():
     test = counts(specs, "test")
     assert sorted(phi for phi, _ in test) == [17.5, 20.0, 22.5, 25.0, 30.0, 35.0, 37.5, 40.0, 42.5]
     assert set(test.values()) == {15}
-    assert all(s.scene.width == pytest.approx(0.3) and s.scene.height == pytest.approx(0.3) for s in specs)
+    # Columns 0.25-0.35 m wide and high around the paper's 0.3 x 0.3 m (issue 24: one size made held-out twins).
+    assert all(0.25 - 1e-9 <= s.scene.width <= 0.35 + 1e-9 and 0.25 - 1e-9 <= s.scene.height <= 0.35 + 1e-9
+               for s in specs)  # fmt: skip
+    assert len({(round(s.scene.width, 4), round(s.scene.height, 4)) for s in specs}) > 20
 
     _, _, specs = planned("data=cohesion")
     assert counts(specs, "train") == {(0.0, c): 12 for c in (500.0, 750.0, 1000.0, 1250.0)}
@@ -90,7 +93,9 @@ def test_plan_is_reproducible_and_scenes_differ():
 def test_paper_scale_has_four_by_four_points_per_cell():
     _, mpm, specs = planned("data=friction", "scale=paper")
     assert mpm["particles_per_cell"] == 4
-    assert len(specs[0].scene.positions()) == 48 * 48  # 0.3 m / (0.025 m / 4) = 48 points per side
+    scene = specs[0].scene  # 0.025 m / 4 = 0.00625 m between points: width / 0.00625 points per row
+    assert len(scene.positions()) == round(scene.width / 0.00625) * round(scene.height / 0.00625)
+    assert scene.spacing == pytest.approx(0.00625)
 
 
 @pytest.mark.parametrize(

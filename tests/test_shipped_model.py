@@ -9,11 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from hydra import compose, initialize_config_dir
-from omegaconf import OmegaConf
 
 from matgns.lit.checkpoints import SHIPPED, SHIPPED_KEYS, find_checkpoint, load_module
-from matgns.workflows import generation
 from matgns.workflows.evaluation import one_step_errors
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,21 +39,23 @@ def test_shipped_is_a_checkpoint_name_and_the_fallback_of_a_missing_pretraining(
 
 
 def test_the_shipped_model_reproduces_its_recorded_one_step_metrics_on_a_regenerated_trajectory():
-    card = shipped()["matgns_card"]
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        cfg = compose("generate")  # scale=cpu, data=pretrain: the configuration the shipped model was trained on
-    data, mpm = (OmegaConf.to_container(node, resolve=True) for node in (cfg.data, cfg.mpm))
-    specs = generation.plan_dataset(data, mpm)
-    config = generation.solver_config(mpm)
-    assert generation.plan_hash(specs, config, float(data["connectivity_radius"])) == card["dataset"]["plan_sha256"]
-    reference = card["reference_trajectory"]
-    batch = next(b for b in generation.plan_batches(specs, int(cfg.batch_size))
-                 if any(s.split == reference["split"] and s.name == reference["name"] for s in b))  # fmt: skip
-    from matgns.mpm.solver import MPMSolver
+    """The card records the solver batch its reference trajectory came from (scenes, materials and the solver: the
+    ground truth before issue 23's wall fix, ``wall_normal_transfer="flip"``); the MPM regenerates it and the model
+    must give the recorded one-step errors on it."""
+    from matgns.mpm.material import MohrCoulomb
+    from matgns.mpm.scene import ColumnScene
+    from matgns.mpm.solver import MPMSolver, SolverConfig
 
-    solver = MPMSolver([s.scene for s in batch], [s.material for s in batch], config)
-    trajs = solver.trajectories(solver.run(), [s.name for s in batch])
-    traj = next(t for t, s in zip(trajs, batch) if s.split == reference["split"] and s.name == reference["name"])
+    card = shipped()["matgns_card"]
+    reference = card["reference_trajectory"]
+    solver_fields = dict(reference["solver"]) | {"domain": tuple(reference["solver"]["domain"])}
+    assert solver_fields["wall_normal_transfer"] == "flip"  # the ground truth it was trained on, stated
+    config = SolverConfig(**solver_fields)
+    batch = reference["batch"]
+    scenes = [ColumnScene(**(s["scene"] | {"domain": tuple(s["scene"]["domain"])})) for s in batch]
+    solver = MPMSolver(scenes, [MohrCoulomb(**s["material"]) for s in batch], config)
+    trajs = solver.trajectories(solver.run(), [s["name"] for s in batch])
+    traj = next(t for t, s in zip(trajs, batch) if s["split"] == reference["split"] and s["name"] == reference["name"])
     model = load_module(SHIPPED).gns.eval()
     positions = torch.from_numpy(np.asarray(traj.positions, dtype=np.float32))
     types = torch.from_numpy(np.asarray(traj.particle_type, dtype=np.int64))

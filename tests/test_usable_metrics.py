@@ -134,3 +134,46 @@ def test_a_bad_shape_is_refused_naming_the_split_and_allowed_keys():
     data["splits"]["test"]["shapes"] = [{"width": 0.2, "depth": 0.1}]
     with pytest.raises(ValueError, match=r"splits\.test\.shapes\[0\].*allowed keys"):
         generation.plan_dataset(data, mpm)
+
+
+def test_deposit_errors_are_relative_to_the_mpm_deposit():
+    """The field's figure (gns JOSS: 'within 5 % of the MPM'): |L_GNS - L_MPM| / L_MPM at the last frame."""
+    truth = moving_cloud()
+    x_end = truth[-1, :, 0]
+    truth[-1, :, 0] = x_end.min() + 1.5 * (x_end - x_end.min())  # the deposit spreads to 1.5 L0
+    types = np.full(truth.shape[1], SAND_TYPE)
+    pred = truth.copy()
+    xs = pred[-1, :, 0]
+    pred[-1, xs.argmax(), 0] += 0.01  # deposit 1 cm longer at the end
+    pred[-1, :, 1] *= 0.9  # height 10 % lower
+    row = bar_metrics(pred, truth, 6, types, BOUNDS)
+    length_end = truth[-1, :, 0].max() - truth[-1, :, 0].min()
+    assert row["runout_error_end"] == pytest.approx(1.5 * row["deposit_length_error"])  # / L0 against / L_MPM
+    assert row["deposit_length_error"] == pytest.approx(0.01 / length_end)
+    assert row["deposit_height_error"] == pytest.approx(0.1)
+    worse = dict(row, deposit_length_error=0.2, rollout_mse=1.0)
+    summary = bar_summary([dict(row, rollout_mse=1.0), worse, dict(row, rollout_mse=1.0)])
+    assert summary["deposit_length_error_median"] == pytest.approx(0.01 / length_end)
+    assert summary["deposit_length_error_worst"] == 0.2
+    short = bar_metrics(truth[:12], truth, 6, types, BOUNDS)
+    assert math.isnan(short["deposit_length_error"]) and math.isnan(short["deposit_height_error"])
+
+
+def test_evaluation_mse_of_a_stopped_rollout_covers_the_whole_horizon():
+    """A rollout that left the box after a few steps is scored over all 54 steps, held at its last frame: its MSE
+    is the frozen tail's, not the small error of the steps it reached."""
+    from matgns.workflows.evaluation import full_horizon_metrics, trajectory_metrics
+
+    truth = torch.tensor([[[0.5, 0.05]]]).repeat(60, 1, 1)
+    types = torch.full((1,), SAND_TYPE)
+    result = rollout(Falling(), truth, types, torch.zeros(1, dtype=torch.long))
+    assert result.failure is not None and result.num_frames < 60
+    length, n = 6, result.num_frames  # the model's input window; frames kept (the last one still inside)
+    row = full_horizon_metrics(result, truth.numpy(), length, types.numpy())
+    assert row["rollout_steps"] == n - length
+    reached = trajectory_metrics(result.positions.numpy(), truth.numpy(), length, types.numpy())["rollout_mse"]
+    steps = np.arange(1, n - length + 1)  # predicted step k is 1 cm x k below the truth (x agrees: / 2 over axes)
+    last_gap = (0.01 * steps[-1]) ** 2 / 2
+    expected = (np.sum((0.01 * steps) ** 2 / 2) + (60 - n) * last_gap) / (60 - length)
+    assert row["rollout_mse"] == pytest.approx(expected, rel=1e-5)
+    assert row["rollout_mse"] > 2 * reached

@@ -1,5 +1,6 @@
 # Cohesion study (phi = 0): source c 0.5, 0.75, 1.0, 1.25 kPa; interpolated 0.625, 1.125; extrapolated
-# 0.375, 1.375 kPa. Aspect-ratio-1 columns (0.3 x 0.3 m). Values in Pa.
+# 0.375, 1.375 kPa. Columns 0.25-0.35 m wide and high (issue 24: 0.3 x 0.3 m at 25 positions made
+# 53 of 120 test columns twins of training ones). Values in Pa.
 name: cohesion
 vary: cohesion
 seed: 2
@@ -9,9 +10,9 @@ interpolated: [625.0, 1125.0]
 extrapolated: [375.0, 1375.0]
 material:
   friction_angle: 0.0
-geometry:
-  width: 0.3
-  height: 0.3
+geometry:            # aspect ratios ~0.7-1.4 around the paper's 1; held-out columns are never twins of training ones
+  width: [0.25, 0.35]
+  height: [0.25, 0.35]
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:

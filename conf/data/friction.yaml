@@ -1,5 +1,6 @@
 # Friction study (c = 0.1 kPa): source angles 20, 25, 35, 40 deg; test adds interpolated 22.5, 37.5 and
-# extrapolated 17.5, 42.5 (and the pretraining angle 30). Aspect-ratio-1 columns (0.3 x 0.3 m).
+# extrapolated 17.5, 42.5 (and the pretraining angle 30). Columns 0.25-0.35 m wide and high (issue 24: 0.3 x 0.3 m at 25 positions made
+# 53 of 120 test columns twins of training ones).
 name: friction
 vary: friction_angle
 seed: 1
@@ -9,9 +10,9 @@ interpolated: [22.5, 37.5]
 extrapolated: [17.5, 42.5]
 material:
   cohesion: 100.0
-geometry:
-  width: 0.3
-  height: 0.3
+geometry:            # aspect ratios ~0.7-1.4 around the paper's 1; held-out columns are never twins of training ones
+  width: [0.25, 0.35]
+  height: [0.25, 0.35]
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:

@@ -9,9 +9,9 @@ source: [[20.0, 0.0], [20.0, 1000.0], [40.0, 0.0], [40.0, 1000.0], [30.0, 500.0]
 interpolated: [[25.0, 250.0], [35.0, 750.0]]
 extrapolated: [[15.0, 0.0], [45.0, 1250.0]]
 material: {}
-geometry:
-  width: 0.3
-  height: 0.3
+geometry:            # held-out columns are never twins of training ones (matgns.data.twins)
+  width: [0.25, 0.35]
+  height: [0.25, 0.35]
   x0: [0.0, 0.3]
   jitter: 0.0
 splits:

@@ -13,8 +13,10 @@ geometry:            # uniform ranges [low, high] in m (a single number fixes th
   jitter: 0.0
 splits:
   train: {values: null, per_value: "${scale.pretrain_columns}"}   # the paper: 26; scale=cpu: 100
-  valid: {values: null, per_value: 2}
-  test: {values: null, per_value: 2}
+  # Held-out columns are never twins of training ones (same size, whole cells apart: matgns.data.twins); 8 and 12
+  # so that checkpoint choice and the verdicts rest on more than 2 columns (issue 24).
+  valid: {values: null, per_value: 8}
+  test: {values: null, per_value: 12}
 # What the adaptation methods condition on (normalised on the source values) and FiLM's depth.
 material_keys: []
 film_blocks: 1

@@ -18,8 +18,10 @@ splits:
     values: null
     per_value: 1
     shapes:            # width x height at x0 (m): H0 / L0 = 0.5, 1, 1.5, 2, 2
-      - {width: 0.30, height: 0.15, x0: 0.40}
-      - {width: 0.20, height: 0.20, x0: 0.40}
+      # (0.30 x 0.15 m and 0.20 x 0.20 m at x0 = 0.40 m were twins of pretraining columns 92 and 77 at cpu scale:
+      # the same size a whole number of cells over, matgns.data.twins)
+      - {width: 0.325, height: 0.1625, x0: 0.40}
+      - {width: 0.20, height: 0.20, x0: 0.4125}
       - {width: 0.20, height: 0.30, x0: 0.45}
       - {width: 0.15, height: 0.30, x0: 0.50}
       - {width: 0.175, height: 0.35, x0: 0.45}

@@ -267,6 +267,27 @@ def keep_inside(x_new: wp.vec2, vp: wp.vec2, grid: GridSpec) -> wp.vec4:
     return wp.vec4(x_new[0], x_new[1], vp[0], vp[1])
 
 
+@wp.func
+def wall_normal_from_grid(vp: wp.vec2, v_pic: wp.vec2, st: Stencil, grid: GridSpec, support: int) -> wp.vec2:
+    """A point whose stencil reaches a side-wall node takes its velocity normal to that wall from the grid (PIC).
+
+    Under pure FLIP a point keeps v + dv; next to a wall the interpolated dv removes only the wall node's share of
+    its approach velocity, so the next P2G hands the wall node a fresh approach velocity, the wall removes it again
+    and friction charges mu times it, step after step, while the FLIP memory of the tangential velocity carries the
+    points up: flow into a wall climbed it, higher as the grid refined (issue 23: 0.30 m at cell 0.0125 m for a
+    0.16 m column). Taking the normal component from the constrained grid ends the regeneration (taking the
+    tangential one instead ends it too; either alone suffices, measured). The tangential component stays FLIP.
+    The floor keeps pure FLIP: the same rule there moves the sliding block to 1.023 of the Coulomb distance (the
+    default wall 0.999), and nothing climbs a floor. README "MPM validation", benchmarks/wall_impact.py.
+    """
+    first_x = st.bx - grid.pad
+    cells_x = int(grid.length_x * grid.inv_dx + 0.5)
+    out = vp
+    if first_x <= 0 or first_x + support - 1 >= cells_x:
+        out = wp.vec2(v_pic[0], vp[1])
+    return out
+
+
 @functools.cache
 def particle_kernels(shape: int) -> SimpleNamespace:
     """The particle kernels for one shape function, with the support size a compile-time constant.
@@ -363,6 +384,7 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         dt: float,
         flip_ratio: float,
         apic: int,
+        wall_normal_pic: int,
         with_stress: int,
         grid_v_old: wp.array(dtype=wp.vec2),
         grid_v: wp.array(dtype=wp.vec2),
@@ -374,7 +396,8 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         bad_particle: wp.array(dtype=int),
         fallbacks: wp.array(dtype=int),
     ):
-        """Velocity (FLIP/PIC blend or APIC) and position; the stress too when with_stress == 1 (USL)."""
+        """Velocity (FLIP/PIC blend or APIC; wall-normal components from the grid when wall_normal_pic == 1) and
+        position; the stress too when with_stress == 1 (USL)."""
         p = wp.tid()
         xp = x[p]
         if not within_grid(xp, grid):
@@ -396,6 +419,8 @@ def particle_kernels(shape: int) -> SimpleNamespace:
                 vel_grad = vel_grad + wp.outer(vi, stencil_grad(st, a, b, grid))
                 b_mat = b_mat + w * wp.outer(vi, stencil_position(st, a, b, grid) - xp)
         vp = flip_ratio * (v[p] + dv) + (1.0 - flip_ratio) * v_pic
+        if wall_normal_pic == 1:
+            vp = wall_normal_from_grid(vp, v_pic, st, grid, SUPPORT)
         if apic == 1:
             # B D^-1 with D = dx^2/4 (quadratic B-spline) or dx^2/3 (linear, the usual approximation).
             d_inv = 4.0 * grid.inv_dx * grid.inv_dx

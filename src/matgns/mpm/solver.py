@@ -24,6 +24,9 @@ SHAPES = {"linear": K.LINEAR, "quadratic": K.QUADRATIC}
 TRANSFERS = ("flip", "apic")
 SCHEMES = ("usf", "usl")
 CONTACTS = {"unilateral": K.UNILATERAL, "bilateral": K.BILATERAL}
+# How a point next to a wall gets its velocity normal to it: from the grid (pic, the default since issue 23) or by the
+# FLIP increment like every other component (flip, the behaviour before: material climbs walls it flows into).
+WALL_NORMAL_TRANSFERS = ("pic", "flip")
 GHOST_LAYERS = 2
 
 
@@ -56,6 +59,7 @@ class SolverConfig:
     damping: float = 0.05
     wall_friction: float = 0.4
     wall_contact: str = "unilateral"
+    wall_normal_transfer: str = "pic"
     courant: float = 0.5
     dt: float | None = None
     gravity: float = 9.81
@@ -72,6 +76,8 @@ class SolverConfig:
             ("transfer", self.transfer in TRANSFERS, f"one of {list(TRANSFERS)}"),
             ("scheme", self.scheme in SCHEMES, f"one of {list(SCHEMES)}"),
             ("wall_contact", self.wall_contact in CONTACTS, f"one of {sorted(CONTACTS)}"),
+            ("wall_normal_transfer", self.wall_normal_transfer in WALL_NORMAL_TRANSFERS,
+             f"one of {list(WALL_NORMAL_TRANSFERS)}"),
             ("cell_size", self.cell_size > 0.0, "> 0 m"),
             ("flip_ratio", 0.0 <= self.flip_ratio <= 1.0, "[0, 1]"),
             ("damping", 0.0 <= self.damping < 1.0, "[0, 1)"),
@@ -234,7 +240,8 @@ class MPMSolver:
         )  # fmt: skip
         self._g2p = wp.launch(
             PK.g2p, dim=n, device=d, record_cmd=True,
-            inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), 1 - usf, self.grid_v_old,
+            inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), int(c.wall_normal_transfer == "pic"),
+                    1 - usf, self.grid_v_old,
                     self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad, self.fallbacks],
         )  # fmt: skip
         self._usf = []

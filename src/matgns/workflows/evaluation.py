@@ -41,6 +41,18 @@ def trajectory_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: i
     return out
 
 
+def full_horizon_metrics(result, truth: np.ndarray, input_length: int, particle_type: np.ndarray) -> dict[str, float]:
+    """``trajectory_metrics`` over the whole horizon, a stopped rollout (a ``RolloutResult``) held frozen at its
+    last good frame, as validation does; ``rollout_steps`` is the number of predicted steps it reached.
+
+    Why: averaged over the reached steps only, a rollout that fails early scores better than one that tracks the
+    flow to the end (its first steps have the smallest errors)."""
+    held = result.held_to(len(truth)).numpy()
+    out = trajectory_metrics(held, truth, input_length, particle_type)
+    out["rollout_steps"] = int(result.num_frames - input_length)
+    return out
+
+
 def baseline_rollouts(truth: np.ndarray, input_length: int) -> dict[str, np.ndarray]:
     """The two naive simulators a GNS must beat, from the same ``input_length`` first frames [T, N, D]:
     ``frozen`` (every particle stays where it was) and ``constant_velocity`` (each keeps its last velocity)."""
@@ -58,8 +70,10 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
     ``steps_survived`` (predicted steps before the rollout stopped) and ``full_length`` (1.0 if it reached the
     last recorded frame); ``in_box_fraction`` (share of predicted particle positions inside ``bounds`` [D, 2])
     and ``in_box`` (1.0 if all of them are); ``runout_error_end`` = |L_GNS - L_MPM| / L0 and
-    ``height_error_end`` = |H_GNS - H_MPM| / H0 at the last recorded frame (NaN when the rollout did not reach
-    it); the naive baselines' full-length MSE (``frozen_mse``, ``constant_velocity_mse``); where it first left
+    ``height_error_end`` = |H_GNS - H_MPM| / H0 at the last recorded frame, and the field's accuracy figure
+    ``deposit_length_error`` = |L_GNS - L_MPM| / L_MPM there (the gns JOSS paper: "within 5 % of the MPM"), with
+    ``deposit_height_error`` = |H_GNS - H_MPM| / H_MPM beside it (all NaN when the rollout did not reach the end);
+    the naive baselines' full-length MSE (``frozen_mse``, ``constant_velocity_mse``); where it first left
     the box (``first_exit``).
     """
     mask = particle_type != KINEMATIC_TYPE
@@ -73,7 +87,9 @@ def bar_metrics(predicted: np.ndarray, truth: np.ndarray, input_length: int, par
     out = {"steps_survived": int(len(predicted) - input_length), "full_length": float(full),
            "in_box_fraction": float(inside.mean()) if inside.size else 1.0, "in_box": float(inside.all()),
            "runout_error_end": float(abs(runout_p[-1] - runout_t[-1]) / runout_t[0]) if full else nan,
-           "height_error_end": float(abs(height_p[-1] - height_t[-1]) / height_t[0]) if full else nan}  # fmt: skip
+           "height_error_end": float(abs(height_p[-1] - height_t[-1]) / height_t[0]) if full else nan,
+           "deposit_length_error": float(abs(runout_p[-1] - runout_t[-1]) / runout_t[-1]) if full else nan,
+           "deposit_height_error": float(abs(height_p[-1] - height_t[-1]) / height_t[-1]) if full else nan}  # fmt: skip
     out |= first_exit(outside)
     for name, baseline in baseline_rollouts(truth, input_length).items():
         out[f"{name}_mse"] = trajectory_metrics(baseline, truth, input_length, particle_type)["rollout_mse"]
@@ -106,7 +122,7 @@ def bar_summary(table: Sequence[Mapping[str, Any]]) -> dict[str, float]:
 
     full = bool(column("full_length").all())
     out: dict[str, float] = {"all_full_length_in_box": float(full and column("in_box").all())}
-    for key in ("runout_error_end", "height_error_end"):
+    for key in ("runout_error_end", "height_error_end", "deposit_length_error", "deposit_height_error"):
         values = column(key)
         out[f"{key}_median"] = float(np.median(values)) if full else float("nan")
         out[f"{key}_worst"] = float(values.max()) if full else float("nan")
@@ -183,7 +199,7 @@ def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2
                          wall_projection=wall_projection)  # fmt: skip
         pred, truth = result.positions.numpy(), positions.numpy()
         types_np = types.numpy()
-        row: dict[str, Any] = {"name": traj["name"]} | trajectory_metrics(pred, truth, length, types_np)
+        row: dict[str, Any] = {"name": traj["name"]} | full_horizon_metrics(result, truth, length, types_np)
         row |= one_step_errors(model, positions, types, material, one_step_frames)
         row |= bar_metrics(pred, truth, length, types_np, model.bounds.cpu().numpy())
         row["failure"] = result.failure

@@ -44,6 +44,7 @@ from matgns.data.store import (
     write_part,
 )
 from matgns.data.trajectory import MATERIAL_KEYS
+from matgns.data.twins import TwinIndex
 from matgns.diskcheck import Target, check_targets
 from matgns.mpm.material import MohrCoulomb
 from matgns.mpm.scene import ColumnScene
@@ -137,6 +138,7 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
         raise ValueError(f"data.splits has unknown split(s) {bad}; allowed: {list(SPLIT_NAMES)}")
     specs: list[TrajectorySpec] = []
     seed = int(data.get("seed", 0))
+    training = TwinIndex()
     for split_id, split in enumerate(SPLIT_NAMES):
         if split not in splits:
             continue
@@ -159,11 +161,39 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
                 raise ValueError(f"data preset {data.get('name')!r}, split {split}: {err}") from err
             for geometry in _split_geometries(data["geometry"], entry.get("shapes"), split):
                 for _ in range(per_value):
-                    traj_seed = int(np.random.SeedSequence([seed, split_id, index]).generate_state(1)[0])
-                    scene = sample_scene(geometry, mpm, traj_seed)
-                    specs.append(TrajectorySpec(split, f"traj_{index:05d}", scene, material))
+                    name = f"traj_{index:05d}"
+                    if split == "train":
+                        scene = sample_scene(geometry, mpm, _trajectory_seed(seed, split_id, index, 0))
+                        training.add(name, scene, material.as_dict())
+                    else:
+                        scene = _held_out_scene(geometry, mpm, training, material, (seed, split_id, index), split)
+                    specs.append(TrajectorySpec(split, name, scene, material))
                     index += 1
     return specs
+
+
+MAX_REDRAWS = 200
+
+
+def _trajectory_seed(seed: int, split_id: int, index: int, redraw: int) -> int:
+    key = [seed, split_id, index] + ([redraw] if redraw else [])  # redraw 0: the seed plans always had
+    return int(np.random.SeedSequence(key).generate_state(1)[0])
+
+
+def _held_out_scene(geometry: Mapping[str, Any], mpm: Mapping[str, Any], training: TwinIndex, material: MohrCoulomb,
+                    where: tuple[int, int, int], split: str) -> ColumnScene:  # fmt: skip
+    """A validation or test column that is no twin of a training column (``matgns.data.twins``): drawn again,
+    reproducibly, until it is not; a preset whose ranges leave no room is an error naming the twin."""
+    for redraw in range(MAX_REDRAWS):
+        scene = sample_scene(geometry, mpm, _trajectory_seed(*where, redraw))
+        twin = training.twin_of(scene, material.as_dict())
+        if twin is None:
+            return scene
+    raise ValueError(
+        f"data.splits.{split}: trajectory {where[2]} ({scene.width:.4g} x {scene.height:.4g} m at x0 = {scene.x0:.4g} "
+        f"m, {material.as_dict()}) is a twin of training column {twin} (same material and size, whole cells apart) "
+        f"after {MAX_REDRAWS} draws; widen data.geometry or give the split other shapes"
+    )
 
 
 def solver_config(mpm: Mapping[str, Any]) -> SolverConfig:
