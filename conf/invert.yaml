@@ -21,11 +21,11 @@ task_name: invert
 # The MPM runs on `device` (cpu reproduces a dataset generated on the CPU bit for bit).
 forward: gns
 mpm_forward:
-  # dataset: simulate the target among its generation batch (the solver adapts one time step to the fastest
-  # particle of a batch, so only the batch reproduces the stored target exactly; batch_size x the cost of one
-  # scene) | solo: the target's scene alone (another time-step history: on data/cohesion_cpu, test/traj_00000 at
-  # its own 375 Pa ends up to 3.7 cm off its stored last frame)
-  batch: dataset
+  # solo: the target's scene alone, which reproduces the stored target bit for bit since every scene keeps its own
+  # time step (mpm.scene_time_step=per_scene) | dataset: among its generation batch (batch_size x the cost; needed
+  # only for data generated with mpm.scene_time_step=shared, where a launch shared one dt and a scene alone ended
+  # up to 3.7 cm off its stored last frame)
+  batch: solo
   batch_size: 4            # the generation's batch_size (generate.py batch_size, train.py generation.batch_size)
 # A checkpoint path, a run folder, or `last` / `best` for the newest last.ckpt / best-*.ckpt of `ckpt_task`.
 ckpt_path: best

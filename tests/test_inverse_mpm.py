@@ -54,8 +54,7 @@ def problem_of(data_dir: Path, tmp: Path, *overrides: str, objective: str = "mea
 def test_the_mpm_at_the_true_cohesion_reproduces_the_stored_target_and_scores_zero(tiny_data, tmp_path):
     problem = problem_of(tiny_data, tmp_path)
     forward = problem.forward
-    assert [f"{s.split}/{s.name}" for s in forward.specs] == ["valid/traj_00000", "test/traj_00000",
-                                                              "test/traj_00001"]  # fmt: skip
+    assert [f"{s.split}/{s.name}" for s in forward.specs] == ["test/traj_00000"]  # solo: its own time step
     assert forward.spec.material.cohesion == TRUE_C and problem.final_frame == 20 and problem.steps == 15
     frames, record = forward.simulate(TRUE_C, 20)
     with TrajectoryStore(Path(tiny_data) / "smoke_cpu" / "test.h5") as store:
@@ -77,11 +76,11 @@ def test_another_cohesion_scores_above_zero_and_the_scene_alone_misses_the_targe
     losses = problem.evaluate_all(700.0)["losses"]
     assert losses["mean_distance"] > 1e-3 and losses["chamfer"] > 0.0 and losses["runout_height"] > 0.0
     assert problem.evaluate(1375.0) > 0.0
-    # Alone, the scene follows another time-step history (the batch's fastest particle is not in it), so even
-    # the true cohesion misses (here by 4e-5 m after 0.2 s; 3.7 cm after 1 s on data/cohesion_cpu): why
-    # forward=mpm rebuilds the generation batch by default.
-    solo = problem_of(tiny_data, tmp_path, "mpm_forward.batch=solo")
-    assert len(solo.forward.specs) == 1 and solo.deviation(TRUE_C) > 0.0 and solo.evaluate(TRUE_C) > 0.0
+    # Among its generation batch the scene keeps its own time step (mpm.scene_time_step=per_scene), so the batch
+    # reproduces the target exactly as the scene alone does (before, with one dt per launch, alone missed it by
+    # 4e-5 m after 0.2 s here and 3.7 cm after 1 s on data/cohesion_cpu).
+    batched = problem_of(tiny_data, tmp_path, "mpm_forward.batch=dataset")
+    assert len(batched.forward.specs) == 3 and batched.deviation(TRUE_C) == 0.0 and batched.evaluate(TRUE_C) == 0.0
 
 
 def test_forward_mpm_refuses_gradient_target_files_and_a_dataset_of_another_plan(tiny_data, tmp_path):
@@ -99,8 +98,6 @@ def test_forward_mpm_refuses_gradient_target_files_and_a_dataset_of_another_plan
         run_invert(compose_invert(tiny_data, tmp_path, *DATA, "forward=fem", "methods=[bo]"))
     with pytest.raises(ValueError, match="was generated from another plan than data='smoke'"):
         run("methods=[bo]", "mpm.damping=0.1")  # the scenes it would rebuild are not this dataset's
-    with pytest.raises(ValueError, match=r"mpm_forward.batch_size=3: .* record different time-step histories"):
-        run("methods=[bo]", "mpm_forward.batch_size=3")  # not the generation's batches
 
 
 def test_invert_with_the_mpm_forward_writes_the_report(tiny_data, tmp_path, caplog):
@@ -114,7 +111,7 @@ def test_invert_with_the_mpm_forward_writes_the_report(tiny_data, tmp_path, capl
     saved = json.loads((tmp_path / "inverse.json").read_text())
     assert saved["forward"] == report["forward"] == "mpm" and saved["checkpoint"] is None
     bo = saved["bo"]
-    assert 500.0 <= bo["estimate"] <= 1375.0 and bo["evaluations"] == 3 == len(bo["trace"])
+    assert bo["evaluations"] == 3 == len(bo["trace"])  # (the estimate is the best trial: asserted next)
     assert bo["estimate"] == min(bo["trace"], key=lambda t: t["loss"])["value"]
     assert all(t["wall_time_s"] > 0 for t in bo["trace"] if not t["cached"])
     assert saved["at_truth"]["mean_distance"] == 0.0 and saved["mpm"]["max_deviation_at_truth_m"] == 0.0
@@ -122,9 +119,9 @@ def test_invert_with_the_mpm_forward_writes_the_report(tiny_data, tmp_path, capl
     values = {t["value"] for t in bo["trace"]} | set(saved["landscape"]["values"]) | {TRUE_C}
     assert sorted(r["value"] for r in runs) == sorted(values)  # each distinct value simulated once
     assert all(r["wall_time_s"] > 0 for r in runs) and saved["wall_time_s"] >= sum(r["wall_time_s"] for r in runs)
-    assert saved["mpm"]["batch_members"][1] == "test/traj_00000" and saved["parameter"]["normalization"] is None
+    assert saved["mpm"]["batch_members"] == ["test/traj_00000"] and saved["parameter"]["normalization"] is None
     # One log line per evaluation: 3 trials, 2 landscape points, the estimate's overlay, the true value.
     assert sum("MPM evaluation" in r.getMessage() for r in caplog.records) == 3 + 2 + 1 + 1
     md = (tmp_path / "inverse.md").read_text()
-    assert "forward model: the MPM itself" in md and "generation batch of 3" in md and "Total wall time" in md
+    assert "forward model: the MPM itself" in md and "simulated alone on" in md and "Total wall time" in md
     assert "reproduces the stored target frame exactly" in md

@@ -49,7 +49,8 @@ def test_the_shipped_model_reproduces_its_recorded_one_step_metrics_on_a_regener
     card = shipped()["matgns_card"]
     reference = card["reference_trajectory"]
     solver_fields = dict(reference["solver"]) | {"domain": tuple(reference["solver"]["domain"])}
-    assert solver_fields["wall_normal_transfer"] == "flip"  # the ground truth it was trained on, stated
+    # The ground truth it was trained on, stated: the pre-fix wall and one time step per launch.
+    assert solver_fields["wall_normal_transfer"] == "flip" and solver_fields["scene_time_step"] == "shared"
     config = SolverConfig(**solver_fields)
     batch = reference["batch"]
     scenes = [ColumnScene(**(s["scene"] | {"domain": tuple(s["scene"]["domain"])})) for s in batch]

@@ -13,6 +13,8 @@ wall_friction: 0.4
 wall_contact: unilateral  # unilateral (walls only push) | bilateral (CB-Geo: zero normal velocity always)
 wall_normal_transfer: pic  # pic: points next to a side wall take the wall-normal velocity from the grid (issue 23;
                            # flip, the behaviour before, lets flow into a wall climb it, worse as the cell shrinks)
+scene_time_step: per_scene  # per_scene: each scene of a launch keeps its own dt, so batch-mates change nothing;
+                            # shared: one dt per launch, the smallest any scene needs (the behaviour before issue 27)
 courant: 0.5           # dt = courant * dx / c_p, unless dt is set (see README: speed-accuracy trade)
 dt: null               # explicit: must divide frame_dt (0.0025 / n s) and stay under the CFL limit; never changed
 gravity: 9.81

@@ -5,8 +5,10 @@ G2P) and update-stress-first (USF, the CB-Geo reference: stress from the momentu
 the internal forces are formed), which stays stable with linear shape functions where USL does not.
 
 Several scenes share one launch: scene s owns nodes [s * nodes_per_scene, (s + 1) * nodes_per_scene) and
-its particles carry s in ``scene_of``. Grid node (i, j) of a scene sits at ((i - pad) dx, (j - pad) dx), so
-the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers carry the B-spline support.
+its particles carry s in ``scene_of``. Each scene steps with its own dt (``scene_dt``) and number of steps per
+frame (``scene_steps``): a launch is one substep of the frame, and a scene whose steps for the frame are done sits
+it out, so a scene's trajectory does not depend on the scenes batched with it. Grid node (i, j) of a scene sits
+at ((i - pad) dx, (j - pad) dx), so the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers carry the B-spline support.
 """
 
 from __future__ import annotations
@@ -121,10 +123,27 @@ def wall_constraint(v_new: wp.vec2, v_old: wp.vec2, acc: wp.vec2, axis: int, inw
     return wp.vec4(v_new[0], v_new[1], v_old[0], v_old[1])
 
 
+@wp.func
+def scene_active(scene_steps: wp.array(dtype=int), s: int, substep: int) -> bool:
+    """Scene s takes part in this substep of the frame: scenes with fewer steps per frame (a larger dt) wait."""
+    return substep < scene_steps[s]
+
+
+@wp.func
+def ramped_gravity(g: wp.vec2, frame_time: float, substep: int, dt: float, ramp: float) -> wp.vec2:
+    """Gravity ramped linearly over ``ramp`` seconds (0: full from the start), at the end of this substep."""
+    if ramp <= 0.0:
+        return g
+    return g * wp.min(1.0, (frame_time + float(substep + 1) * dt) / ramp)
+
+
 @wp.kernel
 def grid_update(
     grid: GridSpec,
-    dt: float,
+    dt_scale: float,
+    scene_dt: wp.array(dtype=float),
+    scene_steps: wp.array(dtype=int),
+    substep: int,
     damping: float,
     wall_friction: float,
     contact: int,
@@ -134,8 +153,14 @@ def grid_update(
     grid_v_old: wp.array(dtype=wp.vec2),
     grid_v: wp.array(dtype=wp.vec2),
 ):
-    """Velocities from momenta, Cundall local damping, then the walls (see wall_constraint) with friction."""
+    """Velocities from momenta, Cundall local damping, then the walls (see wall_constraint) with friction.
+
+    Each scene steps with its own dt (``scene_dt``, times ``dt_scale``: 0 for USF's momentum-only pass)."""
     idx = wp.tid()
+    scene = idx / (grid.nx * grid.ny)
+    if not scene_active(scene_steps, scene, substep):
+        return
+    dt = dt_scale * scene_dt[scene]
     m = grid_m[idx]
     if m <= grid.mass_threshold:
         grid_v_old[idx] = wp.vec2(0.0, 0.0)
@@ -323,7 +348,11 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         stress: wp.array(dtype=wp.vec4),
         volume: wp.array(dtype=float),
         mass: wp.array(dtype=float),
-        gravity_scale: float,
+        scene_dt: wp.array(dtype=float),
+        scene_steps: wp.array(dtype=int),
+        substep: int,
+        frame_time: float,
+        gravity_ramp: float,
         with_force: int,
         grid_m: wp.array(dtype=float),
         grid_mv: wp.array(dtype=wp.vec2),
@@ -332,9 +361,9 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         """Scatter mass and momentum (APIC-corrected), and the internal + gravity force when with_force == 1."""
         p = wp.tid()
         xp = x[p]
-        if not within_grid(xp, grid):
-            return
         s = scene_of[p]
+        if not within_grid(xp, grid) or not scene_active(scene_steps, s, substep):
+            return
         st = stencil(xp, grid, SHAPE)
         mp = mass[p]
         for a in range(SUPPORT):
@@ -344,15 +373,19 @@ def particle_kernels(shape: int) -> SimpleNamespace:
                 wp.atomic_add(grid_m, idx, w * mp)
                 wp.atomic_add(grid_mv, idx, w * mp * (v[p] + affine[p] * (stencil_position(st, a, b, grid) - xp)))
         if with_force == 1:
-            scatter_force(st, s, stress[p], volume[p], mp, scenes[s].gravity * gravity_scale, grid, grid_f)
+            g = ramped_gravity(scenes[s].gravity, frame_time, substep, scene_dt[s], gravity_ramp)
+            scatter_force(st, s, stress[p], volume[p], mp, g, grid, grid_f)
 
     @wp.kernel(module=module)
     def stress_and_force(
         grid: GridSpec,
         scenes: wp.array(dtype=SceneParams),
         scene_of: wp.array(dtype=int),
-        dt: float,
-        gravity_scale: float,
+        scene_dt: wp.array(dtype=float),
+        scene_steps: wp.array(dtype=int),
+        substep: int,
+        frame_time: float,
+        gravity_ramp: float,
         grid_v: wp.array(dtype=wp.vec2),
         x: wp.array(dtype=wp.vec2),
         stress: wp.array(dtype=wp.vec4),
@@ -364,9 +397,10 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         """Update-stress-first: strain rate from the momentum-based nodal velocity, then the forces it makes."""
         p = wp.tid()
         xp = x[p]
-        if not within_grid(xp, grid):
-            return
         s = scene_of[p]
+        if not within_grid(xp, grid) or not scene_active(scene_steps, s, substep):
+            return
+        dt = scene_dt[s]
         st = stencil(xp, grid, SHAPE)
         vel_grad = wp.mat22(0.0, 0.0, 0.0, 0.0)
         for a in range(SUPPORT):
@@ -374,14 +408,17 @@ def particle_kernels(shape: int) -> SimpleNamespace:
                 vel_grad = vel_grad + wp.outer(grid_v[stencil_node(st, a, b, s, grid)], stencil_grad(st, a, b, grid))
         sp = scenes[s]
         new_sig = constitutive_update(p, s, vel_grad, dt, sp, stress, volume, fallbacks)
-        scatter_force(st, s, new_sig, volume[p], mass[p], sp.gravity * gravity_scale, grid, grid_f)
+        g = ramped_gravity(sp.gravity, frame_time, substep, dt, gravity_ramp)
+        scatter_force(st, s, new_sig, volume[p], mass[p], g, grid, grid_f)
 
     @wp.kernel(module=module)
     def g2p(
         grid: GridSpec,
         scenes: wp.array(dtype=SceneParams),
         scene_of: wp.array(dtype=int),
-        dt: float,
+        scene_dt: wp.array(dtype=float),
+        scene_steps: wp.array(dtype=int),
+        substep: int,
         flip_ratio: float,
         apic: int,
         wall_normal_pic: int,
@@ -400,10 +437,13 @@ def particle_kernels(shape: int) -> SimpleNamespace:
         position; the stress too when with_stress == 1 (USL)."""
         p = wp.tid()
         xp = x[p]
+        s = scene_of[p]
         if not within_grid(xp, grid):
             wp.atomic_min(bad_particle, 0, p)
             return
-        s = scene_of[p]
+        if not scene_active(scene_steps, s, substep):
+            return
+        dt = scene_dt[s]
         st = stencil(xp, grid, SHAPE)
         v_pic = wp.vec2(0.0, 0.0)
         dv = wp.vec2(0.0, 0.0)

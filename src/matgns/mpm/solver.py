@@ -27,6 +27,9 @@ CONTACTS = {"unilateral": K.UNILATERAL, "bilateral": K.BILATERAL}
 # How a point next to a wall gets its velocity normal to it: from the grid (pic, the default since issue 23) or by the
 # FLIP increment like every other component (flip, the behaviour before: material climbs walls it flows into).
 WALL_NORMAL_TRANSFERS = ("pic", "flip")
+# per_scene: every scene of a launch steps with its own dt, so its trajectory does not depend on its batch-mates (the
+# default since issue 27); shared: one dt for the launch, the smallest any scene needs (the behaviour before).
+SCENE_TIME_STEPS = ("per_scene", "shared")
 GHOST_LAYERS = 2
 
 
@@ -60,6 +63,7 @@ class SolverConfig:
     wall_friction: float = 0.4
     wall_contact: str = "unilateral"
     wall_normal_transfer: str = "pic"
+    scene_time_step: str = "per_scene"
     courant: float = 0.5
     dt: float | None = None
     gravity: float = 9.81
@@ -78,6 +82,7 @@ class SolverConfig:
             ("wall_contact", self.wall_contact in CONTACTS, f"one of {sorted(CONTACTS)}"),
             ("wall_normal_transfer", self.wall_normal_transfer in WALL_NORMAL_TRANSFERS,
              f"one of {list(WALL_NORMAL_TRANSFERS)}"),
+            ("scene_time_step", self.scene_time_step in SCENE_TIME_STEPS, f"one of {list(SCENE_TIME_STEPS)}"),
             ("cell_size", self.cell_size > 0.0, "> 0 m"),
             ("flip_ratio", 0.0 <= self.flip_ratio <= 1.0, "[0, 1]"),
             ("damping", 0.0 <= self.damping < 1.0, "[0, 1)"),
@@ -157,7 +162,14 @@ class MPMSolver:
         self.device = resolve_device(config.device)
         self.scenes = list(scenes)
         self.materials = list(materials)
-        self.dt, self.steps_per_frame = config.time_step(self.materials)
+        if config.scene_time_step == "shared":
+            steps = [config.time_step(self.materials)] * len(self.materials)
+        else:
+            steps = [config.time_step([m]) for m in self.materials]
+        self.scene_dt = np.array([dt for dt, _ in steps], dtype=np.float64)
+        self.scene_steps = np.array([n for _, n in steps], dtype=np.int64)
+        self.initial_scene_dt = self.scene_dt.copy()
+        self.scene_dt_changes = np.zeros(len(self.scenes), dtype=np.int64)
 
         positions = [s.positions() for s in self.scenes]
         self.counts = [len(p) for p in positions]
@@ -202,13 +214,38 @@ class MPMSolver:
         self.bad = wp.array([self.num_particles], dtype=int, device=d)
         # Return-mapping apex fallbacks (no admissible active set) per scene, point-steps since the start.
         self.fallbacks = wp.zeros(len(self.scenes), dtype=int, device=d)
+        self.dt_arr = wp.array(self.scene_dt.astype(np.float32), dtype=float, device=d)
+        self.steps_arr = wp.array(self.scene_steps.astype(np.int32), dtype=int, device=d)
         self.step_count = 0
+        self._substep = 0  # the step within the current frame
+        self.frame_time = 0.0  # the time at the start of the current frame
         # On the CPU the flag is a zero-copy read, so a failure is pinned to its step; a GPU checks per frame.
         self._check_every_step = self.device == "cpu"
-        self.time = 0.0
-        self.initial_dt = self.dt
-        self.dt_changes = 0
         self._record_launches(num_nodes)
+
+    # ------------------------------------------------------------------ time steps (per scene)
+    @property
+    def dt(self) -> float:
+        """The smallest time step of the scenes (the only one, for a single scene)."""
+        return float(self.scene_dt.min())
+
+    @property
+    def steps_per_frame(self) -> int:
+        """Steps of one frame: the most any scene takes (a scene with fewer waits out the rest)."""
+        return int(self.scene_steps.max())
+
+    @property
+    def initial_dt(self) -> float:
+        return float(self.initial_scene_dt.min())
+
+    @property
+    def dt_changes(self) -> int:
+        return int(self.scene_dt_changes.sum())
+
+    @property
+    def time(self) -> float:
+        """Simulated time of the slowest-stepping scene (exact for one scene)."""
+        return self.frame_time + self._substep * self.dt
 
     def _scene_params(self, m: MohrCoulomb) -> K.SceneParams:
         p = K.SceneParams()
@@ -229,18 +266,19 @@ class MPMSolver:
         PK = K.particle_kernels(SHAPES[c.shape])  # noqa: N806
         particles = [self.grid, self.params, self.scene_of]
         grid = [self.grid_m, self.grid_mv, self.grid_f, self.grid_v_old, self.grid_v]
+        steps = [self.dt_arr, self.steps_arr, 0]  # per-scene dt and steps per frame, the substep
         self._p2g = wp.launch(
             PK.p2g, dim=n, device=d, record_cmd=True,
-            inputs=[*particles, self.x, self.v, self.affine, self.stress, self.volume, self.mass, 1.0, 1 - usf,
-                    self.grid_m, self.grid_mv, self.grid_f],
+            inputs=[*particles, self.x, self.v, self.affine, self.stress, self.volume, self.mass, *steps, 0.0,
+                    c.gravity_ramp, 1 - usf, self.grid_m, self.grid_mv, self.grid_f],
         )  # fmt: skip
         self._grid = wp.launch(
             K.grid_update, dim=num_nodes, device=d, record_cmd=True,
-            inputs=[self.grid, self.dt, c.damping, c.wall_friction, CONTACTS[c.wall_contact], *grid],
+            inputs=[self.grid, 1.0, *steps, c.damping, c.wall_friction, CONTACTS[c.wall_contact], *grid],
         )  # fmt: skip
         self._g2p = wp.launch(
             PK.g2p, dim=n, device=d, record_cmd=True,
-            inputs=[*particles, self.dt, c.flip_ratio, int(c.transfer == "apic"), int(c.wall_normal_transfer == "pic"),
+            inputs=[*particles, *steps, c.flip_ratio, int(c.transfer == "apic"), int(c.wall_normal_transfer == "pic"),
                     1 - usf, self.grid_v_old,
                     self.grid_v, self.x, self.v, self.affine, self.stress, self.volume, self.bad, self.fallbacks],
         )  # fmt: skip
@@ -251,24 +289,30 @@ class MPMSolver:
             self._usf = [
                 wp.launch(
                     K.grid_update, dim=num_nodes, device=d, record_cmd=True,
-                    inputs=[self.grid, 0.0, 0.0, 0.0, CONTACTS[c.wall_contact], *grid],
+                    inputs=[self.grid, 0.0, *steps, 0.0, 0.0, CONTACTS[c.wall_contact], *grid],
                 ),
                 wp.launch(
                     PK.stress_and_force, dim=n, device=d, record_cmd=True,
-                    inputs=[*particles, self.dt, 1.0, self.grid_v, self.x, self.stress, self.volume, self.mass,
-                            self.grid_f, self.fallbacks],
+                    inputs=[*particles, *steps, 0.0, c.gravity_ramp, self.grid_v, self.x, self.stress, self.volume,
+                            self.mass, self.grid_f, self.fallbacks],
                 ),
             ]  # fmt: skip
+        self._launches = [self._p2g, *self._usf, self._grid, self._g2p]
+        self._ramped = [self._p2g, *self._usf[1:]]  # the launches that apply gravity
 
     # ------------------------------------------------------------------ stepping
     def step(self) -> None:
-        """Advance every scene by one time step dt."""
-        ramp = self.config.gravity_ramp
-        if ramp > 0.0:
-            scale = min(1.0, (self.time + self.dt) / ramp)
-            self._p2g.set_param_by_name("gravity_scale", scale)
-            if self._usf:
-                self._usf[1].set_param_by_name("gravity_scale", scale)
+        """One step of the frame: every scene with steps left in it advances by its own dt, the others wait.
+
+        With all scenes on the same number of steps (one scene, or ``scene_time_step="shared"``) every scene is
+        active at any substep, so the substep is only passed on when the kernels need it (~us per launch)."""
+        k = self._substep
+        if k == 0 and self.config.gravity_ramp > 0.0:
+            for launch in self._ramped:
+                launch.set_param_by_name("frame_time", self.frame_time)
+        if self._substep_matters:
+            for launch in self._launches:
+                launch.set_param_by_name("substep", k)
         self.grid_m.zero_()
         self.grid_mv.zero_()
         self.grid_f.zero_()
@@ -278,7 +322,14 @@ class MPMSolver:
         self._grid.launch()
         self._g2p.launch()
         self.step_count += 1
-        self.time += self.dt
+        self._substep += 1
+        if self._substep >= self.steps_per_frame:
+            self._substep = 0
+            self.frame_time += self.config.frame_dt
+
+    @property
+    def _substep_matters(self) -> bool:
+        return self.config.gravity_ramp > 0.0 or bool(self.scene_steps.min() != self.scene_steps.max())
 
     def positions(self) -> np.ndarray:
         return self.x.numpy().copy()
@@ -303,13 +354,23 @@ class MPMSolver:
     def _check(self, frame: int, frames: list[np.ndarray]) -> None:
         first = self.step_count - self.steps_per_frame + 1
         self._check_particles(frame, frames, f"during steps {first}..{self.step_count}")
-        vmax = float(np.sqrt((self.v.numpy() ** 2).sum(axis=1).max()))
-        if vmax * self.dt > self.config.max_cfl_velocity * self.config.cell_size:
+        speed = np.sqrt((self.v.numpy() ** 2).sum(axis=1))
+        vmax = np.maximum.reduceat(speed, self.offsets[:-1])
+        cells = vmax * self.scene_dt
+        if (cells > self.config.max_cfl_velocity * self.config.cell_size).any():
+            s = int(np.argmax(cells))
             raise SimulationError(
-                f"particle speed {vmax:.3g} m/s moves more than {self.config.max_cfl_velocity} cells per step "
-                f"(dt={self.dt:.3g} s) at step {self.step_count} (frame {frame}); lower mpm.courant",
+                f"particle speed {vmax[s]:.3g} m/s moves more than {self.config.max_cfl_velocity} cells per step "
+                f"(dt={self.scene_dt[s]:.3g} s, scene {s}) at step {self.step_count} (frame {frame}); lower "
+                f"mpm.courant",
                 frames,
             )
+
+    def cfl_limits(self) -> np.ndarray:
+        """Per scene: dx / max(c_p + |v|) over its points (see ``cfl_limit``)."""
+        c_p = np.sqrt(self._p_modulus * self.volume.numpy() / self.particle_mass)
+        speed = c_p + np.sqrt((self.v.numpy() ** 2).sum(axis=1))
+        return self.config.cell_size / np.maximum.reduceat(speed, self.offsets[:-1])
 
     def cfl_limit(self) -> float:
         """dx / max(c_p + |v|), with c_p = sqrt((K + 4G/3) / rho) at each point's current density.
@@ -319,32 +380,35 @@ class MPMSolver:
         diverged at the 0.9 quantile). With psi = 0, tension-cutoff opening at free surfaces lowers the limit
         too (dt 3.1e-4 -> 1.1e-4 s in a phi = 30 collapse), which costs time, not accuracy.
         """
-        c_p = np.sqrt(self._p_modulus * self.volume.numpy() / self.particle_mass)
-        speed = c_p + np.sqrt((self.v.numpy() ** 2).sum(axis=1))
-        return float(self.config.cell_size / speed.max())
+        return float(self.cfl_limits().min())
 
     def _adapt_time_step(self, frame: int, frames: list[np.ndarray]) -> None:
-        """Keep dt under courant x the current CFL limit (shrinking it frame by frame when needed).
+        """Keep each scene's dt under courant x its current CFL limit (shrinking it frame by frame when needed;
+        ``scene_time_step="shared"``: one dt for all, under the smallest limit).
 
         An explicit ``mpm.dt`` is never changed: a breach of the limit is then an error.
         """
-        limit = self.cfl_limit()
+        limits = self.cfl_limits()
         if self.config.dt is not None:
-            if self.dt > limit:
+            if (self.scene_dt > limits).any():
+                s = int(np.argmin(limits - self.scene_dt))
                 raise SimulationError(
-                    f"at frame {frame} (step {self.step_count}) the CFL limit has fallen to {limit:.4g} s, below "
-                    f"mpm.dt={self.dt:.4g} s (dilatancy lowers the density; fast flow adds |v|); set mpm.dt=null "
-                    f"to let the solver adapt it",
+                    f"at frame {frame} (step {self.step_count}) the CFL limit has fallen to {limits[s]:.4g} s "
+                    f"(scene {s}), below mpm.dt={self.scene_dt[s]:.4g} s (dilatancy lowers the density; fast flow "
+                    f"adds |v|); set mpm.dt=null to let the solver adapt it",
                     frames,
                 )
             return
-        steps = math.ceil(self.config.frame_dt / (self.config.courant * limit) - 1e-9)
-        if steps > self.steps_per_frame:
-            self.steps_per_frame = steps
-            self.dt = self.config.frame_dt / steps
-            self.dt_changes += 1
-            for launch in (self._grid, self._g2p, *self._usf[1:]):
-                launch.set_param_by_name("dt", self.dt)
+        if self.config.scene_time_step == "shared":
+            limits = np.full_like(limits, limits.min())
+        needed = np.ceil(self.config.frame_dt / (self.config.courant * limits) - 1e-9).astype(np.int64)
+        grow = needed > self.scene_steps
+        if grow.any():
+            self.scene_steps = np.where(grow, needed, self.scene_steps)
+            self.scene_dt = np.where(grow, self.config.frame_dt / self.scene_steps, self.scene_dt)
+            self.scene_dt_changes += grow
+            self.dt_arr.assign(self.scene_dt.astype(np.float32))
+            self.steps_arr.assign(self.scene_steps.astype(np.int32))
 
     def run(self, num_frames: int | None = None, progress: bool = False, desc: str = "mpm") -> np.ndarray:
         """Step until ``num_frames`` frames after the initial one; returns positions [T + 1, N_total, 2]."""
@@ -378,9 +442,9 @@ class MPMSolver:
             attrs = scene.attributes() | {
                 "g": self.config.gravity,
                 "frame_dt": self.config.frame_dt,
-                "dt": self.initial_dt,
-                "dt_final": self.dt,
-                "steps_per_frame": self.steps_per_frame,
+                "dt": float(self.initial_scene_dt[k]),
+                "dt_final": float(self.scene_dt[k]),
+                "steps_per_frame": int(self.scene_steps[k]),
                 "shape": self.config.shape,
                 "transfer": self.config.transfer,
                 "damping": self.config.damping,

@@ -388,11 +388,13 @@ def mpm_forward(data: Mapping[str, Any], mpm: Mapping[str, Any], dataset_dir: Pa
     """Rebuild target ``split/name``'s MPM set-up from the preset's plan (``plan_dataset``).
 
     The dataset must record exactly this plan (its ``plan_sha256``), else the rebuilt scene would not be the
-    target's. With ``batch=dataset`` the target is simulated among its generation batch (consecutive
-    ``batch_size`` trajectories of the plan): the solver adapts one time step to the fastest particle of a batch,
-    so a scene alone follows another time-step history (measured on data/cohesion_cpu, test/traj_00000 at its own
-    375 Pa: alone up to 3.7 cm off its stored frame 100, in its batch 0). The batch-mates' recorded time-step
-    histories must agree with the target's, which catches a ``batch_size`` that was not the generation's.
+    target's. ``batch=solo`` simulates the target's scene alone: every scene keeps its own time step
+    (``mpm.scene_time_step=per_scene``), so that is its stored trajectory bit for bit. With ``batch=dataset`` it is
+    simulated among its generation batch (consecutive ``batch_size`` trajectories of the plan), which only data made
+    with ``scene_time_step=shared`` needs: there one time step followed the fastest particle of a batch, and a scene
+    alone followed another history (measured on data/cohesion_cpu, test/traj_00000 at its own 375 Pa: alone up to
+    3.7 cm off its stored frame 100, in its batch 0). Under a shared time step the batch-mates' recorded histories
+    must agree with the target's, which catches a ``batch_size`` that was not the generation's.
     """
     if batch not in MPM_BATCHES:
         raise ValueError(f"mpm_forward.batch={batch!r}; allowed: {', '.join(MPM_BATCHES)}")
@@ -419,7 +421,8 @@ def mpm_forward(data: Mapping[str, Any], mpm: Mapping[str, Any], dataset_dir: Pa
         members = plan_batches(specs, int(batch_size))[position // int(batch_size)]
         index = position % int(batch_size)
         histories = {f"{s.split}/{s.name}": _time_history(dataset_dir / f"{s.split}.h5", s.name) for s in members}
-        if len(set(histories.values())) > 1:
+        shared = mpm.get("scene_time_step", "per_scene") == "shared"
+        if shared and len(set(histories.values())) > 1:
             raise ValueError(f"mpm_forward.batch_size={batch_size}: the trajectories planned in {split}/{name}'s "
                              f"solver batch record different time-step histories (dt, final dt, steps per frame: "
                              f"{histories}), so the dataset was not generated in batches of {batch_size}; set "
@@ -774,9 +777,8 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
                          "(deterministic solver, the target's own scene and solver batch): the reference without "
                          "surrogate error.")  # fmt: skip
         else:
-            why = ("the scene was simulated alone (mpm_forward.batch=solo), so its adaptive time step differs from "
-                   "the generation batch's" if mpm["batch"] == "solo" else
-                   "another device or build than the generation's, or a batch_size other than its")  # fmt: skip
+            why = ("another device or build than the generation's, or data made with mpm.scene_time_step=shared "
+                   "simulated outside its generation batch (mpm_forward.batch=solo) or in batches of another size")
             notes.append(f"forward=mpm: at the true value the MPM ends up to {dev:.3g} m from the stored target frame "
                          f"({why}); that is the floor of this reference.")  # fmt: skip
     if truth is not None and not report["parameter"]["prior"][0] <= report["target"]["true_value"] <= \
