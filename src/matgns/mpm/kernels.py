@@ -8,7 +8,8 @@ Several scenes share one launch: scene s owns nodes [s * nodes_per_scene, (s + 1
 its particles carry s in ``scene_of``. Each scene steps with its own dt (``scene_dt``) and number of steps per
 frame (``scene_steps``): a launch is one substep of the frame, and a scene whose steps for the frame are done sits
 it out, so a scene's trajectory does not depend on the scenes batched with it. Grid node (i, j) of a scene sits
-at ((i - pad) dx, (j - pad) dx), so the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers carry the B-spline support.
+at ((i - pad) dx, (j - pad) dx), so the walls of the [0, Lx] x [0, Ly] box lie on nodes and ``pad`` ghost layers
+carry the B-spline support.
 """
 
 from __future__ import annotations
