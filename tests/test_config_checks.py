@@ -456,6 +456,28 @@ def test_our_real_checkpoints_load_weights_only_and_validate_for_resume_and_eval
                                 "material=33"), "evaluate")  # fmt: skip
 
 
+def test_a_resume_with_other_numerics_is_refused_unless_set_explicitly(trained, tmp_path):
+    """The checkpoint records precision, compile and machine; a resume where ``auto`` would choose others (a run
+    started on a CPU with native bf16, resumed on one without) is refused naming both; explicit settings pass."""
+    _, ckpt = trained
+    raw = torch.load(ckpt, map_location="cpu", weights_only=True)
+    numerics = raw["hyper_parameters"]["numerics"]
+    assert set(numerics) == {"precision", "compile", "machine"} and numerics["precision"] == "32-true"
+    raw["hyper_parameters"]["numerics"] = {"precision": "bf16-mixed", "compile": True, "machine": "a Xeon with AMX"}
+    other = tmp_path / "other.ckpt"
+    torch.save(raw, other)
+    tmp = tmp_path / "resume"
+    auto = [*TINY, "scale.precision=auto", "scale.compile=auto"]
+    text = message(compose_cfg("train", tmp, *auto, f"ckpt_path={other}"), "train")
+    assert "trained with precision=bf16-mixed, compile=True on a Xeon with AMX" in text
+    assert "scale.precision=bf16-mixed scale.compile=true" in text  # how to continue as it started
+    # Set explicitly, the change is the user's: allowed (logged).
+    validate_config(compose_cfg("train", tmp, *TINY, "scale.precision=32-true", "scale.compile=false",
+                                f"ckpt_path={other}"), "train")  # fmt: skip
+    # The unchanged checkpoint resumes under auto on this machine.
+    validate_config(compose_cfg("train", tmp, *auto, f"ckpt_path={ckpt}"), "train")
+
+
 # ------------------------------------------------------------------------------------- the real entry point
 
 

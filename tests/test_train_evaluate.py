@@ -203,6 +203,19 @@ def test_sensitivity_analysis_of_a_full_fine_tuning(trained, tmp_path):
     # parameters but fewer than 85 % of them (measured: 0.46); a uniform update would need exactly 0.85.
     assert 0.1 < result["fraction_for_share"] < 0.85
     assert set(result["components"]) >= {"encoder.node", "block0.edge", "block1.node", "decoder"}
+    # Provenance: the fine-tuning records its parent (path, sha256) in its checkpoint and summary ...
+    from matgns.lit.checkpoints import file_sha256, read_hparams
+
+    parent = read_hparams(tuned["last_checkpoint"])["parent"]
+    assert parent["sha256"] == file_sha256(pre["last_checkpoint"]) == tuned["parent"]["sha256"]
+    assert result["checkpoints"]["pretrained"]["sha256"] == parent["sha256"]
+    # ... and the analysis refuses to measure the update against any other checkpoint (here the fine-tuned one).
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        wrong = compose("analyze", overrides=[f"analysis.pretrained={tuned['last_checkpoint']}",
+                                              f"analysis.finetuned={tuned['last_checkpoint']}",
+                                              f"paths.output_dir={tmp_path / 'analysis2'}"])  # fmt: skip
+    with pytest.raises(ValueError, match=r"started from .* not from analysis.pretrained=.*set analysis.pretrained="):
+        run_analyze(wrong)
     assert (tmp_path / "analysis" / "sensitivity_cdf.png").exists()
 
 

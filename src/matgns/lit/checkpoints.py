@@ -16,6 +16,8 @@ next to the target, fsync, ``os.replace``. Remote URLs (``s3://``...) keep Light
 
 from __future__ import annotations
 
+import hashlib
+
 import logging
 import os
 import pickle
@@ -129,6 +131,20 @@ def resume_point(ckpt_path: str | None, run_dir: Path | None, log_dir: str | Pat
 
 
 # ------------------------------------------------------------------------------------------------------ load
+def file_sha256(path: str | Path) -> str:
+    """The sha256 of a checkpoint file: what a run records of the weights it started from or used (provenance)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def parent_record(path: str | Path) -> dict[str, str]:
+    """What an adapted run records of its pretrained weights: their path and sha256."""
+    return {"path": str(Path(path).resolve()), "sha256": file_sha256(path)}
+
+
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
     """A checkpoint's contents, unpickled with ``weights_only=True``: tensors and plain containers only, so a
     foreign file cannot run code while it loads (our checkpoints hold nothing else)."""

@@ -11,7 +11,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from matgns.lit.checkpoints import find_checkpoint, load_state
+from matgns.lit.checkpoints import find_checkpoint, load_state, parent_record, read_hparams
 from matgns.models.film import FiLMGNS
 from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule, plain
@@ -40,7 +40,9 @@ def _run(cfg: DictConfig) -> dict:
     if name == "sensitivity":
         pre = resolve_ckpt(cfg.analysis.pretrained, cfg, "pretrain", shipped_fallback=True)
         tuned = resolve_ckpt(cfg.analysis.finetuned, cfg, "finetune")
+        check_parent(tuned, pre)
         result = analyse(load_state(pre), load_state(tuned), float(cfg.analysis.share))
+        result["checkpoints"] = {"pretrained": parent_record(pre), "finetuned": parent_record(tuned)}
         paths = write_report(result, Path(cfg.paths.output_dir))
         print(f"{100 * result['fraction_for_share']:.2f} % of {result['parameters']} parameters carry "
               f"{100 * result['share']:.0f} % of the update (the paper: ~6.28 %); wrote {paths['json'].parent}")
@@ -60,6 +62,22 @@ def _run(cfg: DictConfig) -> dict:
     if name == "timing":
         return run_timing(cfg)
     raise ValueError(f"analysis.name={name!r}; allowed: sensitivity, collect, materials, film_pca, timing")
+
+
+def check_parent(tuned: str, pretrained: str) -> None:
+    """The update is measured against the weights the fine-tuning started from: the fine-tuned checkpoint's
+    recorded parent (sha256 of its pretrained weights) must be ``pretrained``; a mismatch is refused, naming both."""
+    parent = read_hparams(tuned).get("parent")
+    if not parent:
+        log.warning("analysis.finetuned=%s records no parent (trained before provenance was recorded): cannot check "
+                    "that it started from analysis.pretrained=%s", tuned, pretrained)  # fmt: skip
+        return
+    ours = parent_record(pretrained)
+    if parent["sha256"] != ours["sha256"]:
+        raise ValueError(f"analysis.finetuned={tuned} started from {parent['path']} (sha256 {parent['sha256'][:12]}), "
+                         f"not from analysis.pretrained={pretrained} (sha256 {ours['sha256'][:12]}): the update "
+                         f"would be measured against weights it never started from; set analysis.pretrained="
+                         f"{parent['path']}")  # fmt: skip
 
 
 # ----------------------------------------------------------------------- materials, film_pca, timing

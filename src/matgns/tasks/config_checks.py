@@ -12,6 +12,7 @@ checkpoint, the keys and both values instead of failing inside ``load_state_dict
 from __future__ import annotations
 
 import json
+import logging
 import math
 import os
 import re
@@ -33,9 +34,12 @@ from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
 from matgns.objectives import OBJECTIVES
 from matgns.runtime import ALLOCATOR_MODES
-from matgns.tasks.builders import plain, speed_mode
+from matgns.tasks.builders import plain, speed_mode, trains_on_gpu
 from matgns.workflows import inverse
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
+from matgns.workflows.training import machine_name
+
+log = logging.getLogger("matgns")
 
 TASKS = ("generate", "train", "evaluate", "analyze", "invert")
 PRECISIONS = ("32", "bf16")  # evaluate.py: float32, or bfloat16 autocast around the rollouts
@@ -565,7 +569,40 @@ def _train(cfg: DictConfig) -> None:
         pairs.append(("material_keys", keys, ckpt_keys))
         _require_match(key, path, pairs, "resume a checkpoint of this run's method, ablation, model sizes and "
                        "dataset (or choose another hydra.run.dir)")  # fmt: skip
+        _check_resumed_numerics(cfg, key, path, hparams.get("numerics"))
     _check_targets(cfg)
+
+
+def _check_resumed_numerics(cfg: DictConfig, key: str, path: str, recorded: Mapping | None) -> None:
+    """A resume keeps the numerics the run started with. ``scale.precision`` / ``scale.compile`` = auto choose
+    per machine (bf16 + compiled blocks with native bfloat16, float32 eager elsewhere), so a run started on one
+    machine and resumed on another would change them mid-run: refused, naming both, unless the differing setting
+    is given explicitly (then logged). Checkpoints from before numerics were recorded are resumed as they are."""
+    if not recorded:
+        log.info("%s=%s records no numerics (a checkpoint from before they were recorded): not compared", key, path)
+        return
+    precision, compiled, _ = speed_mode(cfg)
+    here = {"precision": precision, "compile": compiled}
+    settings = {"precision": ("scale.precision", cfg.trainer.get("precision")),
+                "compile": ("scale.compile", cfg.model.get("compile"))}  # fmt: skip
+    differ = [k for k in here if k in recorded and str(here[k]) != str(recorded[k])]
+    if not differ:
+        return
+    machine = machine_name("cuda" if trains_on_gpu(cfg) else "cpu")
+    text = (f"{key}={path} was trained with " + ", ".join(f"{k}={recorded[k]}" for k in differ) +
+            f" on {recorded.get('machine', '?')}; this run would continue with " +
+            ", ".join(f"{k}={here[k]}" for k in differ) + f" on {machine}")  # fmt: skip
+    automatic = [settings[k][0] for k in differ if str(settings[k][1]) == "auto"]
+    if automatic:
+        keep = " ".join(f"{settings[k][0]}={_setting_value(k, recorded[k])}" for k in differ)
+        raise ConfigError(f"{text}, because {', '.join(automatic)}=auto chooses per machine. A resume keeps its "
+                          f"numerics: set {keep} to continue as it started, or set the new values explicitly to "
+                          f"change them mid-run")  # fmt: skip
+    log.warning("%s: set explicitly, so the run changes numerics here", text)
+
+
+def _setting_value(key: str, value: Any) -> str:
+    return str(value).lower() if key == "compile" else str(value)
 
 
 def _check_dataset_fit(key: str, path: str, hparams: Mapping, dataset_dir: Path) -> None:

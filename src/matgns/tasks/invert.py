@@ -14,7 +14,7 @@ from omegaconf import DictConfig
 
 from matgns.data.npz_format import load_npz
 from matgns.data.store import TrajectoryStore
-from matgns.lit.checkpoints import load_module
+from matgns.lit.checkpoints import file_sha256, load_module
 from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
@@ -95,7 +95,7 @@ def _gns_problem(cfg: DictConfig) -> tuple[InverseProblem, dict[str, Any], float
                              horizon, bool(cfg.gradient.checkpoint))  # fmt: skip
     true_kappa = None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index])
     report: dict[str, Any] = {
-        "forward": "gns", "checkpoint": str(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
+        "forward": "gns", "checkpoint": str(ckpt), "checkpoint_sha256": file_sha256(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
         "parameter": _parameter_record(parameter, low, high, [parameter.mean, parameter.std]),
         "target": _target_record(target, problem, true_value, true_kappa),
     }  # fmt: skip

@@ -12,7 +12,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
 from matgns.atomic import write_json
-from matgns.lit.checkpoints import find_checkpoint, load_pretrained, newest_run, resume_point
+from matgns.lit.checkpoints import find_checkpoint, load_pretrained, newest_run, parent_record, resume_point
 from matgns.runtime import apply_runtime
 from matgns.tasks import builders
 from matgns.tasks.common import resolve_ckpt
@@ -53,7 +53,8 @@ def run_train(cfg: DictConfig) -> dict:
             if pretrained is None:
                 raise ValueError(f"model={method} needs model.pretrained (a checkpoint, `best` or `last`)")
             load_pretrained(module, pretrained)
-            log.info("%s from %s", method, pretrained)
+            module.hparams["parent"] = parent_record(pretrained)  # provenance: in every checkpoint and the summary
+            log.info("%s from %s (sha256 %s)", method, pretrained, module.hparams["parent"]["sha256"][:12])
         run_dir = Path(cfg.paths.output_dir)
         summary = training.fit_stage(stages, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
     if summary.get("global_rank", 0) != 0:  # DDP: the other ranks stop here; rank 0 checks and reports

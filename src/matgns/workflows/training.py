@@ -18,9 +18,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import torch
+
 from matgns.atomic import file_lock, write_json
 from matgns.lit.checkpoints import load_pretrained, load_pretrained_adding_material_input, stage_checkpoint
 from matgns.rollout import rollout
+from matgns.runtime import cpu_name
 from matgns.workflows import generation
 
 log = logging.getLogger("matgns")
@@ -105,6 +108,21 @@ def _scalar(value: Any) -> float | None:
     return number if math.isfinite(number) else None
 
 
+def machine_name(device: torch.device | str) -> str:
+    """The processor a run computes on: the GPU's name, else the CPU's (``runtime.cpu_name``)."""
+    device = torch.device(device)
+    if device.type == "cuda":
+        return torch.cuda.get_device_name(device)
+    return cpu_name()
+
+
+def numerics_of(trainer, module) -> dict[str, Any]:
+    """What decides a run's numbers besides its config: precision, compiled blocks, and the machine."""
+    compiled = any(getattr(block, "_compiled_call_impl", None) is not None for block in module.gns.processor)
+    accelerator = "cuda" if type(trainer.accelerator).__name__.lower().startswith("cuda") else "cpu"
+    return {"precision": str(trainer.precision), "compile": bool(compiled), "machine": machine_name(accelerator)}
+
+
 def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: str | None = None,
               max_steps: int | None = None, extra_callbacks: list | None = None, stage: str = "",
               info: dict | None = None) -> dict:  # fmt: skip
@@ -114,6 +132,9 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
     log.info("%sGNS: %d parameters (%d trainable)", f"{stage}: " if stage else "", counts["parameters"],
              counts["trainable_parameters"])  # fmt: skip
     trainer, loggers = stages.make_trainer(output_dir, max_steps, list(extra_callbacks or []))
+    # The numerics travel with the run: every checkpoint records them, and a resume with others is refused
+    # (tasks/config_checks, unless set explicitly).
+    module.hparams["numerics"] = numerics_of(trainer, module)
     for logger in loggers:
         logger.log_hyperparams(stages.hparams() | counts | {"stage": stage})
     start = time.perf_counter()
@@ -140,6 +161,8 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
         "metrics": {k: v for k, v in ((k, _scalar(v)) for k, v in trainer.callback_metrics.items()) if v is not None},
         "device": str(module.device),
         "precision": str(getattr(trainer, "precision", "")),  # the speed mode it trained in (scale.precision)
+        "numerics": dict(module.hparams["numerics"]),
+        "parent": module.hparams.get("parent"),  # an adapted run's pretrained weights (path, sha256)
         "fast_dev_run": bool(trainer.fast_dev_run),
         "world_size": int(trainer.world_size),
         "global_rank": int(trainer.global_rank),
