@@ -17,7 +17,6 @@ next to the target, fsync, ``os.replace``. Remote URLs (``s3://``...) keep Light
 from __future__ import annotations
 
 import hashlib
-
 import logging
 import os
 import pickle
