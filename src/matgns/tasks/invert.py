@@ -95,7 +95,8 @@ def _gns_problem(cfg: DictConfig) -> tuple[InverseProblem, dict[str, Any], float
                              horizon, bool(cfg.gradient.checkpoint))  # fmt: skip
     true_kappa = None if true_value is None else float(parameter.kappa(true_value)[0, parameter.index])
     report: dict[str, Any] = {
-        "forward": "gns", "checkpoint": str(ckpt), "checkpoint_sha256": file_sha256(ckpt), "model": kind, "objective": str(cfg.objective), "device": device,
+        "forward": "gns", "checkpoint": str(ckpt), "checkpoint_sha256": file_sha256(ckpt), "model": kind,
+        "objective": str(cfg.objective), "device": device,
         "parameter": _parameter_record(parameter, low, high, [parameter.mean, parameter.std]),
         "target": _target_record(target, problem, true_value, true_kappa),
     }  # fmt: skip
