@@ -16,7 +16,7 @@ wall_normal_transfer: pic  # pic: points next to a side wall take the wall-norma
 scene_time_step: per_scene  # per_scene: each scene of a launch keeps its own dt, so batch-mates change nothing;
                             # shared: one dt per launch, the smallest any scene needs (the behaviour before issue 27)
 courant: 0.5           # dt = courant * dx / c_p, unless dt is set (see README: speed-accuracy trade)
-dt: null               # explicit: must divide frame_dt (0.0025 / n s) and stay under the CFL limit; never changed
+dt: null               # explicit: must divide frame_dt (frame_dt / n s) and stay under the CFL limit; never changed
 gravity: 9.81
 gravity_ramp: 0.0
 frame_dt: ${scale.frame_dt}      # the interval between recorded frames = one GNS step (the scale's choice)
