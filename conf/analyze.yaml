@@ -18,3 +18,10 @@ seed: 0
 progress: true
 # analysis=collect: the multirun folder to tabulate (a path, or `last`).
 sweep_dir: last
+# This run in wandb (job_type = the task): its numbers, per-trajectory tables, figures and GIFs, in the project of
+# the trainings; offline (`wandb sync` uploads later) unless offline=false and wandb has credentials.
+wandb:
+  enabled: true
+  project: matgns
+  offline: true
+  group: null   # null: the multirun or study preset it belongs to (matgns.tasks.tracking)

@@ -30,3 +30,10 @@ wall_projection: false
 # "Numerics at the extremes")
 precision: 32
 allow_pickle: false
+# This run in wandb (job_type = the task): its numbers, per-trajectory tables, figures and GIFs, in the project of
+# the trainings; offline (`wandb sync` uploads later) unless offline=false and wandb has credentials.
+wandb:
+  enabled: true
+  project: matgns
+  offline: true
+  group: null   # null: the multirun or study preset it belongs to (matgns.tasks.tracking)

@@ -64,3 +64,10 @@ gradient:
 landscape_points: 15       # the objectives on an even grid of the prior (0: none)
 device: cpu                # cpu | cuda | auto (forward=mpm: the MPM solver's device)
 progress: true
+# This run in wandb (job_type = the task): its numbers, per-trajectory tables, figures and GIFs, in the project of
+# the trainings; offline (`wandb sync` uploads later) unless offline=false and wandb has credentials.
+wandb:
+  enabled: true
+  project: matgns
+  offline: true
+  group: null   # null: the multirun or study preset it belongs to (matgns.tasks.tracking)

@@ -17,6 +17,7 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from optuna.distributions import CategoricalDistribution, FloatDistribution
 from optuna.trial import TrialState
 from tiny import tiny
+from wandb_files import read_run, run_folders
 
 from matgns.workflows import sweeps
 
@@ -166,7 +167,15 @@ def test_two_point_multirun_is_collected_into_one_table(pretrained):
     tmp, paths, ckpt = pretrained
     sweep = tmp / "multirun"
     run("train.py", "-m", *TINY, *paths, "model=finetune", f"model.pretrained={ckpt}", "ablation.layers=1,2",
-        f"hydra.sweep.dir={sweep}", cwd=tmp)  # fmt: skip
+        f"hydra.sweep.dir={sweep}", "logger=default", cwd=tmp)  # fmt: skip
+    # The multirun is one wandb group named after the sweep; each run is named by its point and tagged.
+    runs = [read_run(folder) for job in ("0", "1") for folder in run_folders(sweep / job)]
+    assert len(runs) == 2 and len({r["run"]["group"] for r in runs}) == 1
+    assert runs[0]["run"]["group"] == f"finetune: ablation.layers=1,2@{sweep.name}"
+    for layers, r in zip((1, 2), runs):
+        assert r["run"]["name"].endswith(f"ablation.layers={layers}")
+        assert {"method:finetune", "scale:cpu", f"layers:{layers}"} <= set(r["run"]["tags"])
+        assert r["config"]["ablation"]["layers"] == layers and "val/rollout_mse" in r["history_keys"]
     proc = run("analyze.py", "analysis=collect", f"sweep_dir={sweep}", f"hydra.run.dir={tmp / 'collect'}", cwd=tmp)
     rows = list(csv.DictReader((tmp / "collect" / "sweep.csv").open()))
     assert [r["override.ablation.layers"] for r in rows] == ["1", "2"]

@@ -18,6 +18,7 @@ import torch
 from hydra import compose, initialize_config_dir
 from tiny import compose_train as tiny_compose
 from tiny import tiny
+from wandb_files import read_run, run_folders
 
 from matgns.data.store import TrajectoryStore
 from matgns.lit import GNSModule
@@ -121,7 +122,15 @@ def test_evaluate_script_writes_metrics_rollouts_plots_and_gifs(trained, tmp_pat
         assert store.read(0).positions.shape[0] == 21  # 20 frames plus the initial one
     assert (out / "runout_height.png").stat().st_size > 0
     assert list(out.glob("rollout_*.gif")) and list(out.glob("rollout_*.pkl"))
-    assert "rollout MSE" in run.stdout
+    assert "rollout MSE" in run.stdout and "deposit-length error" in run.stdout
+    # The run in wandb (offline): job_type evaluate, the bar's numbers, the per-trajectory table, figure and GIF.
+    [folder] = run_folders(out / "wandb")
+    logged = read_run(folder)
+    assert logged["run"]["job_type"] == "evaluate"
+    assert logged["summary"]["rollout_mse"] == pytest.approx(report["summary"]["rollout_mse"])
+    assert "deposit_length_error_median" in logged["summary"]
+    assert logged["summary"]["trajectories/_type"] == "table-file" and logged["summary"]["trajectories/nrows"] == 1
+    assert {"runout_height/_type", f"rollout_{row['name']}/_type"} <= set(logged["summary"])
 
 
 def test_debug_fast_dev_run(tmp_path):

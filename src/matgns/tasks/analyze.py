@@ -17,6 +17,7 @@ from matgns.runtime import apply_runtime
 from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
+from matgns.tasks.tracking import track_task
 from matgns.workflows import analyses
 from matgns.workflows.collect import collect, newest_sweep, write_table
 from matgns.workflows.sensitivity import analyse, write_report
@@ -32,6 +33,7 @@ def run_analyze(cfg: DictConfig) -> dict:
     start = time.perf_counter()
     result = _run(cfg)
     log.info("analysis=%s done in %.1f s", cfg.analysis.name, time.perf_counter() - start)
+    track_task(cfg, "analyze", result)
     return result
 
 

@@ -14,6 +14,7 @@ from omegaconf import DictConfig, OmegaConf
 from matgns.data.datamodule import GNSDataModule
 from matgns.lit import method_class
 from matgns.lit.checkpoints import AtomicCheckpointIO
+from matgns.tasks.tracking import wandb_identity
 from matgns.workflows import generation
 from matgns.workflows.callbacks import ValidateAtEnd
 from matgns.workflows.training import Stages, dataset_lock, wandb_credentials, wandb_run_id
@@ -239,8 +240,10 @@ def make_trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra
     for c in (cfg.get("logger") or {}).values():
         if c:
             kwargs = {"save_dir": str(output_dir)} if "save_dir" in c else {}
-            if str(c.get("_target_", "")).endswith("WandbLogger") and not c.get("id"):
-                kwargs |= {"id": wandb_run_id(output_dir), "resume": "allow"}  # a resumed run continues its curves
+            if str(c.get("_target_", "")).endswith("WandbLogger"):
+                kwargs |= wandb_identity(cfg, c)  # group (the study), name (the point), tags
+                if not c.get("id"):
+                    kwargs |= {"id": wandb_run_id(output_dir), "resume": "allow"}  # a resumed run continues
             loggers.append(instantiate(c, **kwargs))
     for c in (cfg.get("callbacks") or {}).values():
         if not c:

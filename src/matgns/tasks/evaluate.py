@@ -14,6 +14,7 @@ from matgns.tasks.builders import build_datamodule
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import validate_config
 from matgns.tasks.preflight import preflight
+from matgns.tasks.tracking import track_task
 from matgns.workflows.evaluation import evaluate_split
 
 log = logging.getLogger("matgns")
@@ -58,4 +59,5 @@ def run_evaluate(cfg: DictConfig) -> dict:
           f"MSE / GNS: frozen {s['frozen_mse_over_gns']:.3g}, constant velocity "
           f"{s['constant_velocity_mse_over_gns']:.3g}{' (wall projection on)' if s['wall_projection'] else ''}\n"
           f"wrote {out}/metrics.json, metrics.csv, rollouts.h5, runout_height.png and GIFs")  # fmt: skip
+    track_task(cfg, "evaluate", report)
     return report

@@ -20,6 +20,7 @@ from matgns.tasks.builders import build_datamodule, plain
 from matgns.tasks.common import resolve_ckpt
 from matgns.tasks.config_checks import check_invert_settings, validate_config
 from matgns.tasks.preflight import preflight
+from matgns.tasks.tracking import track_task
 from matgns.workflows.inverse import (
     METHODS,
     InverseProblem,
@@ -182,6 +183,7 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
     out = Path(cfg.paths.output_dir)
     paths = write_outputs(report, problem.positions[problem.final_frame].cpu().numpy(), finals, out)
     print(report_markdown(report) + f"\nwrote {', '.join(str(p) for p in paths.values())}")
+    track_task(cfg, "invert", report)
     return report
 
 

@@ -123,6 +123,14 @@ def numerics_of(trainer, module) -> dict[str, Any]:
     return {"precision": str(trainer.precision), "compile": bool(compiled), "machine": machine_name(accelerator)}
 
 
+def finish_wandb(loggers: list) -> None:
+    """End this stage's wandb run: a multirun's next job (same process under Hydra's basic launcher) would
+    otherwise log into it, since a WandbLogger reuses a run that is still active."""
+    for logger in loggers:
+        if type(logger).__name__ == "WandbLogger" and getattr(logger, "_experiment", None) is not None:
+            logger.experiment.finish()
+
+
 def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: str | None = None,
               max_steps: int | None = None, extra_callbacks: list | None = None, stage: str = "",
               info: dict | None = None) -> dict:  # fmt: skip
@@ -140,6 +148,7 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
     start = time.perf_counter()
     trainer.fit(module, datamodule=datamodule, ckpt_path=resume, weights_only=True)  # tensors and containers only
     wall = time.perf_counter() - start
+    finish_wandb(loggers)
     ckpt = trainer.checkpoint_callback
     summary = {
         "method": stages.method,
