@@ -22,5 +22,6 @@ def main(cfg: DictConfig) -> float | None:
 if __name__ == "__main__":
     from matgns.tasks.overrides import implied_overrides
 
-    sys.argv[1:] = implied_overrides(sys.argv[1:])  # ablation.layers=... alone: the layer ablation (fine-tuning)
+    # ablation.layers=... alone: the layer ablation (fine-tuning, per source material of the data preset)
+    sys.argv[1:] = implied_overrides(sys.argv[1:], Path(__file__).resolve().parent / "conf")
     main()

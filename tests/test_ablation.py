@@ -15,9 +15,15 @@ CONF = str(Path(__file__).resolve().parents[1] / "conf")
 
 
 @pytest.mark.parametrize(("args", "expected"), [
-    (["-m", "ablation.layers=1,2,10"], ["-m", "ablation=layers", "ablation.layers=1,2,10"]),
+    # The paper's ablation is per material: a multirun sweeps the preset's source materials ...
+    (["-m", "ablation.layers=1,2,10"],
+     ["-m", "ablation=layers", "ablation.layers=1,2,10", "material=20.0,25.0,35.0,40.0"]),
+    (["-m", "data=cohesion", "ablation.layers=1"],
+     ["-m", "data=cohesion", "ablation=layers", "ablation.layers=1", "material=500.0,750.0,1000.0,1250.0"]),
+    # ... a single run takes the first, and a material given is kept.
     (["scale=paper", "ablation.blocks=[4]", "ablation.encoder=true"],
-     ["scale=paper", "ablation=layers", "ablation.blocks=[4]", "ablation.encoder=true"]),
+     ["scale=paper", "ablation=layers", "ablation.blocks=[4]", "ablation.encoder=true", "material=20.0"]),
+    (["-m", "ablation.layers=1,2", "material=40"], ["-m", "ablation=layers", "ablation.layers=1,2", "material=40"]),
     (["model=finetune", "ablation.layers=1"], ["model=finetune", "ablation.layers=1"]),  # the method is chosen
     (["model=gns", "ablation.layers=1"], ["model=gns", "ablation.layers=1"]),  # refused later, not rewritten
     (["ablation=layers", "ablation.layers=2"], ["ablation=layers", "ablation.layers=2"]),
@@ -34,7 +40,7 @@ def test_the_layer_ablation_composes_to_fine_tuning_on_a_new_material(tmp_path):
         cfg = compose("train", overrides=[*implied_overrides(["ablation.layers=2"]), f"paths.log_dir={tmp_path}"],
                       return_hydra_config=True)  # fmt: skip
         assert cfg.model.method == "finetune" and cfg.model.pretrained == "best"
-        assert cfg.data.name == "friction" and cfg.material is None  # new materials for the phi = 30 model
+        assert cfg.data.name == "friction" and cfg.material == 20.0  # one new material for the phi = 30 model
         assert cfg.model.max_steps == cfg.scale.train.adapt_max_steps and cfg.model.optimizer.lr == 1.0e-4
         assert dict(cfg.ablation) == {"layers": 2, "blocks": None, "encoder": False, "decoder": False}
         assert cfg.hydra.runtime.choices.ablation == "layers"
@@ -52,4 +58,13 @@ def test_an_ablation_with_another_method_is_still_refused(tmp_path):
         cfg = compose("train", overrides=implied_overrides(["model=gns", "ablation.layers=1",
                                                             f"paths.log_dir={tmp_path}"]))  # fmt: skip
     with pytest.raises(ConfigError, match="used only by model=finetune.*ablation=layers"):
+        validate_config(cfg, "train")
+
+
+def test_the_layer_ablation_option_with_a_method_that_ignores_it_is_refused(tmp_path):
+    """``ablation=layers model=gns`` would pretrain and call it the layer ablation in its first log line."""
+    with initialize_config_dir(config_dir=CONF, version_base="1.3"):
+        cfg = compose("train", overrides=["ablation=layers", "model=gns", f"paths.log_dir={tmp_path}"],
+                      return_hydra_config=True)  # fmt: skip
+    with pytest.raises(ConfigError, match=r"ablation=layers \(the layer ablation\) with model=pretrain"):
         validate_config(cfg, "train")

@@ -14,6 +14,7 @@ from pathlib import Path
 import optuna
 import pytest
 from hydra.core.override_parser.overrides_parser import OverridesParser
+from omegaconf import OmegaConf
 from optuna.distributions import CategoricalDistribution, FloatDistribution
 from optuna.trial import TrialState
 from tiny import tiny
@@ -183,6 +184,23 @@ def test_two_point_multirun_is_collected_into_one_table(pretrained):
     assert int(rows[1]["trainable_parameters"]) == 2 * int(rows[0]["trainable_parameters"])
     assert all(math.isfinite(float(r["metric.val/rollout_mse"])) for r in rows)
     assert "| ablation.layers |" in (tmp / "collect" / "sweep.md").read_text() and "2 runs" in proc.stdout
+
+
+def test_the_layer_ablation_multirun_fine_tunes_each_source_material_and_says_so(pretrained):
+    """``python train.py -m ablation.layers=1`` (no model=, no material=): one fine-tuning per source material of
+    the friction preset, each job's first log line naming its material (issue 27: it pooled all four)."""
+    tmp, paths, ckpt = pretrained
+    sweep = tmp / "ablation"
+    run("train.py", "-m", *TINY, *paths, f"model.pretrained={ckpt}", "ablation.layers=1", f"hydra.sweep.dir={sweep}",
+        cwd=tmp)  # fmt: skip
+    jobs = sorted((p for p in sweep.iterdir() if p.is_dir()), key=lambda p: int(p.name))
+    materials = [OmegaConf.load(job / ".hydra" / "config.yaml").material for job in jobs]
+    assert materials == [20.0, 25.0, 35.0, 40.0]
+    for job, material in zip(jobs, materials):
+        summary = json.loads((job / "train_summary.json").read_text())
+        assert summary["method"] == "finetune" and summary["material"] == material
+        first = next(line for line in (job / "train.log").read_text().splitlines() if "finetune:" in line)
+        assert "the layer ablation" in first and f"material={material}" in first
 
 
 def test_optuna_sweep_of_film_runs_two_trials_and_resumes_from_sqlite(pretrained):

@@ -448,10 +448,26 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
                           f"checkpoint path, a run folder, best or last")  # fmt: skip
 
 
+def _ablation_choice(cfg: DictConfig) -> str | None:
+    """The chosen ``ablation`` option of this run (``cfg.hydra`` when composed with it, else the live Hydra run)."""
+    choices = OmegaConf.select(cfg, "hydra.runtime.choices", default=None)
+    if choices is None:
+        from hydra.core.hydra_config import HydraConfig
+
+        choices = HydraConfig.get().runtime.choices if HydraConfig.initialized() else {}
+    return choices.get("ablation")
+
+
 def _check_ablation(cfg: DictConfig, cls) -> None:
-    """``ablation.*`` chooses what layer-restricted fine-tuning trains: any other method would ignore it."""
+    """``ablation.*`` chooses what layer-restricted fine-tuning trains: any other method would ignore it, and so
+    would it ``ablation=layers`` itself (it would run, say, a pretraining and call it the layer ablation)."""
     if cls.reads_ablation:
         return
+    if _ablation_choice(cfg) == "layers":
+        readers = " or ".join(f"model={m}" for m, c in METHODS.items() if c.reads_ablation)
+        raise ConfigError(f"ablation=layers (the layer ablation) with model={cls.method}, which does not read "
+                          f"ablation.*; allowed: {readers}, or leave model= out (`python train.py -m "
+                          f"ablation.layers=1,2,10` fine-tunes per material)")  # fmt: skip
     ablation = plain(cfg.get("ablation")) or {}
     used = {k: ablation.get(k) for k in ABLATION_KEYS if ablation.get(k) not in (None, False)}
     if used:
