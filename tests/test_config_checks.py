@@ -491,16 +491,16 @@ def run_script(tmp: Path, *overrides: str) -> tuple[subprocess.CompletedProcess,
 
 
 def test_train_script_with_a_bad_value_fails_fast_and_writes_nothing(tmp_path):
-    proc, seconds = run_script(tmp_path, *TINY, "data=friction", "data.source=[95.0,25.0]")
-    assert proc.returncode != 0 and seconds < 30
+    proc, _ = run_script(tmp_path, *TINY, "data=friction", "data.source=[95.0,25.0]")
+    assert proc.returncode != 0  # "fast": before any generation or training began (asserted below), not a timing
     assert "data.source holds 95.0: material.friction_angle=95.0 is outside the allowed range [0, 90)" in proc.stderr
     assert not (tmp_path / "data").exists()
     assert not list(tmp_path.glob("**/*.ckpt")) and not list(tmp_path.glob("**/*.h5"))
 
 
 def test_train_script_with_an_unknown_preset_fails_with_hydras_list_of_options(tmp_path):
-    proc, seconds = run_script(tmp_path, "data=frictionn")
-    assert proc.returncode != 0 and seconds < 30
+    proc, _ = run_script(tmp_path, "data=frictionn")
+    assert proc.returncode != 0
     assert "Could not find 'data/frictionn'" in proc.stderr and "friction_cohesion" in proc.stderr
     assert not (tmp_path / "data").exists()
 

@@ -135,7 +135,7 @@ def test_no_fallback(phi, c, psi_kind, k):
 @pytest.mark.parametrize(
     "phi, psi, c, t, trial, expected",
     [
-        # Associated: closest points (energy norm) from the SLSQP oracle below; on planes 0, 1 and 3.
+        # Associated: closest points (energy norm) from the exact active-set oracle below; on planes 0, 1 and 3.
         (42.5, 42.5, 100.0, 35.0, (745.7523, 13.00344, 13.00344), (35.0, -273.7581, -273.7581)),
         (60.0, 60.0, 1000.0, 305.0, (8052.08, -9.02, -9.02), None),
         # c = 0: the edge s2 = s3 of the cone (planes 0 and 1).
@@ -365,7 +365,7 @@ def _projection(y_tr: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray | 
 
 @pytest.mark.parametrize("phi", PHIS)
 def test_associated_return_is_closest_point_in_energy_norm(phi):
-    """psi = phi: the multi-surface return equals the energy-norm projection computed by scipy (SLSQP)."""
+    """psi = phi: the multi-surface return equals the energy-norm projection of the exact active-set oracle."""
     count = 0
     for c, k in itertools.product(COHESIONS, (0, 1)):
         material, trial, stress, _, active = returned(phi, c, "psi0" if phi == 0.0 else "psiphi", k)
