@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import ast
 import platform
+import resource
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -74,18 +76,29 @@ for _ in range(5):  # a "step": six 71 MB tensors alive together, then freed (ac
     faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
 print(faults)
 """
+TENSOR_BYTES = 138_000 * 128 * 4  # one 71 MB float32 tensor of PAGE_FAULTS
+
+
+def fault_unit() -> int:
+    """Bytes one minor page fault brings in for a fresh anonymous mapping: the page size, or 2 MiB where
+    transparent huge pages are on for every mapping (``[always]``)."""
+    thp = Path("/sys/kernel/mm/transparent_hugepage/enabled")
+    if thp.is_file() and "[always]" in thp.read_text():
+        return 2 * 2**20
+    return resource.getpagesize()
 
 
 @pytest.mark.skipif(runtime._glibc() is None, reason="the allocator setting applies to glibc only")
 def test_retain_reuses_freed_big_tensors_without_page_faults():
-    """A 71 MB tensor is 17,250 pages of 4 KiB. glibc's default maps and unmaps every such block, so each step
-    faults all 6 x 17,250 pages in again; retained, once the heap has grown to the step's size (2-3 steps), a
-    step reuses the freed blocks (under 1,000 faults)."""
+    """A 71 MB tensor is 17,250 pages of 4 KiB (the page size and transparent huge pages read from this machine).
+    glibc's default maps and unmaps every such block, so each step faults all its pages in again; retained, once
+    the heap has grown to the step's size (2-3 steps), a step reuses the freed blocks (under 1 % of them)."""
     faults = {mode: ast.literal_eval(subprocess.run([sys.executable, "-c", PAGE_FAULTS, mode], capture_output=True,
                                                     text=True, check=True).stdout.strip().splitlines()[-1])
               for mode in ("system", "retain")}  # fmt: skip
-    assert all(n >= 6 * 17_000 for n in faults["system"]), faults
-    assert all(n < 1_000 for n in faults["retain"][-2:]), faults
+    pages = 6 * TENSOR_BYTES // fault_unit()
+    assert all(n >= 0.95 * pages for n in faults["system"]), (faults, pages)
+    assert all(n < 0.01 * pages + 100 for n in faults["retain"][-2:]), (faults, pages)
 
 
 SAME_STEPS = """
@@ -97,10 +110,12 @@ torch.manual_seed(0)
 torch.set_num_threads(1)
 meta = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [1e-3, 1e-3],
         "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4]}
-model = GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.1), meta)
-seq = torch.rand(300, 1, 2) * 0.8 + 0.1 + torch.arange(6.0)[None, :, None] * 1e-3
-types = torch.full((300,), 5)
-batch = torch.zeros(300, dtype=torch.long)
+model = GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.05), meta)
+n = 3000  # ~37 neighbours each: edge tensors of ~110K x 16 floats (7 MB), far above glibc's 128 KiB mmap threshold
+seq = torch.rand(n, 1, 2) * 0.8 + 0.1 + torch.arange(6.0)[None, :, None] * 1e-3
+types = torch.full((n,), 5)
+batch = torch.zeros(n, dtype=torch.long)
+edges = model.build_graph(seq[:, -1], batch).shape[1]
 optimizer = torch.optim.Adam(model.parameters(), lr=1e-3, fused=True)
 for _ in range(3):
     noisy, acc = noisy_training_pair(model, seq, seq[:, -1] + 1e-3, types)
@@ -109,7 +124,7 @@ for _ in range(3):
     loss.backward()
     optimizer.step()
 digest = hashlib.sha256(b"".join(p.detach().numpy().tobytes() for p in model.parameters())).hexdigest()
-print(f"{loss.item()!r} {digest}")
+print(f"{loss.item()!r} {digest} {edges}")
 """
 
 
@@ -119,6 +134,10 @@ def test_the_allocator_changes_no_result():
                                     check=True).stdout.strip().splitlines()[-1]
                for mode in ("system", "retain")}  # fmt: skip
     assert outputs["system"] == outputs["retain"], outputs
+    edges = outputs["system"].split()[-1]
+    # The step's edge tensors (latent 16, float32) are above the default mmap threshold, 128 KiB, so the retained
+    # heap really serves blocks that glibc's default would map and unmap.
+    assert edges != "None" and int(edges) * 16 * 4 > 128 * 1024, outputs
 
 
 def test_cpu_name_reads_the_model_name_and_falls_back_to_platform(tmp_path):
