@@ -5,7 +5,7 @@ is rerun with the same command, and the campaign's final results are compared wi
 Exact where the code claims it: the datasets (every trajectory's sha256), the two trainings (every weight tensor
 bit-identical, the same global step: exact resume), and the evaluation, sensitivity and inversion numbers (the same
 computations on the same inputs; wall times left out). Then, for each stage, its output folder on a read-only and
-on a full (1 MiB) file system (a private mount namespace, ``unshare -r -m``): the stage must fail with an error
+on a full file system (1 MiB, filled; a private mount namespace, ``unshare -r -m``): the stage must fail with an error
 naming the folder, and nothing written before (the upstream stages' files) may change.
 
     python benchmarks/fault_campaign.py --rounds 4 --seed 0 --out docs/results/fault_campaign   # ~20 min here
@@ -36,7 +36,9 @@ TINY = ["experiment=smoke", "scale.model.latent_dim=16", "scale.model.num_messag
         "scale.train.rollout_steps=8", "scale.train.checkpoint_every_n_steps=2", "final_check_steps=0",
         "logger=csv", "progress=false"]  # fmt: skip
 STAGES = ("generate", "pretrain", "finetune", "evaluate", "analyze", "invert")
-TIME_KEYS = ("wall_time_s", "wall_s", "seconds", "_s", "time", "minutes", "output_dir", "checkpoint", "path")
+# Left out of the comparison: wall times, and paths (they name each round's own folder).
+TIME_KEYS = ("wall_time_s", "wall_s", "seconds", "_s", "time", "minutes", "output_dir", "checkpoint", "path", "source",
+             "dataset", "file")
 
 
 def commands(work: Path) -> dict[str, tuple[list[str], Path]]:
@@ -157,15 +159,16 @@ def disk_faults(work: Path) -> list[dict]:
     for stage, (cmd, folder) in commands(work).items():
         upstream = [work / d for d in ("data", "pre", "ft") if (work / d) != folder and (work / d).exists()]
         before = {str(u): tree_digest(u) for u in upstream}
-        for fault, mount in (("read-only", "mount -t tmpfs -o ro tmpfs"),
-                             ("full disk", "mount -t tmpfs -o size=1m tmpfs")):
+        for fault, mount in (("read-only", 'mount -t tmpfs -o ro tmpfs "$0"'),
+                             ("full disk", 'mount -t tmpfs -o size=1m tmpfs "$0" && '  # filled: 0 bytes left
+                                           'dd if=/dev/zero of="$0/filler" bs=64k 2>/dev/null; true')):
             target = folder if stage != "generate" else work / "data"
             fresh = Path(tempfile.mkdtemp(dir=work, prefix=f"{stage}-{fault.replace(' ', '')}-"))
             moved = [c.replace(str(target), str(fresh)) for c in cmd]
             if stage == "generate":  # a new dataset folder on the faulty disk, nothing else
                 moved = [c.replace(str(work / "data"), str(fresh)) for c in cmd]
-            shell = f'{mount} "{fresh}" && exec "$@"'
-            r = run(moved, prefix=["unshare", "-r", "-m", "sh", "-c", shell, "sh"])
+            shell = f'{mount} && exec "$@"'
+            r = run(moved, prefix=["unshare", "-r", "-m", "sh", "-c", shell, str(fresh)])
             text = r["tail"]
             clear = str(fresh) in text and any(w in text for w in ("Read-only", "read-only", "free", "No space",
                                                                      "ENOSPC", "EROFS", "cannot write"))  # fmt: skip
