@@ -36,6 +36,7 @@ plugins:
             members_order: source
             filters: ["!^_"]
 exclude_docs: |
+  make_index.py
   make_figures.py
 validation:
   omitted_files: info

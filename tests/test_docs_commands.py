@@ -72,3 +72,11 @@ def test_a_shown_command_composes(where, entry, words):
                 compose(entry, overrides=overrides)
             except Exception as err:  # noqa: BLE001 (the message names the page and line)
                 pytest.fail(f"{where}: `python {entry}.py {' '.join(words)}` does not compose: {err}")
+
+
+def test_the_docs_home_page_is_the_readme():
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, str(ROOT / "docs" / "make_index.py"), "--check"])
+    assert proc.returncode == 0, "docs/index.md is not README.md's: run `python docs/make_index.py`"
