@@ -5,7 +5,8 @@ particle count (it must grow linearly).
 Modes (same parameters and function; bf16 differs by its rounding only):
 
 * ``before``: the interaction block as concatenations (``matgns.models.reference``), Adam unfused, float32,
-  glibc's default allocator: the code before issue 11, for the speed-up column;
+  glibc's default allocator: a re-implementation of the code before issue 11 (not that code itself, which timed
+  1.40-1.58x slower than main where this row gave 2.10x: docs/speed.md), for the speed-up column;
 * ``float32-system-allocator``: the factorised block, fused Adam, glibc's default allocator;
 * ``float32``: the same with ``runtime.allocator=retain`` (``matgns.runtime``: freed memory is kept, so big
   tensors are not page-faulted in every step), as every mode below and every run;
