@@ -292,3 +292,24 @@ def test_a_real_1_mib_disk_and_a_real_read_only_one(tmp_path):
     assert "Read-only file system" in message
     print("Lightning checkpoint save on a full disk (temp in the system temp folder):", out["ckpt_error"],
           "-> previous last.ckpt:", out["ckpt_after"])
+
+
+@pytest.mark.skipif(not _unshare_works(), reason="needs unprivileged user and mount namespaces (unshare -r -m)")
+@pytest.mark.parametrize("fault, mount", [
+    ("full", 'mount -t tmpfs -o size=1m tmpfs "$0" && dd if=/dev/zero of="$0/filler" bs=64k 2>/dev/null; exec "$@"'),
+    ("read-only", 'mount -t tmpfs -o ro tmpfs "$0" && exec "$@"'),
+])  # fmt: skip
+def test_a_run_folder_hydra_cannot_write_fails_naming_it(tmp_path, fault, mount):
+    """Hydra saves the composed config into the run folder before the task starts; on a full or read-only disk that
+    was a bare OSError from inside Hydra naming no folder (the fault campaign found it). The run-folder callback
+    probes it first: exit 1 and a message naming the folder and hydra.run.dir."""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    run = disk / "run"
+    cmd = [sys.executable, str(ROOT / "evaluate.py"), "experiment=smoke", f"hydra.run.dir={run}"]
+    proc = subprocess.run(["unshare", "-r", "-m", "sh", "-c", mount, str(disk), *cmd],
+                          capture_output=True, text=True, timeout=120, env=os.environ | {"PROJECT_ROOT": str(ROOT)})
+    assert proc.returncode == 1, proc.stderr[-3000:]
+    expected = "No space left on device" if fault == "full" else "Read-only file system"
+    assert f"cannot write the run folder {run} (set by hydra.run.dir): {expected}" in proc.stderr, proc.stderr[-3000:]
+    assert "Traceback" not in proc.stderr

@@ -6,3 +6,8 @@ sweep:
   subdir: ${hydra.job.num}
 job:
   chdir: false
+# Probe the run / sweep folder before Hydra writes its config there: a full or read-only disk fails naming the
+# folder instead of an OSError from inside Hydra (src/hydra_plugins/matgns_sweeper/run_folder.py).
+callbacks:
+  run_folder:
+    _target_: hydra_plugins.matgns_sweeper.run_folder.RunFolderCheck
