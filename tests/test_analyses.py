@@ -111,6 +111,12 @@ def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(r
     assert survived and all(np.isfinite(r["rollout_mse_first"]) for r in survived)
     summary = list(csv.DictReader((tmp_path / "materials_summary.csv").open()))
     assert len(summary) == 2 * 9 + 1
+    # Provenance: the table names the exact weights of every method (path and sha256).
+    from matgns.lit.checkpoints import file_sha256
+
+    used = json.loads((tmp_path / "checkpoints.json").read_text())
+    assert used["FiLM"]["sha256"] == file_sha256(ckpt["film"])
+    assert used["fine-tuned"]["(40.0,)"]["sha256"] == file_sha256(ckpt["finetune40"])
     text = (tmp_path / "materials.md").read_text()
     assert "| 42.5 | extrapolated |" in text and "| material | category | pretrained | FiLM | fine-tuned |" in text
     for png in ("materials_rollout_mse.png", "materials_rollout_mse_first.png", "materials_one_step_acc_mse.png",

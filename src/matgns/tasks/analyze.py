@@ -11,6 +11,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from matgns.atomic import write_json
 from matgns.lit.checkpoints import find_checkpoint, load_state, parent_record, read_hparams
 from matgns.models.film import FiLMGNS
 from matgns.runtime import apply_runtime
@@ -136,13 +137,29 @@ def run_materials(cfg: DictConfig) -> dict:
         else:
             resolved[label] = resolve_checkpoint(spec, cfg)
     a = cfg.analysis
-    return analyses.run_materials(
+    result = analyses.run_materials(
         resolved, _checkpoints(cfg, rollout_max_frames=a.get("max_frames")), plain(cfg.data),
         Path(cfg.paths.output_dir), split=str(a.split), per_material=a.get("per_material"),
         one_step_frames=int(a.one_step_frames), horizon=int(a.horizon),
         wall_projection=bool(a.get("wall_projection", False)), times=list(a.times),
         qualitative_material=plain(a.get("qualitative_material")),
         progress=bool(cfg.get("progress", True)))  # fmt: skip
+    record_checkpoints(Path(cfg.paths.output_dir), resolved)
+    return result
+
+
+def record_checkpoints(out: Path, resolved: Any) -> Path:
+    """``checkpoints.json``: each compared method's checkpoint path(s) and sha256, so that a table or finding
+    names exactly the weights it came from (provenance)."""
+    def entry(spec: Any) -> Any:
+        if isinstance(spec, dict):
+            return {str(k): parent_record(v) for k, v in spec.items()}
+        return parent_record(spec)
+
+    record = {str(label): entry(spec) for label, spec in dict(resolved).items()}
+    path = Path(out) / "checkpoints.json"
+    write_json(path, record)
+    return path
 
 
 def run_film_pca(cfg: DictConfig) -> dict:
@@ -154,10 +171,12 @@ def run_film_pca(cfg: DictConfig) -> dict:
     if not isinstance(module.gns, FiLMGNS):
         raise ValueError(f"analysis.checkpoint={path} is not a FiLM model (model=film); it is {module.hparams}")
     dataset = loader.dataset(module, str(a.split), None)
-    return analyses.run_film_pca(module, dataset, plain(cfg.data), Path(cfg.paths.output_dir),
-                                 sweep_values=plain(a.sweep_values), extend=float(a.extend), count=int(a.count),
-                                 trajectories=int(a.trajectories), frames=int(a.frames),
-                                 rows_per_state=int(a.rows_per_state), seed=int(cfg.get("seed", 0)))  # fmt: skip
+    result = analyses.run_film_pca(module, dataset, plain(cfg.data), Path(cfg.paths.output_dir),
+                                   sweep_values=plain(a.sweep_values), extend=float(a.extend), count=int(a.count),
+                                   trajectories=int(a.trajectories), frames=int(a.frames),
+                                   rows_per_state=int(a.rows_per_state), seed=int(cfg.get("seed", 0)))  # fmt: skip
+    record_checkpoints(Path(cfg.paths.output_dir), {"film": path})
+    return result
 
 
 def run_timing(cfg: DictConfig) -> dict:
