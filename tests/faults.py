@@ -34,3 +34,24 @@ class KillAfterCheckpoint(Callback):
         if os.getpgrp() == os.getpid():
             os.killpg(os.getpgrp(), signal.SIGKILL)
         os.kill(os.getpid(), signal.SIGKILL)
+
+
+class Rendezvous(Callback):
+    """Every job of a parallel launch waits at the start of training until ``parties`` jobs have arrived (a file
+    each in ``folder``): run one after the other, the first job would wait for the second forever, so reaching the
+    end proves the jobs overlapped, without reading clocks. Gives up with an error after ``timeout`` seconds."""
+
+    def __init__(self, folder: str, parties: int = 2, timeout: float = 600.0):
+        self.folder, self.parties, self.timeout = Path(folder), int(parties), float(timeout)
+
+    def on_train_start(self, trainer, pl_module) -> None:
+        import time
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        (self.folder / f"{os.getpid()}.arrived").touch()
+        deadline = time.monotonic() + self.timeout
+        while len(list(self.folder.glob("*.arrived"))) < self.parties:
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"only {len(list(self.folder.glob('*.arrived')))} of {self.parties} jobs "
+                                   f"reached {self.folder} within {self.timeout} s: they did not run in parallel")
+            time.sleep(0.05)

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import subprocess
 import sys
-from datetime import datetime
 from pathlib import Path
 
 import optuna
@@ -20,13 +18,13 @@ from tiny import tiny
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = tiny(steps=4, val_every=2, rollout=6)
-STAMP = re.compile(r"^\[(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d,\d{3})\]")
 
 
 def run(*args: str, cwd: Path) -> subprocess.Popen:
+    path = os.pathsep.join(p for p in (str(ROOT / "tests"), os.environ.get("PYTHONPATH", "")) if p)
     proc = subprocess.Popen([sys.executable, str(ROOT / "train.py"), *args], cwd=cwd, text=True,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            env=os.environ | {"PROJECT_ROOT": str(ROOT)})  # fmt: skip
+                            env=os.environ | {"PROJECT_ROOT": str(ROOT), "PYTHONPATH": path})  # fmt: skip
     out, _ = proc.communicate(timeout=600)
     assert proc.returncode == 0, out[-4000:]
     proc.output = out  # type: ignore[attr-defined]
@@ -44,22 +42,18 @@ def common(tmp_path_factory):
     return tmp, [*TINY, *paths]
 
 
-def log_span(job: Path) -> tuple[datetime, datetime]:
-    """When a job started and finished: the first and last time stamps of its Hydra log."""
-    stamps = [m.group(1) for line in (job / "train.log").read_text().splitlines() if (m := STAMP.match(line))]
-    return tuple(datetime.strptime(s, "%Y-%m-%d %H:%M:%S,%f") for s in (stamps[0], stamps[-1]))  # type: ignore
-
-
 def test_joblib_launcher_runs_a_batch_of_two_optuna_trials_at_the_same_time(common):
     """Our sweeper hands the launcher ``n_jobs`` trials per launch; joblib runs them in two processes at once.
     The search space comes from the command line (Hydra's sweep grammar)."""
     tmp, args = common
     sweep = tmp / "joblib"
     db = tmp / "joblib.db"
+    meeting = tmp / "joblib-rendezvous"
     run("-m", "hydra/sweeper=matgns_optuna", "hydra/launcher=parallel", "hydra.sweeper.n_jobs=2",
         "hydra.sweeper.n_trials=2", f"hydra.sweeper.storage=sqlite:///{db}", "hydra.sweeper.study_name=jl",
         "model.optimizer.lr=tag(log, interval(1e-4, 1e-2))", "seed=1,2", *args, f"hydra.sweep.dir={sweep}",
-        cwd=tmp)  # fmt: skip
+        "+callbacks.rendezvous._target_=faults.Rendezvous", f"+callbacks.rendezvous.folder={meeting}",
+        "+callbacks.rendezvous.parties=2", cwd=tmp)  # fmt: skip
     summaries = [json.loads((sweep / str(i) / "train_summary.json").read_text()) for i in (0, 1)]
     assert [s["global_step"] for s in summaries] == [4, 4]
     study = optuna.load_study(study_name="jl", storage=f"sqlite:///{db}")
@@ -70,8 +64,9 @@ def test_joblib_launcher_runs_a_batch_of_two_optuna_trials_at_the_same_time(comm
         assert summaries[i]["best_score"] == pytest.approx(trial.value)
     launcher = OmegaConf.load(sweep / "multirun.yaml").hydra.launcher
     assert launcher._target_.endswith("JoblibLauncher") and launcher.n_jobs == 2
-    (start0, end0), (start1, end1) = log_span(sweep / "0"), log_span(sweep / "1")
-    assert start1 < end0 and start0 < end1, "the two trials ran one after the other, not in parallel"
+    # Parallel, shown by an event rather than by clocks: each job waited at a rendezvous until both had arrived
+    # (one after the other, the first would have waited for the second and failed after the timeout).
+    assert len(list(meeting.glob("*.arrived"))) == 2
 
 
 def test_submitit_local_launcher_runs_the_job_as_its_own_process(common):
