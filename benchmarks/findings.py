@@ -475,7 +475,61 @@ def section() -> str:
     return "\n".join([BEGIN, "", *rows, "", total, "", *details, END])
 
 
+def _csv_value(key: str, text: str):
+    """A materials.csv cell as ``summarise`` needs it: numbers as floats, an empty failure step as None."""
+    if key in ("method", "trajectory", "category"):
+        return text
+    if text == "":
+        return None
+    if key == "material" and text.startswith("["):
+        return [float(v) for v in json.loads(text)]
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def stale_summaries(results: Path | None = None) -> list[str]:
+    """Every ``materials_summary.json`` recomputed from the per-trajectory ``materials.csv`` beside it (with the
+    package's own ``summarise``): the differences found, as 'folder: key' lines. A changed per-trajectory value, or
+    a changed summary, shows up here."""
+    import csv
+    import math
+
+    from matgns.workflows.per_material import summarise
+
+    out = []
+    for table in sorted((results or RESULTS).rglob("materials.csv")):
+        summary_path = table.with_name("materials_summary.json")
+        if not summary_path.is_file():
+            out.append(f"{table.parent}: materials.csv without materials_summary.json")
+            continue
+        with table.open() as f:
+            rows = [{k: _csv_value(k, v) for k, v in r.items()} for r in csv.DictReader(f)]
+        recomputed = {(e["method"], e["material"]): e for e in summarise(rows)}
+        committed = {(e["method"], e["material"]): e for e in json.loads(summary_path.read_text())}
+        if recomputed.keys() != committed.keys():
+            out.append(f"{table.parent}: (method, material) cells differ: {sorted(set(recomputed) ^ set(committed))}")
+            continue
+        for cell, ours in recomputed.items():
+            theirs = committed[cell]
+            for key, value in ours.items():
+                other = theirs.get(key)
+                same = (value == other or (isinstance(value, float) and isinstance(other, float) and
+                                           (math.isclose(value, other, rel_tol=1e-12, abs_tol=0.0) or
+                                            (math.isnan(value) and math.isnan(other)))))  # fmt: skip
+                if not same:
+                    out.append(f"{table.parent.relative_to(ROOT) if ROOT in table.parents else table.parent}: "
+                               f"{cell} {key} = {other} committed, {value} from materials.csv")
+    return out
+
+
 def readme(check: bool) -> int:
+    stale = stale_summaries()
+    if stale:
+        print("summaries that the per-trajectory files do not give (rerun the analysis, or `collect` again):\n"
+              + "\n".join(stale[:20]), file=sys.stderr)  # fmt: skip
+        return 1
     text = README.read_text()
     if BEGIN not in text or END not in text:
         print(f"{README} lacks the markers {BEGIN!r} ... {END!r}", file=sys.stderr)

@@ -113,3 +113,28 @@ def test_the_inversion_verdict_is_the_surrogate_bo_error_with_the_papers_objecti
     ours, verdict, table = findings.finding_c6()
     assert verdict == "not reproduced" and "1375 Pa for a true 1125 Pa (22.2 %)" in ours
     assert "through our MPM, mean distance: 1130 Pa (0.4 %)" in ours and "| our MPM | mean_distance | bo |" in table
+
+
+def test_a_changed_per_trajectory_value_or_summary_fails_the_rebuild_check(findings, tmp_path):
+    """The check recomputes every materials_summary.json from the materials.csv beside it (issue 25: it used to
+    trust the summaries)."""
+    import shutil
+
+    committed = ROOT / "docs" / "results" / "findings" / "C4"
+    folder = tmp_path / "findings" / "C4"
+    shutil.copytree(committed, folder)
+    assert findings.stale_summaries(tmp_path / "findings") == []
+    table = folder / "materials.csv"
+    lines = table.read_text().splitlines()
+    cells = lines[1].split(",")
+    header = lines[0].split(",")
+    column = header.index("rollout_mse")
+    cells[column] = str(float(cells[column]) * 10)  # one trajectory's rollout MSE, 10x
+    table.write_text("\n".join([lines[0], ",".join(cells), *lines[2:]]) + "\n")
+    stale = findings.stale_summaries(tmp_path / "findings")
+    assert stale and any("rollout_mse" in line for line in stale)
+    shutil.copy(committed / "materials.csv", table)
+    summary = json.loads((folder / "materials_summary.json").read_text())
+    summary[0]["one_step_acc_mse_median"] += 1e-6
+    (folder / "materials_summary.json").write_text(json.dumps(summary))
+    assert any("one_step_acc_mse_median" in line for line in findings.stale_summaries(tmp_path / "findings"))
