@@ -15,7 +15,7 @@ methods:
 study_dir: null
 study_methods: {}
 split: test
-per_material: 3
+per_material: null   # every test column of a material (15; issue 25: 3 of 15 made the quartiles an interpolation)
 max_frames: null
 one_step_frames: 16
 horizon: 95               # a whole cpu-scale trajectory: 100 frames, 6 of them inputs (paper scale: set it)
