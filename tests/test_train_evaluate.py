@@ -247,6 +247,9 @@ def test_baseline_trains_two_stages_and_resumes_without_redoing_them(tmp_path):
     assert result["stage"] == "stage2" and result["global_step"] == 6 and "smoke_cpu" in result["data"]
     assert result["initialized_from"] == stage1["best_checkpoint"] and Path(result["last_checkpoint"]).exists()
     assert result["resumed_from"] is None
+    from matgns.lit.checkpoints import file_sha256
+
+    assert result["parent"]["sha256"] == file_sha256(stage1["best_checkpoint"])  # provenance of stage 2
     module = GNSModule.load_from_checkpoint(result["last_checkpoint"], map_location="cpu")
     assert module.gns.config.material_dim == 1
     mean, std = module.hparams["material"]["normalization"]["tan_phi"]

@@ -21,7 +21,12 @@ from typing import Any
 import torch
 
 from matgns.atomic import file_lock, write_json
-from matgns.lit.checkpoints import load_pretrained, load_pretrained_adding_material_input, stage_checkpoint
+from matgns.lit.checkpoints import (
+    load_pretrained,
+    load_pretrained_adding_material_input,
+    parent_record,
+    stage_checkpoint,
+)
 from matgns.rollout import rollout
 from matgns.runtime import cpu_name
 from matgns.workflows import generation
@@ -254,6 +259,8 @@ def train_baseline(stages: Stages, plan: BaselinePlan, run_dir: Path) -> dict:
         else:
             log.warning("stage 2 starts from stage 1's LAST checkpoint %s: stage 1 wrote no best one (no validation "
                         "with the %s monitor)", start, stage1.get("monitor"))  # fmt: skip
+    if start:  # provenance: stage 2's parent is the checkpoint it starts from (stage 1's, or the stand-in)
+        module.hparams["parent"] = parent_record(start)
     stage2 = fit_stage(stages, module, target, stage2_dir, resume=resume, stage="stage2",
                        info={"initialized_from": start, "initialized_from_kind": kind})
     return {"stage1": stage1, "stage2": stage2, "module": module, "datamodule": target}
