@@ -15,6 +15,7 @@ import sys
 import time
 from pathlib import Path
 
+import faults
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
@@ -65,17 +66,18 @@ def test_sigkill_mid_epoch_then_rerun_continues_the_same_loss_curve(dataset):
     env = os.environ | {"OMP_NUM_THREADS": "1"}
     whole = subprocess.Popen(train_cmd(tmp, "whole"), cwd=ROOT, env=env, stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True)  # fmt: skip
-    killed = subprocess.Popen(train_cmd(tmp, "killed"), cwd=ROOT, env=env, stdout=subprocess.DEVNULL,
-                              stderr=subprocess.DEVNULL, start_new_session=True)  # fmt: skip
+    # The run kills itself (SIGKILL, tests/faults.py) at the start of the step after its step-10 checkpoint is on
+    # disk: an event, not a poll from here, which a loaded machine could let the run outpace to its end.
+    kill_env = env | {"PYTHONPATH": str(ROOT / "tests"), faults.KILL_IN: str(tmp / "killed")}
+    killed = subprocess.Popen(train_cmd(tmp, "killed", "+callbacks.kill._target_=faults.KillAfterCheckpoint",
+                                        f"+callbacks.kill.step={2 * EVERY}"),
+                              cwd=ROOT, env=kill_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                              start_new_session=True)  # fmt: skip
     last = tmp / "killed" / "checkpoints" / "last.ckpt"
-    deadline = time.time() + 600
-    while checkpoint_step(last) < 2 * EVERY and killed.poll() is None and time.time() < deadline:
-        time.sleep(0.05)
-    os.killpg(killed.pid, signal.SIGKILL)
-    killed.wait()
+    killed.wait(timeout=600)
     at_kill = checkpoint_step(last)
     print(f"killed after the checkpoint of step {at_kill}")
-    assert killed.returncode == -signal.SIGKILL and 2 * EVERY <= at_kill < STEPS, (killed.returncode, at_kill)
+    assert killed.returncode == -signal.SIGKILL and at_kill == 2 * EVERY, (killed.returncode, at_kill)
     out, _ = whole.communicate(timeout=600)
     assert whole.returncode == 0, out[-3000:]
 
