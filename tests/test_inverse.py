@@ -306,6 +306,9 @@ def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path
     assert run.returncode == 0, run.stderr[-3000:]
     report = json.loads((out / "inverse.json").read_text())
     assert report["objective"] == "mped" and report["model"] == "film"
+    from matgns.lit.checkpoints import file_sha256
+
+    assert report["checkpoint_sha256"] == file_sha256(checkpoints["film"])  # provenance: the weights inverted through
     assert report["parameter"]["prior"] == [500.0, 1375.0] and report["parameter"]["unit"] == "Pa"
     target = report["target"]
     assert target["true_value"] == 1125.0 and target["horizon"] == 15 and target["final_frame"] == 20
