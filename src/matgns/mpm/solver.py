@@ -222,6 +222,7 @@ class MPMSolver:
         # On the CPU the flag is a zero-copy read, so a failure is pinned to its step; a GPU checks per frame.
         self._check_every_step = self.device == "cpu"
         self._record_launches(num_nodes)
+        self._update_substep_flag()
 
     # ------------------------------------------------------------------ time steps (per scene)
     @property
@@ -327,9 +328,10 @@ class MPMSolver:
             self._substep = 0
             self.frame_time += self.config.frame_dt
 
-    @property
-    def _substep_matters(self) -> bool:
-        return self.config.gravity_ramp > 0.0 or bool(self.scene_steps.min() != self.scene_steps.max())
+    def _update_substep_flag(self) -> None:
+        """Whether the kernels need the substep (a ramp, or scenes on different step counts): decided when the
+        steps change, not on every step (the hot path)."""
+        self._substep_matters = self.config.gravity_ramp > 0.0 or bool(self.scene_steps.min() != self.scene_steps.max())
 
     def positions(self) -> np.ndarray:
         return self.x.numpy().copy()
@@ -409,6 +411,7 @@ class MPMSolver:
             self.scene_dt_changes += grow
             self.dt_arr.assign(self.scene_dt.astype(np.float32))
             self.steps_arr.assign(self.scene_steps.astype(np.int32))
+            self._update_substep_flag()
 
     def run(self, num_frames: int | None = None, progress: bool = False, desc: str = "mpm") -> np.ndarray:
         """Step until ``num_frames`` frames after the initial one; returns positions [T + 1, N_total, 2]."""
