@@ -7,6 +7,7 @@ data cannot drift.
   python benchmarks/findings.py collect C1 --from outputs/findings/c1_single_blocks=single_blocks \
       --study outputs/studies/findings_layers_cpu
   python benchmarks/findings.py collect C6 --from outputs/findings/c6_gns=gns --from outputs/findings/c6_mpm=mpm
+  python benchmarks/findings.py summaries         # rewrite every materials_summary.* from its materials.csv
   python benchmarks/findings.py readme            # rewrite the docs' findings section from the committed results
   python benchmarks/findings.py readme --check    # exit 1 if docs/findings.md is not what the results give (a test)
 
@@ -489,11 +490,32 @@ def _csv_value(key: str, text: str):
         return text
 
 
+def _read_materials(table: Path) -> list[dict]:
+    import csv
+
+    with table.open() as f:
+        return [{k: _csv_value(k, v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def resummarise(results: Path | None = None) -> list[Path]:
+    """Rewrite every ``materials_summary.json`` / ``.csv`` from the per-trajectory ``materials.csv`` beside it
+    (the package's ``summarise``: medians, quartiles, bootstrap intervals), e.g. after ``summarise`` gained a
+    statistic. The per-trajectory files are not touched."""
+    from matgns.atomic import write_json
+    from matgns.workflows.per_material import _write_csv, summarise
+
+    written = []
+    for table in sorted((results or RESULTS).rglob("materials.csv")):
+        summary = summarise(_read_materials(table))
+        written += [write_json(table.with_name("materials_summary.json"), summary),
+                    _write_csv(table.with_name("materials_summary.csv"), summary)]  # fmt: skip
+    return written
+
+
 def stale_summaries(results: Path | None = None) -> list[str]:
     """Every ``materials_summary.json`` recomputed from the per-trajectory ``materials.csv`` beside it (with the
     package's own ``summarise``): the differences found, as 'folder: key' lines. A changed per-trajectory value, or
     a changed summary, shows up here."""
-    import csv
     import math
 
     from matgns.workflows.per_material import summarise
@@ -504,8 +526,7 @@ def stale_summaries(results: Path | None = None) -> list[str]:
         if not summary_path.is_file():
             out.append(f"{table.parent}: materials.csv without materials_summary.json")
             continue
-        with table.open() as f:
-            rows = [{k: _csv_value(k, v) for k, v in r.items()} for r in csv.DictReader(f)]
+        rows = _read_materials(table)
         recomputed = {(e["method"], e["material"]): e for e in summarise(rows)}
         committed = {(e["method"], e["material"]): e for e in json.loads(summary_path.read_text())}
         if recomputed.keys() != committed.keys():
@@ -556,11 +577,16 @@ def main() -> int:
     c.add_argument("--from", dest="sources", action="append", default=[], metavar="DIR[=SUBFOLDER]")
     c.add_argument("--study", dest="studies", action="append", default=[], metavar="DIR")
     c.add_argument("--run", dest="runs", action="append", default=[], metavar="DIR=NAME")
+    sub.add_parser("summaries", help="rewrite every materials_summary.json/.csv from its materials.csv")
     r = sub.add_parser("readme", help="rebuild the README section from docs/results/findings/")
     r.add_argument("--check", action="store_true", help="only check; exit 1 if the README differs")
     args = parser.parse_args()
     if args.command == "collect":
         collect(args.finding, args.sources, args.studies, args.runs)
+        return 0
+    if args.command == "summaries":
+        written = resummarise()
+        print(f"rewrote {len(written)} summary files from their materials.csv")
         return 0
     return readme(args.check)
 

@@ -110,7 +110,18 @@ def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(r
     survived = [r for r in rows if r["survived_steps"] >= 5]
     assert survived and all(np.isfinite(r["rollout_mse_first"]) for r in survived)
     summary = list(csv.DictReader((tmp_path / "materials_summary.csv").open()))
-    assert len(summary) == 2 * 9 + 1
+    assert len(summary) == 2 * 9 + 1 + 2 * 9  # pretrained and FiLM at 9 angles, fine-tuned at 1, 2 naive at 9
+    # The naive simulators beside the methods: frozen never moves a particle, so its deposit keeps the initial
+    # length; constant velocity reaches the end (it never stops).
+    frozen, constant = by[("frozen", 42.5)], by[("constant velocity", 42.5)]
+    assert frozen["survived_steps"] == constant["survived_steps"] >= by[("FiLM", 42.5)]["survived_steps"]
+    assert frozen["rollout_mse_full"] == frozen["rollout_mse"] > 0 and np.isnan(frozen["one_step_acc_mse"])
+    assert np.isfinite(constant["deposit_length_error"])
+    # Every metric has its bootstrap interval around the median.
+    cells = {(r["method"], r["material"]): r for r in summary}
+    film = cells[("FiLM", "42.5")]
+    assert float(film["rollout_mse_ci_low"]) <= float(film["rollout_mse_median"]) <= float(film["rollout_mse_ci_high"])
+    assert film["seeds"] == "1" and film["n"] == "1"
     # Provenance: the table names the exact weights of every method (path and sha256).
     from matgns.lit.checkpoints import file_sha256
 
@@ -123,6 +134,28 @@ def test_materials_analysis_writes_boxes_tables_energy_and_qualitative_figures(r
                 "materials_energy.png",
                 "materials_qualitative.png"):  # fmt: skip
         assert (tmp_path / png).stat().st_size > 10_000
+
+
+def test_materials_analysis_takes_one_checkpoint_per_seed(runs, tmp_path):
+    """A list of checkpoints is one method trained with several seeds: every seed is rolled out on the same
+    columns, summarised together (``seeds``) and recorded in checkpoints.json as a list."""
+    tmp, ckpt = runs
+    methods = f"analysis.methods={{pretrained: {ckpt['pretrain']}, FiLM: [{ckpt['film']}, {ckpt['pretrain']}]}}"
+    result = analyze(tmp, "analysis=materials", methods, f"paths.output_dir={tmp_path}", "analysis.per_material=1",
+                     "analysis.one_step_frames=2", "analysis.horizon=5", "analysis.naive_baselines=false",
+                     "analysis.max_frames=12")  # fmt: skip
+    rows = result["rows"]
+    film = [r for r in rows if r["method"] == "FiLM" and r["material"] == 42.5]
+    assert sorted(r["seed"] for r in film) == [0, 1] and {r["trajectory"] for r in film} == {film[0]["trajectory"]}
+    assert film[0]["rollout_mse"] != film[1]["rollout_mse"]  # two different models
+    assert not any(r["method"] in ("frozen", "constant velocity") for r in rows)
+    summary = {(s["method"], s["material"]): s for s in json.loads((tmp_path / "materials_summary.json").read_text())}
+    cell = summary[("FiLM", "42.5")]
+    assert cell["seeds"] == 2 and cell["n"] == 1
+    assert cell["rollout_mse_median"] == pytest.approx(np.median([r["rollout_mse"] for r in film]))
+    assert cell["rollout_mse_ci_low"] <= min(r["rollout_mse"] for r in film) + 1e-12
+    used = json.loads((tmp_path / "checkpoints.json").read_text())
+    assert [e["path"] for e in used["FiLM"]] == [ckpt["film"], ckpt["pretrain"]]
 
 
 def test_film_pca_analysis_end_to_end(runs, tmp_path):

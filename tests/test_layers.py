@@ -1,6 +1,7 @@
 """The layer contract: every import inside ``src/matgns`` (module level and inside functions) goes down the layers
 
     tasks -> workflows -> lit -> models / data / mpm / graph / viz / rollout / metrics / physics / objectives
+          / stats
           -> small utilities (atomic, diskcheck, runtime, validation)
 
 and no module imports another one that imports it back (no cycle, even through function-level imports), so the
@@ -22,7 +23,7 @@ LAYERS = [
     ("workflows", ["matgns.workflows"]),
     ("lit", ["matgns.lit"]),
     ("core", ["matgns.models", "matgns.data", "matgns.mpm", "matgns.graph", "matgns.viz", "matgns.rollout",
-              "matgns.metrics", "matgns.physics", "matgns.objectives"]),
+              "matgns.metrics", "matgns.physics", "matgns.objectives", "matgns.stats"]),
     ("utilities", ["matgns.atomic", "matgns.diskcheck", "matgns.runtime", "matgns.validation", "matgns"]),
 ]  # fmt: skip
 
@@ -97,7 +98,8 @@ def upward(graph: dict[str, set[str]]) -> list[str]:
 def test_every_module_sits_in_a_layer_and_the_flat_package_is_small():
     assert all(layer(m) is not None for m in modules())
     flat = sorted(p.stem for p in SRC.glob("*.py") if p.stem != "__init__")
-    assert flat == ["atomic", "diskcheck", "metrics", "objectives", "physics", "rollout", "runtime", "validation"]
+    assert flat == ["atomic", "diskcheck", "metrics", "objectives", "physics", "rollout", "runtime", "stats",
+                    "validation"]
 
 
 def test_imports_only_go_down_the_layers():

@@ -2,7 +2,8 @@
 # cohesion figures): python analyze.py analysis=materials data=friction analysis.study_dir=outputs/studies/paper_friction_cpu
 # or with explicit checkpoints: analysis.methods='{pretrained: pretrain:best, FiLM: film:best,
 #   fine-tuned: {40: outputs/finetune/runs/<time>}}'  (task:best | task:last | a run folder | a .ckpt;
-#   a {material: checkpoint} map for per-material models).
+#   a {material: checkpoint} map for per-material models; a list [run_seed0, run_seed1, run_seed2] wherever a
+#   checkpoint goes: one per training seed, summarised with bootstrap intervals over seeds and columns).
 name: materials
 methods: null
 study_dir: null
@@ -22,3 +23,6 @@ times: [0.5, 1.0, 2.0, 3.0]  # t / tau_c of its panels
 # true: predicted positions clamped into the box each step (evaluate.py's wall_projection), so rollouts that push
 # particles through a wall are compared over the whole trajectory instead of stopping there
 wall_projection: false
+# the naive simulators (frozen: nothing moves; constant velocity: each particle keeps its last velocity) rolled out
+# beside the methods, so an error that rewards predicting no motion shows
+naive_baselines: true

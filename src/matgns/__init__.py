@@ -10,7 +10,7 @@ Layers, top to bottom, each importing only the ones below it (tests/test_layers.
 - ``lit``: one LightningModule per method over the shared backbone module, and ``checkpoints``;
 - ``models`` (GNS, FiLM), ``data`` (trajectories, HDF5 store, the reference ``.npz`` format), ``mpm`` (the
   ground-truth Material Point Method), ``graph`` (radius graphs), ``viz`` (animations, snapshot figures), and
-  ``rollout``, ``metrics``, ``physics``, ``objectives``;
+  ``rollout``, ``metrics``, ``physics``, ``objectives``, ``stats`` (bootstrap intervals, paired comparisons);
 - small utilities: ``atomic`` (whole-or-nothing writes), ``diskcheck``, ``runtime`` (the allocator setting),
   ``validation``.
 """

@@ -131,11 +131,15 @@ def _checkpoints(cfg: DictConfig, **overrides) -> analyses.Checkpoints:
 def run_materials(cfg: DictConfig) -> dict:
     """analysis=materials: every method of ``method_specs`` on the split's trajectories of its material."""
     resolved: dict[str, Any] = {}
+    def resolve(spec: Any) -> str | list[str]:  # a checkpoint, or a list of them (one per training seed)
+        return [resolve_checkpoint(v, cfg) for v in spec] if isinstance(spec, (list, tuple)) else \
+            resolve_checkpoint(spec, cfg)  # fmt: skip
+
     for label, spec in method_specs(cfg).items():
         if isinstance(spec, Mapping):
-            resolved[label] = {analyses.value_key(k): resolve_checkpoint(v, cfg) for k, v in spec.items()}
+            resolved[label] = {analyses.value_key(k): resolve(v) for k, v in spec.items()}
         else:
-            resolved[label] = resolve_checkpoint(spec, cfg)
+            resolved[label] = resolve(spec)
     a = cfg.analysis
     result = analyses.run_materials(
         resolved, _checkpoints(cfg, rollout_max_frames=a.get("max_frames")), plain(cfg.data),
@@ -143,7 +147,7 @@ def run_materials(cfg: DictConfig) -> dict:
         one_step_frames=int(a.one_step_frames), horizon=int(a.horizon),
         wall_projection=bool(a.get("wall_projection", False)), times=list(a.times),
         qualitative_material=plain(a.get("qualitative_material")),
-        progress=bool(cfg.get("progress", True)))  # fmt: skip
+        naive_baselines=bool(a.get("naive_baselines", True)), progress=bool(cfg.get("progress", True)))  # fmt: skip
     record_checkpoints(Path(cfg.paths.output_dir), resolved)
     return result
 
@@ -153,7 +157,9 @@ def record_checkpoints(out: Path, resolved: Any) -> Path:
     names exactly the weights it came from (provenance)."""
     def entry(spec: Any) -> Any:
         if isinstance(spec, dict):
-            return {str(k): parent_record(v) for k, v in spec.items()}
+            return {str(k): entry(v) for k, v in spec.items()}
+        if isinstance(spec, (list, tuple)):  # one per training seed
+            return [parent_record(v) for v in spec]
         return parent_record(spec)
 
     record = {str(label): entry(spec) for label, spec in dict(resolved).items()}

@@ -701,8 +701,9 @@ def _analyze(cfg: DictConfig) -> None:
     split = str(cfg.analysis.get("split", "test"))
     if split not in SPLITS:
         raise ConfigError(f"analysis.split={split!r}; allowed: {', '.join(SPLITS)}")
-    if not isinstance(cfg.analysis.get("wall_projection", False), bool):
-        raise ConfigError(f"analysis.wall_projection={cfg.analysis.wall_projection!r}; allowed: true or false")
+    for key in ("wall_projection", "naive_baselines"):
+        if not isinstance(cfg.analysis.get(key, False), bool):
+            raise ConfigError(f"analysis.{key}={cfg.analysis[key]!r}; allowed: true or false")
     if _plan_is_dataset(cfg, dataset_dir):
         check_material_selection(cfg.get("material"), specs, plain(cfg.data.vary), [split], cfg.data.name)
 

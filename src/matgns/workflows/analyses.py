@@ -24,7 +24,7 @@ from matgns.runtime import cpu_name
 from matgns.workflows.film_pca import analyse, collect_modulations
 from matgns.workflows.film_pca import write_report as write_pca_report
 from matgns.workflows.generation import plan_dataset, solver_config
-from matgns.workflows.per_material import categorise, evaluate_trajectory
+from matgns.workflows.per_material import NAIVE, categorise, evaluate_trajectory, naive_rows
 from matgns.workflows.per_material import write_report as write_materials_report
 
 log = logging.getLogger("matgns")
@@ -61,17 +61,30 @@ def value_key(value: Any) -> tuple:
     return tuple(round(float(v), 6) for v in np.atleast_1d(value))
 
 
+def seed_paths(spec: Any, value: Any = None) -> list[str]:
+    """The checkpoints of one method for a material ``value``: a method spec is a checkpoint, a list of them (one
+    per training seed), or a {material key: either} map (per-material models)."""
+    chosen = spec.get(value_key(value)) if isinstance(spec, dict) else spec
+    if chosen is None:
+        return []
+    return [str(p) for p in chosen] if isinstance(chosen, (list, tuple)) else [str(chosen)]
+
+
 def run_materials(resolved: Mapping[str, Any], loader: Checkpoints, data: Mapping[str, Any], out: Path, *,
                   split: str, per_material: int | None, one_step_frames: int, horizon: int, wall_projection: bool,
-                  times: Sequence[float], qualitative_material: Any = None, progress: bool = True) -> dict:  # fmt: skip
-    """Roll every method (label -> checkpoint, or -> {material key: checkpoint}) out on the split's trajectories
-    of its material; write the per-material table, box plots and energy curves into ``out``."""
+                  times: Sequence[float], qualitative_material: Any = None, naive_baselines: bool = True,
+                  progress: bool = True) -> dict:  # fmt: skip
+    """Roll every method (label -> checkpoint, a list of seeds' checkpoints, or {material key: either}) out on
+    the split's trajectories of its material, and the naive simulators beside them (``naive_baselines``); write
+    the per-material table, box plots and energy curves into ``out``."""
     log.info("methods: %s", dict(resolved))
+    if naive_baselines and set(NAIVE) & set(resolved):
+        raise ValueError(f"analysis.methods: the labels {sorted(set(NAIVE) & set(resolved))} name the naive "
+                         "baselines added by analysis.naive_baselines=true; rename them or set it false")  # fmt: skip
     # Reference view of the split (no material features): names, materials, categories, figures.
-    reference = None
-    for path in (p for v in resolved.values() for p in (v.values() if isinstance(v, dict) else [v])):
-        reference = loader.dataset(loader.module(path), split, per_material)
-        break
+    first = next(p for v in resolved.values() for p in (v.values() if isinstance(v, dict) else [v]))
+    first_module = loader.module(seed_paths(first)[0])
+    reference = loader.dataset(first_module, split, per_material)
     vary = reference.source.metadata.get("vary") if hasattr(reference.source, "metadata") else None
     vary = vary or data.get("vary")
     pretraining = 30.0 if "friction_angle" in vary_keys(vary) and len(vary_keys(vary)) == 1 else None
@@ -86,22 +99,26 @@ def run_materials(resolved: Mapping[str, Any], loader: Checkpoints, data: Mappin
     from tqdm.auto import tqdm
 
     rows = []
-    jobs = [(label, t) for label in resolved for t in trajectories]
-    for label, t in tqdm(jobs, desc="rollouts", unit="traj", disable=not progress):
-        spec = resolved[label]
-        path = spec.get(value_key(t["value"])) if isinstance(spec, dict) else spec
-        if path is None:
-            continue
+    jobs = [(label, seed, path, t) for label in resolved for t in trajectories
+            for seed, path in enumerate(seed_paths(resolved[label], t["value"]))]  # fmt: skip
+    for label, seed, path, t in tqdm(jobs, desc="rollouts", unit="traj", disable=not progress):
         module = loader.module(path)
         item = loader.dataset(module, split, per_material)[t["index"]]
-        row = {"method": label, "trajectory": t["name"], "material": t["value"], "category": t["category"]}
+        row = {"method": label, "seed": seed, "trajectory": t["name"], "material": t["value"],
+               "category": t["category"]}  # fmt: skip
         rows.append(row | evaluate_trajectory(module.gns, item, int(one_step_frames), int(horizon),
                                               bool(wall_projection)))  # fmt: skip
+    if naive_baselines:
+        length = first_module.gns.config.input_sequence_length
+        for t in trajectories:
+            for label, numbers in naive_rows(reference[t["index"]], length, int(horizon)).items():
+                rows.append({"method": label, "seed": 0, "trajectory": t["name"], "material": t["value"],
+                             "category": t["category"]} | numbers)  # fmt: skip
     items = {t["name"]: reference[t["index"]] for t in trajectories}
     qualitative = _qualitative_trajectory(qualitative_material, trajectories, split)
     paths = write_materials_report(rows, items, out, qualitative, list(times), int(horizon))
-    print(f"{len(rows)} rollouts ({len(resolved)} methods x {len(trajectories)} trajectories); wrote "
-          f"{paths['md']}\n" + paths["md"].read_text().split("\n# One-step")[0])  # fmt: skip
+    print(f"{len(rows)} rollouts ({len(resolved)} methods x {len(trajectories)} trajectories, seeds and naive "
+          f"baselines included); wrote {paths['md']}\n" + paths["md"].read_text().split("\n# One-step")[0])  # fmt: skip
     return {"rows": rows, "paths": paths}
 
 

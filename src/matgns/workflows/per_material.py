@@ -1,11 +1,14 @@
 """Per-material comparison of methods (the paper's friction and cohesion figures): ``analysis=materials``.
 
-Every method (a checkpoint, or one checkpoint per material for per-material fine-tuning) rolls out the test
-trajectories of every material of the data preset; per trajectory: rollout position MSE averaged over the whole
-rollout, one-step acceleration MSE, normalised kinetic / potential energy error and final runout error. Box plots
-per material (median, quartiles), materials grouped and coloured as source / interpolated / extrapolated, methods
-side by side; a table as CSV and Markdown; the energy error over t / tau_c per method; and a qualitative figure
-(ground truth and every method at chosen times, particles coloured by speed).
+Every method (a checkpoint, or one checkpoint per material for per-material fine-tuning; either may be a list
+of checkpoints, one per training seed) rolls out the test trajectories of every material of the data preset; per
+trajectory and seed: rollout position MSE averaged over the reached steps and over the whole horizon (a stopped
+rollout held at its last frame), one-step acceleration MSE, normalised kinetic / potential energy error, final
+runout error and the deposit-length error. The naive simulators (frozen, constant velocity) are rolled out beside
+them. Per (method, material): median, quartiles and a bootstrap 95 % interval of the median over seeds and
+columns (``matgns.stats``). Box plots per material, materials grouped and coloured as source / interpolated /
+extrapolated, methods side by side; a table as CSV and Markdown; the energy error over t / tau_c per method; and
+a qualitative figure (ground truth and every method at chosen times, particles coloured by speed).
 """
 
 from __future__ import annotations
@@ -23,7 +26,14 @@ from matgns.atomic import atomic_path, atomic_write, write_json
 from matgns.data.trajectory import KINEMATIC_TYPE, Trajectory
 from matgns.physics import energy_errors
 from matgns.rollout import rollout
-from matgns.workflows.evaluation import one_step_errors, runout_and_height, trajectory_metrics
+from matgns.stats import bootstrap_median
+from matgns.workflows.evaluation import (
+    baseline_rollouts,
+    full_horizon_metrics,
+    one_step_errors,
+    runout_and_height,
+    trajectory_metrics,
+)
 
 log = logging.getLogger("matgns")
 
@@ -53,52 +63,99 @@ def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int, ho
     """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures.
 
     A rollout stops when a particle leaves the box, so ``rollout_mse`` of two methods may average different
-    numbers of steps; ``rollout_mse_first`` (the first ``horizon`` steps, NaN if the rollout stopped before)
-    and ``survived_steps`` compare like with like. ``wall_projection``: predicted positions are clamped into the
-    box each step (``rollout``), so a model that pushes particles through a wall is still compared over the whole
-    trajectory."""
+    numbers of steps; ``rollout_mse_full`` (the whole horizon, a stopped rollout held at its last good frame, as
+    validation and evaluate.py score it), ``rollout_mse_first`` (the first ``horizon`` steps, NaN if the rollout
+    stopped before) and ``survived_steps`` compare like with like. ``wall_projection``: predicted positions are
+    clamped into the box each step (``rollout``), so a model that pushes particles through a wall is still
+    compared over the whole trajectory."""
     positions, types = traj["positions"], traj["particle_type"]
     material = traj["material"][None] if traj["material"].numel() else None
     length = model.config.input_sequence_length
     result = rollout(model, positions, types, torch.zeros(positions.shape[1], dtype=torch.long), material,
                      wall_projection=wall_projection)  # fmt: skip
     pred, truth, types_np = result.positions.numpy(), positions.numpy(), types.numpy()
-    row: dict[str, Any] = trajectory_metrics(pred, truth, length, types_np)
-    row["survived_steps"] = len(pred) - length
-    first = trajectory_metrics(pred[: length + horizon], truth, length, types_np)
-    row["rollout_mse_first"] = first["rollout_mse"] if row["survived_steps"] >= horizon else float("nan")
+    row = _rollout_row(pred, truth, types_np, length, float(traj["frame_dt"]), horizon)
+    row["rollout_mse_full"] = full_horizon_metrics(result, truth, length, types_np)["rollout_mse"]
     row |= one_step_errors(model, positions, types, material, one_step_frames)
-    mask = types_np != KINEMATIC_TYPE
-    energy = energy_errors(pred, truth[: len(pred)], float(traj["frame_dt"]), mask=mask)
-    row |= {"kinetic_energy_error": energy["kinetic_mean"], "potential_energy_error": energy["potential_mean"]}
-    runout_t, _ = runout_and_height(truth, types_np)
-    runout_p, _ = runout_and_height(pred, types_np)
-    row["final_runout_error"] = float(abs(runout_p[-1] - runout_t[len(runout_p) - 1]) / runout_t[0])
     row["failed_at_step"] = None if result.failure is None else int(result.failure["step"])
+    return row
+
+
+def _rollout_row(pred: np.ndarray, truth: np.ndarray, types: np.ndarray, length: int, frame_dt: float,
+                 horizon: int) -> dict[str, Any]:  # fmt: skip
+    """The rollout's numbers shared by a GNS and a naive simulator (``pred`` may stop before ``truth`` ends)."""
+    row: dict[str, Any] = trajectory_metrics(pred, truth, length, types)
+    row["survived_steps"] = len(pred) - length
+    first = trajectory_metrics(pred[: length + horizon], truth, length, types)
+    row["rollout_mse_first"] = first["rollout_mse"] if row["survived_steps"] >= horizon else float("nan")
+    energy = energy_errors(pred, truth[: len(pred)], frame_dt, mask=types != KINEMATIC_TYPE)
+    row |= {"kinetic_energy_error": energy["kinetic_mean"], "potential_energy_error": energy["potential_mean"]}
+    runout_t, _ = runout_and_height(truth, types)
+    runout_p, _ = runout_and_height(pred, types)
+    row["final_runout_error"] = float(abs(runout_p[-1] - runout_t[len(runout_p) - 1]) / runout_t[0])
+    full = len(pred) >= len(truth)  # the field's figure, |L_GNS - L_MPM| / L_MPM at the end (evaluation.bar_metrics)
+    row["deposit_length_error"] = float(abs(runout_p[-1] - runout_t[-1]) / runout_t[-1]) if full else float("nan")
     return row | {"_prediction": pred, "_energy": energy}
 
 
-METRICS = ("rollout_mse", "rollout_mse_first", "survived_steps", "one_step_acc_mse", "kinetic_energy_error",
-           "potential_energy_error", "final_runout_error")
+NAIVE = {"frozen": "frozen", "constant velocity": "constant_velocity"}  # label -> evaluation.baseline_rollouts key
+
+
+def naive_rows(traj: Mapping[str, Any], input_length: int, horizon: int = 100) -> dict[str, dict[str, Any]]:
+    """The naive simulators' numbers on one trajectory, by label. They see the same first ``input_length`` frames
+    as a GNS and never leave the box in a way that stops them; their one-step acceleration MSE is not defined
+    here (NaN): they are rollout baselines."""
+    truth, types = traj["positions"].numpy(), traj["particle_type"].numpy()
+    rollouts = baseline_rollouts(truth, input_length)
+    out = {}
+    for label, key in NAIVE.items():
+        row = _rollout_row(rollouts[key], truth, types, input_length, float(traj["frame_dt"]), horizon)
+        out[label] = row | {"rollout_mse_full": row["rollout_mse"], "one_step_acc_mse": float("nan"),
+                            "one_step_pos_mse": float("nan"), "failed_at_step": None}  # fmt: skip
+    return out
+
+
+METRICS = ("rollout_mse", "rollout_mse_full", "rollout_mse_first", "survived_steps", "one_step_acc_mse",
+           "kinetic_energy_error", "potential_energy_error", "final_runout_error", "deposit_length_error")
 
 
 def _label(value: Any) -> str:
     return "/".join(f"{v:g}" for v in np.atleast_1d(value))
 
 
+def seed_matrix(rows: Sequence[Mapping[str, Any]], metric: str) -> np.ndarray:
+    """``metric`` of one (method, material) group as [seeds, trajectories] (NaN where a cell is missing), the
+    layout ``matgns.stats`` resamples; rows without a ``seed`` are seed 0."""
+    seeds = sorted({float(r.get("seed") or 0) for r in rows})
+    names = list(dict.fromkeys(r["trajectory"] for r in rows))
+    out = np.full((len(seeds), len(names)), np.nan)
+    for r in rows:
+        value = r.get(metric)
+        out[seeds.index(float(r.get("seed") or 0)), names.index(r["trajectory"])] = np.nan if value is None else value
+    return out
+
+
 def summarise(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
-    """Median and quartiles of every metric per (method, material)."""
+    """Per (method, material): the number of trajectories and seeds, and for every metric the median, quartiles
+    and bootstrap 95 % interval of the median (over seeds and trajectories, ``matgns.stats.bootstrap_median``)."""
     groups: dict[tuple, list[Mapping[str, Any]]] = {}
     for r in rows:
         groups.setdefault((r["method"], _label(r["material"]), r["category"]), []).append(r)
     out = []
     for (method, material, category), rs in groups.items():
-        entry: dict[str, Any] = {"method": method, "material": material, "category": category, "n": len(rs),
+        seeds = len({float(r.get("seed") or 0) for r in rs})
+        entry: dict[str, Any] = {"method": method, "material": material, "category": category,
+                                 "n": len({r["trajectory"] for r in rs}), "seeds": seeds,
                                  "failed": sum(r["failed_at_step"] is not None for r in rs)}  # fmt: skip
         for m in METRICS:
-            vals = np.asarray([r[m] for r in rs], dtype=float)
-            q25, q50, q75 = np.nanpercentile(vals, [25, 50, 75]) if np.isfinite(vals).any() else [np.nan] * 3
-            entry |= {f"{m}_median": float(q50), f"{m}_q25": float(q25), f"{m}_q75": float(q75)}
+            if not any(m in r for r in rs):  # a table written before the metric existed
+                continue
+            values = seed_matrix(rs, m)
+            finite = np.isfinite(values).any()
+            q25, q50, q75 = np.nanpercentile(values, [25, 50, 75]) if finite else [np.nan] * 3
+            _, low, high = bootstrap_median(values) if finite else (np.nan,) * 3
+            entry |= {f"{m}_median": float(q50), f"{m}_q25": float(q25), f"{m}_q75": float(q75),
+                      f"{m}_ci_low": float(low), f"{m}_ci_high": float(high)}  # fmt: skip
         out.append(entry)
     return out
 
@@ -117,7 +174,8 @@ def _write_csv(path: Path, rows: Sequence[Mapping[str, Any]]) -> Path:
 
 
 def markdown_table(summary: Sequence[Mapping[str, Any]], metric: str = "rollout_mse") -> str:
-    """Materials as rows, methods as columns: median [q25, q75] of ``metric``."""
+    """Materials as rows, methods as columns: median [q25, q75] of ``metric``, and where the summary has it the
+    bootstrap 95 % interval of the median and the number of seeds."""
     methods = list(dict.fromkeys(s["method"] for s in summary))
     materials = list(dict.fromkeys((s["material"], s["category"]) for s in summary))
     cell = {(s["method"], s["material"]): s for s in summary}
@@ -126,8 +184,15 @@ def markdown_table(summary: Sequence[Mapping[str, Any]], metric: str = "rollout_
         vals = []
         for m in methods:
             s = cell.get((m, material))
-            vals.append("-" if s is None else f"{s[f'{metric}_median']:.3g} [{s[f'{metric}_q25']:.2g}, "
-                        f"{s[f'{metric}_q75']:.2g}]" + (f" ({s['failed']} failed)" if s["failed"] else ""))  # fmt: skip
+            if s is None or f"{metric}_median" not in s:
+                vals.append("-")
+                continue
+            text = f"{s[f'{metric}_median']:.3g} [{s[f'{metric}_q25']:.2g}, {s[f'{metric}_q75']:.2g}]"
+            if f"{metric}_ci_low" in s:
+                text += f" CI {s[f'{metric}_ci_low']:.2g}-{s[f'{metric}_ci_high']:.2g}"
+            if s.get("seeds", 1) > 1:
+                text += f" ({s['seeds']} seeds)"
+            vals.append(text + (f" ({s['failed']} failed)" if s["failed"] else ""))
         lines.append(f"| {material} | {category} | {' | '.join(vals)} |")
     return "\n".join(lines) + "\n"
 
@@ -152,10 +217,13 @@ def plot_boxes(rows: Sequence[Mapping[str, Any]], path: Path, metric: str = "rol
             if not vals:
                 continue
             box = ax.boxplot(vals, positions=[i - 0.4 + width * (j + 0.5)], widths=width * 0.85, patch_artist=True,
-                             showfliers=True, flierprops={"markersize": 2},
+                             showfliers=False,
                              medianprops={"color": "black"})  # fmt: skip
             for patch in box["boxes"]:
                 patch.set_facecolor(f"C{j % 10}")
+            # the points themselves (every column and seed): with a few values a box alone hides how few they are
+            x = i - 0.4 + width * (j + 0.5) + np.linspace(-0.25, 0.25, len(vals)) * width
+            ax.scatter(x, vals, s=5, color="black", alpha=0.6, zorder=3, linewidths=0)
     ax.set_xticks(range(len(materials)), [_label(m) for m, _ in materials])
     ax.set(yscale="log", ylabel=f"{metric} ({unit})", xlabel="material")
     handles = [Patch(color=f"C{j % 10}", label=m) for j, m in enumerate(methods)]
@@ -206,7 +274,8 @@ def plot_qualitative(rows: Sequence[Mapping[str, Any]], item: Mapping[str, Any],
     scene = {"H0": float(item["tau_c"]) ** 2 * 9.81, "g": 9.81, "frame_dt": float(item["frame_dt"])}
     truth = item["positions"].numpy()
     trajs = [Trajectory("MPM", truth, types, scene=scene)]
-    trajs += [Trajectory(r["method"], r["_prediction"], types, scene=scene) for r in rows if r["trajectory"] == name]
+    trajs += [Trajectory(r["method"], r["_prediction"], types, scene=scene) for r in rows
+              if r["trajectory"] == name and not r.get("seed") and r["method"] not in NAIVE]  # seed 0, learned ones
     reach = min(t.num_frames for t in trajs) * float(item["frame_dt"]) / float(item["tau_c"])
     return snapshot_grid(trajs, path, times=[t for t in times if t <= reach] or [0.0],
                          labels=[t.name for t in trajs])  # fmt: skip
@@ -219,8 +288,13 @@ def write_report(rows: Sequence[Mapping[str, Any]], trajectories: Mapping[str, M
     paths = {"csv": _write_csv(out_dir / "materials.csv", rows),
              "summary_csv": _write_csv(out_dir / "materials_summary.csv", summary),
              "json": write_json(out_dir / "materials_summary.json", summary)}  # fmt: skip
-    text = ("# Rollout MSE per material (m^2) over the whole rollout (up to a particle leaving the box): median [25th, "
-            "75th percentile]\n\n" + markdown_table(summary))
+    text = ("# Rollout MSE per material (m^2) over the reached steps (up to a particle leaving the box): median [25th, "
+            "75th percentile] and the bootstrap 95 % interval of the median (seeds and columns resampled)\n\n"
+            + markdown_table(summary))
+    text += ("\n# Rollout MSE over the whole horizon (m^2; a stopped rollout held at its last frame)\n\n"
+             + markdown_table(summary, "rollout_mse_full"))
+    text += "\n# Deposit-length error |L - L_MPM| / L_MPM at the end (rollouts that reached it)\n\n" + markdown_table(
+        summary, "deposit_length_error")
     text += (f"\n# Rollout MSE over the first {horizon} steps (m^2; rollouts that got that far)\n\n"
              + markdown_table(summary, "rollout_mse_first"))
     text += "\n# Steps before a particle left the box (the whole rollout if none did)\n\n" + markdown_table(
