@@ -9,7 +9,9 @@ data cannot drift.
   python benchmarks/findings.py collect C6 --from outputs/findings/c6_gns=gns --from outputs/findings/c6_mpm=mpm
   python benchmarks/findings.py summaries         # rewrite every materials_summary.* from its materials.csv
   python benchmarks/findings.py readme            # rewrite the docs' findings section from the committed results
-  python benchmarks/findings.py readme --check    # exit 1 if docs/findings.md is not what the results give (a test)
+  python benchmarks/findings.py readme --check    # exit 1 if docs/findings.md is not what the results give (a test),
+                                                  # or a note under it was written for other results
+  python benchmarks/findings.py notes --stamp C3  # after rereading the note on C3 against its new numbers
 
 The verdict of each finding follows a rule stated beside it (``VERDICTS``), applied to the committed numbers.
 """
@@ -38,6 +40,8 @@ RESULT_FILES = ("materials_summary.json", "materials_summary.csv", "materials.cs
                 "inverse.json", "inverse.md", "landscape.png", "traces.png", "overlay.png")  # fmt: skip
 TRAIN_KEYS = ("method", "material", "n_per_material", "window", "parameters", "trainable_parameters", "global_step",
               "wall_time_s", "best_score", "initialized_from_kind", "precision", "device")  # fmt: skip
+# Every rule below applies once its finding's gate is open (see GATES): otherwise the verdict is "untestable at
+# this scale", with the rule's result beside it.
 VERDICTS = {
     "C1": "reproduced if the first block alone comes within 1.25x of fine-tuning all 10 blocks (test rollout MSE) "
           "at every angle; partly if at some angle, or if it beats the pretrained model at every angle",
@@ -49,6 +53,10 @@ VERDICTS = {
           "beats the pretrained model at every interpolated and extrapolated angle; partly if one of the two",
     "C5": "reproduced if the pretrained model's median rollout error is >= 5x FiLM's on both extrapolated values; "
           "partly if > 1.5x on both",
+    "Energy": "reproduced if FiLM's median potential and kinetic energy errors are below the pretrained model's at "
+              "every material of C4 and C5; partly if both at more than half of them; with >= 3 FiLM seeds",
+    "PCA": "reproduced if PC1 orders the material (absolute Spearman correlation >= 0.9) in every FiLM-modulated part; "
+           "partly if in some",
     "C6": "reproduced if Bayesian optimisation through FiLM with the paper's objective (MPED) comes within 5 % of the "
           "true cohesion; partly within 15 %",
 }  # fmt: skip
@@ -188,6 +196,75 @@ def _ratio(a: float | None, b: float | None) -> float | None:
     return None if a is None or b is None or b == 0 else a / b
 
 
+# ------------------------------------------------------------------------------------------------------ gate
+# Before any method comparison: does adaptation help at all here? The adapted model named per finding must beat the
+# pretrained model beyond the seed spread (matgns.stats.gate: >= 3 seeds, a paired bootstrap interval below 1 and
+# every seed better) on the paper's metric, the one-step acceleration MSE of the test columns, at every material
+# the finding rests on. Shut, the finding is "untestable at this scale" and its rule's result is shown beside.
+PRIMARY = "one_step_acc_mse"
+UNTESTABLE = "untestable at this scale"
+GATES = {"C1": ("first 10", None), "C3": ("full window", None), "C4": ("first block", "source"),
+         "C5": ("FiLM", "extrapolated")}  # finding -> (adapted model, category of the materials; None: all)
+
+
+def _rows(finding: str, sub: str = "") -> list[dict]:
+    path = RESULTS / finding / sub / "materials.csv"
+    return _read_materials(path) if path.is_file() else []
+
+
+def paired(rows: list[dict], method: str, reference: str, material: float, metric: str = PRIMARY):
+    """(method [seeds, columns], reference [seeds, columns]) on the test columns both were rolled out on, or
+    None when either has none."""
+    import numpy as np
+
+    def cells(name: str) -> dict[tuple[float, str], float]:
+        return {(float(r.get("seed") or 0), r["trajectory"]): float("nan") if r.get(metric) is None else
+                float(r[metric]) for r in rows if r["method"] == name and _num(r["material"]) == material}  # fmt: skip
+
+    a, b = cells(method), cells(reference)
+    columns = sorted({c for _, c in a} & {c for _, c in b})
+    if not columns:
+        return None
+
+    def matrix(found: dict) -> np.ndarray:
+        seeds = sorted({s for s, _ in found})
+        return np.array([[found.get((s, c), np.nan) for c in columns] for s in seeds])
+
+    return matrix(a), matrix(b)
+
+
+def gate(finding: str, s: Summary, rows: list[dict] | None = None) -> tuple[bool, str]:
+    """(open, why) of ``finding``'s gate (``GATES``) from its per-trajectory results."""
+    from matgns.stats import MIN_SEEDS, paired_ratio
+
+    method, category = GATES[finding]
+    rows = _rows(finding) if rows is None else rows
+    materials = [v for v in s.materials if category is None or s.category[v] == category]
+    if not rows:
+        return False, "gate shut: no per-trajectory results (materials.csv) to test whether adaptation helps"
+    found = {v: paired(rows, method, "pretrained", v) for v in materials}
+    missing = [_m(v) for v, pair in found.items() if pair is None]
+    if missing or not found:
+        return False, f"gate shut: no {method} / pretrained pair at {', '.join(missing) or 'any material'}"
+    compared = {v: paired_ratio(*pair) for v, pair in found.items()}
+    ratios = ", ".join(f"{_m(v)}: {c.text()}" for v, c in compared.items())
+    head = f"{method} / pretrained, {PRIMARY}: {ratios}"
+    few = sorted({c.seeds for c in compared.values() if c.seeds < MIN_SEEDS})
+    if few:
+        return False, f"gate shut: {'/'.join(map(str, few))} seed(s), >= {MIN_SEEDS} needed ({head})"
+    worse = [_m(v) for v, c in compared.items() if not c.better]
+    if worse:
+        return False, f"gate shut: no help beyond the seed spread at {', '.join(worse)} ({head})"
+    return True, f"gate open ({head})"
+
+
+def _gated(finding: str, s: Summary, ours: str, verdict: str) -> tuple[str, str]:
+    open_, why = gate(finding, s)
+    if open_:
+        return f"{ours}; {why}", verdict
+    return f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+
+
 # -------------------------------------------------------------------------------------------------- findings
 # Each returns (ours, verdict, details markdown); None when its results are not committed yet.
 Finding = tuple[str, str, str]
@@ -253,6 +330,7 @@ def finding_c1() -> Finding | None:
     missing = [m for m in C1_POINTS if m not in s.methods]
     if missing:
         ours += "; not run yet: " + ", ".join(missing)
+    ours, verdict = _gated("C1", s, ours, verdict)
     details = _c1_table(s, runs, ("",))
     rows = _load("C1", "materials_summary.json", "float32")
     if rows:  # the same configurations all trained in float32 on one machine: the comparison without the confound
@@ -306,6 +384,7 @@ def finding_c3() -> Finding | None:
     few = s.get(EQUAL_SAMPLES, angle)
     if few is not None:  # about as many one-step samples: 144 early (12 columns) against 190 (2 full columns)
         ours += f"; about equal samples (144 early vs 190 full from 2 columns): {_g(_ratio(early, few))}x ({_g(few)})"
+    ours, verdict = _gated("C3", s, ours, verdict)
     lines = ["| model | train min | rollout MSE (m^2) | runout error at 1 s | one-step error |",
              "|---|---:|---:|---:|---:|"]
     names = {"early window": "early", "full window": "full", EQUAL_SAMPLES: "full_n2"}
@@ -342,6 +421,7 @@ def finding_c4() -> Finding | None:
     ours = (f"FiLM / first-block fine-tuning on the sources: {_g(tuned)}x (median); FiLM beats the pretrained model "
             f"at {len(beats)} of {len(unseen)} unseen angles; FiLM / baseline {_g(statistics.median(vs_base))}x "
             f"(median over all angles)") if vs_base else "incomplete"  # fmt: skip
+    ours, verdict = _gated("C4", s, ours, verdict)
     return ours, verdict, _per_material_table(s, "deg")
 
 
@@ -356,6 +436,7 @@ def finding_c5() -> Finding | None:
                "partly" if known and len(known) == len(ratios) and min(known) > 1.5 else "not reproduced")  # fmt: skip
     ours = "pretrained / FiLM median rollout MSE on the extrapolated cohesions: " + ", ".join(
         f"{_m(v / 1000)} kPa {_g(r)}x" for v, r in ratios.items())  # fmt: skip
+    ours, verdict = _gated("C5", s, ours, verdict)
     return ours, verdict, _per_material_table(s, "Pa")
 
 
@@ -396,6 +477,67 @@ def finding_c6() -> Finding | None:
     return ours, verdict, "\n".join(lines)
 
 
+def _film_seeds(s: Summary) -> int:
+    return min(int(r.get("seeds") or 1) for (m, _), r in s.rows.items() if m == "FiLM")
+
+
+def finding_energy() -> Finding | None:
+    """FiLM against the pretrained model on the normalised energy errors, every material of C4 (friction) and C5
+    (cohesion)."""
+    parts, table = [], ["| preset | material | category | FiLM potential | pretrained potential | FiLM kinetic | "
+                        "pretrained kinetic |", "|---|---|---|---:|---:|---:|---:|"]  # fmt: skip
+    counts, seeds = [0, 0, 0], []
+    for fid, unit in (("C4", "deg"), ("C5", "Pa")):
+        s = _summary(fid)
+        if s is None or "FiLM" not in s.methods:
+            continue
+        seeds.append(_film_seeds(s))
+        both = [v for v in s.materials if s.get("FiLM", v) is not None and s.get("pretrained", v) is not None]
+        below = {k: [v for v in both if s.get("FiLM", v, f"{k}_energy_error") <
+                     s.get("pretrained", v, f"{k}_energy_error")] for k in ("potential", "kinetic")}  # fmt: skip
+        counts = [counts[0] + len(both), counts[1] + len(below["potential"]), counts[2] + len(below["kinetic"])]
+        parts.append(f"{fid}: FiLM below the pretrained model at {len(below['potential'])} of {len(both)} "
+                     f"materials (potential), {len(below['kinetic'])} of {len(both)} (kinetic)")  # fmt: skip
+        for v in both:
+            cells = [_g(s.get(m, v, f"{k}_energy_error")) for k in ("potential", "kinetic")
+                     for m in ("FiLM", "pretrained")]  # fmt: skip
+            table.append(f"| {fid} | {_m(v)} {unit} | {s.category[v]} | " + " | ".join(cells) + " |")
+    if not parts:
+        return None
+    total, pot, kin = counts
+    verdict = ("reproduced" if pot == kin == total else
+               "partly" if min(pot, kin) > total / 2 else "not reproduced")  # fmt: skip
+    ours = "; ".join(parts) + " (median normalised energy error over the rollout)"
+    if min(seeds) < 3:
+        ours += f"; {min(seeds)} FiLM seed(s), >= 3 needed; by the rule alone: {verdict}"
+        verdict = UNTESTABLE
+    return ours, verdict, "\n".join(table)
+
+
+PCA_CORRELATION = 0.9  # |Spearman correlation| of PC1 with the material: the material ordered along PC1
+
+
+def finding_pca() -> Finding | None:
+    """FiLM's (gamma, beta) PCA over a material sweep (C4 and C5's ``pca``): is the material a smooth axis?"""
+    blocks = {}
+    for fid in ("C4", "C5"):
+        pca = _load(fid, "film_pca.json", "pca") or {}
+        blocks |= {f"{fid} {_part(k)}": v for k, v in pca.items() if isinstance(v, dict)}
+    if not blocks:
+        return None
+    rho = {k: abs(float(v["pc1_material_rank_correlation"])) for k, v in blocks.items()}
+    ordered = [k for k, r in rho.items() if r >= PCA_CORRELATION]
+    verdict = ("reproduced" if len(ordered) == len(rho) else "partly" if ordered else "not reproduced")
+    ours = (f"abs. rank correlation of PC1 with the material >= {PCA_CORRELATION} in {len(ordered)} of {len(rho)} "
+            f"FiLM-modulated parts (largest {max(rho.values()):.2f}, {max(rho, key=rho.get)})")  # fmt: skip
+    lines = ["| part | PC1 share of the variance | PC2 share | abs rank correlation of PC1 with the material |",
+             "|---|---:|---:|---:|"]  # fmt: skip
+    for k, v in blocks.items():
+        ev = v["explained_variance"]
+        lines.append(f"| {k} | {100 * ev[0]:.0f} % | {100 * ev[1]:.0f} % | {rho[k]:.2f} |")
+    return ours, verdict, "\n".join(lines)
+
+
 PAPER = {
     "C1": ("fine-tuning only the first message-passing block is nearly as good as fine-tuning all",
            '"nearly indistinguishable"'),
@@ -407,6 +549,10 @@ PAPER = {
     "C5": ("FiLM on blocks 1-5 beats the pretrained model on extrapolated cohesion", '"nearly an order of magnitude"'),
     "C6": ("Bayesian optimisation through the FiLM surrogate recovers cohesion",
            "1.1171 kPa for a true 1.125 kPa (0.7 %) at iteration 9"),
+    "Energy": ("FiLM-based models maintain closer adherence to energy conservation (energy figure)",
+               '"smaller energy deviations over time"'),
+    "PCA": ("FiLM's parameters form a smooth, continuous manifold of material behaviour (PCA)",
+            '"a smooth, continuous manifold"'),
 }  # fmt: skip
 COMMANDS = {
     "C1": ["python train.py -m experiment=findings_layers", "python train.py -m experiment=findings_single_blocks",
@@ -423,13 +569,18 @@ COMMANDS = {
            "python analyze.py analysis=findings_friction"],
     "C5": ["python train.py -m experiment=findings_cohesion",
            "python analyze.py analysis=findings_cohesion data=cohesion"],
+    "Energy": ["python analyze.py analysis=findings_friction",
+               "python analyze.py analysis=findings_cohesion data=cohesion"],
+    "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=<the C4 / C5 FiLM run>"],
     "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film data=cohesion material=1125",
            "python invert.py forward=mpm data=cohesion material=1125 methods=[bo]",
            "(both again with methods=[bo] objective=mean_distance)"],
 }  # fmt: skip
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
-    "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6}
+    "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6,
+    "Energy": finding_energy, "PCA": finding_pca}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
+DERIVED = {"Energy": ["C4", "C5"], "PCA": ["C4/pca", "C5/pca"]}  # findings read from other findings' results
 FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],
            "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
            "C4": FILM_FIGURES, "C5": FILM_FIGURES,
@@ -465,8 +616,11 @@ def section() -> str:
                 f"with the material| {abs(v['pc1_material_rank_correlation']):.2f}"
                 for k, v in pca.items() if isinstance(v, dict))  # fmt: skip
         figures = [f for f in FIGURES.get(fid, []) if (RESULTS / fid / f).is_file()]
-        details += [f"#### {fid}: {claim}", "", f"Verdict rule: {VERDICTS[fid]}. Results: "
-                    f"`docs/results/findings/{fid}/`.", "", table, ""]  # fmt: skip
+        rule = VERDICTS[fid] + (f", once the gate is open: {GATES[fid][0]} beats the pretrained model beyond the "
+                                f"seed spread (>= 3 seeds, paired bootstrap interval of the {PRIMARY} ratio below 1 "
+                                "and every seed better)" if fid in GATES else "")  # fmt: skip
+        where = ", ".join(f"`docs/results/findings/{f}/`" for f in DERIVED.get(fid, [fid]))
+        details += [f"#### {fid}: {claim}", "", f"Verdict rule: {rule}. Results: {where}.", "", table, ""]
         details += [f"![{fid}: {f}](results/findings/{fid}/{f})\n" for f in figures]
     train = sum(_minutes(r) for fid in FINDINGS for r in _trainings(fid).values())
     walls = [float(v or 0.0) for fid in FINDINGS
@@ -545,6 +699,53 @@ def stale_summaries(results: Path | None = None) -> list[str]:
     return out
 
 
+NOTE = re.compile(r"^- (C\d|Energy|PCA)(?:, [^\[:]*)? \[results ([0-9a-f]{12})\]:", re.M)
+NOTE_START = re.compile(r"^- (C\d|Energy|PCA)\b", re.M)
+
+
+def fingerprint(finding: str) -> str:
+    """The first 12 hex digits of the sha256 of a finding's committed numbers (its .json / .csv / .md result
+    files, figures left out): a note written for these numbers carries them, so a rerun that changes them makes
+    the note stale until someone rereads it."""
+    import hashlib
+
+    digest = hashlib.sha256()
+    for folder in DERIVED.get(finding, [finding]):
+        root = RESULTS / folder
+        for path in sorted(p for p in root.rglob("*") if p.is_file() and p.suffix in (".json", ".csv", ".md")):
+            digest.update(str(path.relative_to(RESULTS)).encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()[:12]
+
+
+def stale_notes(text: str) -> list[str]:
+    """The hand-written notes under the generated block (``- C3 [results <fingerprint>]: ...``) whose finding's
+    numbers changed since they were written, or that carry no stamp."""
+    notes = text.split(END, 1)[1] if END in text else ""
+    stamped = {m.start(): (m[1], m[2]) for m in NOTE.finditer(notes)}
+    out = []
+    for m in NOTE_START.finditer(notes):
+        if m.start() not in stamped:
+            out.append(f"note on {m[1]} has no [results <fingerprint>] stamp: {notes[m.start():m.start() + 60]!r}")
+            continue
+        fid, stamp = stamped[m.start()]
+        if stamp != fingerprint(fid):
+            out.append(f"note on {fid} was written for other results ({stamp}, now {fingerprint(fid)}): reread "
+                       f"it against the table, then `python benchmarks/findings.py notes --stamp {fid}`")  # fmt: skip
+    return out
+
+
+def stamp_notes(findings: list[str]) -> int:
+    """Write the current fingerprint into the notes on ``findings`` (after rereading them)."""
+    text = README.read_text()
+    head, notes = text.split(END, 1)
+
+    def restamp(m: re.Match) -> str:
+        return m[0].replace(m[2], fingerprint(m[1])) if m[1] in findings else m[0]
+
+    README.write_text(head + END + NOTE.sub(restamp, notes))
+    return 0
+
+
 def readme(check: bool) -> int:
     stale = stale_summaries()
     if stale:
@@ -563,6 +764,10 @@ def readme(check: bool) -> int:
             print(f"{README.name}'s findings section is not what docs/results/findings/ gives: run "
                   "`python benchmarks/findings.py readme`", file=sys.stderr)  # fmt: skip
             return 1
+        notes = stale_notes(text)
+        if notes:
+            print("notes under the findings that their results no longer back:\n" + "\n".join(notes), file=sys.stderr)
+            return 1
         return 0
     README.write_text(new)
     print(f"rewrote the findings section of {README}")
@@ -578,12 +783,16 @@ def main() -> int:
     c.add_argument("--study", dest="studies", action="append", default=[], metavar="DIR")
     c.add_argument("--run", dest="runs", action="append", default=[], metavar="DIR=NAME")
     sub.add_parser("summaries", help="rewrite every materials_summary.json/.csv from its materials.csv")
+    n = sub.add_parser("notes", help="stamp the hand-written notes on findings with their results' fingerprint")
+    n.add_argument("--stamp", nargs="+", choices=list(FINDINGS), required=True, metavar="FINDING")
     r = sub.add_parser("readme", help="rebuild the README section from docs/results/findings/")
     r.add_argument("--check", action="store_true", help="only check; exit 1 if the README differs")
     args = parser.parse_args()
     if args.command == "collect":
         collect(args.finding, args.sources, args.studies, args.runs)
         return 0
+    if args.command == "notes":
+        return stamp_notes(args.stamp)
     if args.command == "summaries":
         written = resummarise()
         print(f"rewrote {len(written)} summary files from their materials.csv")

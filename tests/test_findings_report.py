@@ -40,19 +40,73 @@ def _write(findings, fid, rows):
     (folder / "materials_summary.json").write_text(json.dumps(rows))
 
 
+def _materials_csv(findings, fid, cells):
+    """materials.csv rows (method, seed, trajectory, material, category, one_step_acc_mse) for the gate."""
+    import csv
+
+    folder = findings.RESULTS / fid
+    folder.mkdir(parents=True, exist_ok=True)
+    with (folder / "materials.csv").open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=["method", "seed", "trajectory", "material", "category",
+                                               "one_step_acc_mse", "failed_at_step"])  # fmt: skip
+        writer.writeheader()
+        writer.writerows(cells)
+
+
+def _gate_cells(method, materials, category, adapted_factor, seeds=3, columns=15):
+    """The pretrained model (one seed) and ``method`` (``seeds`` seeds, its error = factor x the pretrained
+    one, +-10 % per seed) on the same ``columns`` test columns of each material."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    out = []
+    for v in materials:
+        base = rng.lognormal(np.log(0.2), 0.5, size=columns)
+        out += [{"method": "pretrained", "seed": 0, "trajectory": f"traj_{v}_{c}", "material": v,
+                 "category": category, "one_step_acc_mse": base[c]} for c in range(columns)]  # fmt: skip
+        for k in range(seeds):
+            noise = rng.uniform(0.9, 1.1, size=columns)
+            out += [{"method": method, "seed": k, "trajectory": f"traj_{v}_{c}", "material": v, "category": category,
+                     "one_step_acc_mse": adapted_factor * base[c] * noise[c]} for c in range(columns)]  # fmt: skip
+    return out
+
+
+def _open_gate(findings, fid, method, materials, category="source"):
+    _materials_csv(findings, fid, _gate_cells(method, materials, category, 0.5))
+
+
+@pytest.mark.parametrize(("factor", "seeds", "why"), [(0.5, 3, "gate open"), (1.0, 3, "no help beyond the seed"),
+                                                      (0.5, 1, "1 seed(s), >= 3 needed")])  # fmt: skip
+def test_the_gate_opens_only_when_adaptation_helps_beyond_the_seed_spread(findings, factor, seeds, why):
+    """Issue 25: a comparison of methods means something only once the methods help. Full fine-tuning at 0.5x
+    the pretrained one-step error with 3 seeds opens it; equal to it (the 20 deg case), or 1 seed, keeps it shut
+    and the verdict reads untestable, with the rule's result beside."""
+    rows = [_row(m, 40, v) for m, v in (("pretrained", 3e-3), ("early window", 1.1e-3), ("full window", 1e-3))]
+    _write(findings, "C3", rows)
+    _materials_csv(findings, "C3", _gate_cells("full window", [40], "source", factor, seeds))
+    ours, verdict, _ = findings.finding_c3()
+    assert why in ours
+    assert verdict == ("reproduced" if why == "gate open" else findings.UNTESTABLE)
+    if verdict == findings.UNTESTABLE:
+        assert "by the rule alone: reproduced" in ours
+
+
 @pytest.mark.parametrize(("early", "verdict"), [(1.2e-3, "reproduced"), (2.0e-3, "partly"), (5e-3, "not reproduced")])
 def test_the_early_window_verdict_follows_its_rule(findings, early, verdict):
     """within 1.25x of the full window: reproduced; worse, but better than the pretrained model: partly."""
     _write(findings, "C3", [_row("pretrained", 40, 3e-3), _row("early window", 40, early),
                             _row("full window", 40, 1e-3)])  # fmt: skip
     ours, got, table = findings.finding_c3()
-    assert got == verdict and f"{early / 1e-3:.3g}x" in ours and "| early window |" in table
+    # no per-trajectory results: the gate cannot open, the rule's result is shown beside
+    assert got == findings.UNTESTABLE and f"by the rule alone: {verdict}" in ours
+    assert f"{early / 1e-3:.3g}x" in ours and "| early window |" in table
 
 
 def test_the_layer_verdict_needs_the_first_block_close_to_all_blocks_at_every_angle(findings):
     rows = [_row(m, a, v) for a in (20, 40) for m, v in (("pretrained", 4e-3), ("first 1", 1.1e-3),
                                                           ("first 10", 1e-3))]  # fmt: skip
     _write(findings, "C1", rows)
+    _open_gate(findings, "C1", "first 10", (20, 40))
     assert findings.finding_c1()[1] == "reproduced"
     rows[-2] = _row("first 1", 40, 2e-3)  # 2x at 40 deg, still better than the pretrained model everywhere
     _write(findings, "C1", rows)
@@ -65,6 +119,7 @@ def test_the_layer_verdict_needs_the_first_block_close_to_all_blocks_at_every_an
 def test_the_cohesion_verdict_is_the_pretrained_to_film_ratio_on_the_extrapolated_values(findings):
     rows = [_row("pretrained", v, 1e-2, "extrapolated") for v in (375, 1375)]
     _write(findings, "C5", rows + [_row("FiLM", 375, 1e-3, "extrapolated"), _row("FiLM", 1375, 4e-3, "extrapolated")])
+    _open_gate(findings, "C5", "FiLM", (375, 1375), "extrapolated")
     ours, verdict, _ = findings.finding_c5()
     assert verdict == "partly" and "0.375 kPa 10x" in ours and "1.375 kPa 2.5x" in ours
 
@@ -94,6 +149,7 @@ def test_the_film_friction_verdict_weighs_the_sources_against_fine_tuning_and_th
     rows += [_row("FiLM", 20, 1.2e-3), _row("FiLM", 22.5, 2e-3, "interpolated"),
              _row("FiLM", 42.5, 3e-3, "extrapolated")]
     _write(findings, "C4", rows)
+    _open_gate(findings, "C4", "first block", (20,))
     ours, verdict, table = findings.finding_c4()
     assert verdict == "reproduced" and "1.2x (median)" in ours and "at 2 of 2 unseen angles" in ours
     assert "| 22.5 deg | interpolated |" in table
@@ -138,3 +194,55 @@ def test_a_changed_per_trajectory_value_or_summary_fails_the_rebuild_check(findi
     summary[0]["one_step_acc_mse_median"] += 1e-6
     (folder / "materials_summary.json").write_text(json.dumps(summary))
     assert any("one_step_acc_mse_median" in line for line in findings.stale_summaries(tmp_path / "findings"))
+
+
+def _energy_row(method, material, potential, kinetic, category="source", seeds=3):
+    return _row(method, material, 1e-3, category) | {"potential_energy_error_median": potential,
+                                                     "kinetic_energy_error_median": kinetic, "seeds": seeds}
+
+
+def test_the_energy_verdict_counts_the_materials_where_film_is_closer_to_energy_conservation(findings):
+    """Issue 25: the energy curves get a rule, and what goes against the paper (FiLM worse than the pretrained
+    model at most cohesions) is said in the row."""
+    _write(findings, "C4", [_energy_row("pretrained", 20, 0.1, 0.01), _energy_row("FiLM", 20, 0.05, 0.005)])
+    _write(findings, "C5", [_energy_row("pretrained", v, 0.05, 0.005) for v in (500, 750)] +
+           [_energy_row("FiLM", 500, 0.02, 0.001), _energy_row("FiLM", 750, 0.02, 0.001)])  # fmt: skip
+    assert findings.finding_energy()[1] == "reproduced"
+    _write(findings, "C5", [_energy_row("pretrained", v, 0.05, 0.005) for v in (500, 750)] +
+           [_energy_row("FiLM", 500, 0.09, 0.001), _energy_row("FiLM", 750, 0.09, 0.009)])  # fmt: skip
+    ours, verdict, table = findings.finding_energy()
+    assert verdict == "not reproduced" and "C5: FiLM below the pretrained model at 0 of 2 materials (potential)" in ours
+    assert "| C5 | 750 Pa | source |" in table
+    _write(findings, "C4", [_energy_row("pretrained", 20, 0.1, 0.01, seeds=1), _energy_row("FiLM", 20, 0.05, 0.005,
+                                                                                          seeds=1)])  # fmt: skip
+    ours, verdict, _ = findings.finding_energy()
+    assert verdict == findings.UNTESTABLE and "by the rule alone: not reproduced" in ours
+
+
+def test_the_pca_verdict_asks_that_pc1_orders_the_material_in_every_modulated_part(findings):
+    def pca(*rhos):
+        return {f"block0.{k}": {"explained_variance": [0.6, 0.2], "pc1_material_rank_correlation": r}
+                for k, r in zip(("edge", "node"), rhos)}  # fmt: skip
+
+    for fid, rhos in (("C4", (0.95, -0.93)), ("C5", (0.91, 0.99))):
+        (findings.RESULTS / fid / "pca").mkdir(parents=True)
+        (findings.RESULTS / fid / "pca" / "film_pca.json").write_text(json.dumps(pca(*rhos)))
+    assert findings.finding_pca()[1] == "reproduced"
+    (findings.RESULTS / "C5" / "pca" / "film_pca.json").write_text(json.dumps(pca(0.5, 0.2)))
+    ours, verdict, table = findings.finding_pca()
+    assert verdict == "partly" and "in 2 of 4" in ours and "| C5 block 1 node | 60 % | 20 % | 0.20 |" in table
+
+
+def test_a_note_written_for_other_results_or_without_a_stamp_fails_the_check(findings):
+    """Issue 25: the hand-written notes were never checked, and one was stale. Each carries the fingerprint of its
+    finding's numbers; changing a number makes the note stale until it is reread and restamped."""
+    _write(findings, "C3", [_row("pretrained", 40, 3e-3)])
+    stamp = findings.fingerprint("C3")
+    text = f"{findings.END}\n\nNotes:\n- C3 [results {stamp}]: the early window ...\n"
+    assert findings.stale_notes(text) == []
+    _write(findings, "C3", [_row("pretrained", 40, 4e-3)])  # a rerun changed a number
+    assert findings.fingerprint("C3") != stamp
+    (stale,) = findings.stale_notes(text)
+    assert "note on C3 was written for other results" in stale and "notes --stamp C3" in stale
+    (unstamped,) = findings.stale_notes(f"{findings.END}\n- C3: no stamp\n")
+    assert "has no [results <fingerprint>] stamp" in unstamped

@@ -105,13 +105,13 @@ def paired_ratio(method, reference, *, level: float = LEVEL, resamples: int = RE
 MIN_SEEDS = 3
 
 
-def gate(full_finetune, pretrained, **kwargs) -> tuple[bool, str]:
-    """The findings' first question: does adaptation help at all here? Full fine-tuning must beat the pretrained
-    model beyond the seed spread (``Comparison.better``) with at least ``MIN_SEEDS`` seeds. Returns (open, why):
-    a method comparison only means something once the gate is open."""
-    c = paired_ratio(full_finetune, pretrained, **kwargs)
+def gate(adapted, pretrained, label: str = "full fine-tuning", **kwargs) -> tuple[bool, str]:
+    """The findings' first question: does adaptation help at all here? The adapted model (full fine-tuning) must
+    beat the pretrained model beyond the seed spread (``Comparison.better``) with at least ``MIN_SEEDS`` seeds.
+    Returns (open, why): a method comparison only means something once the gate is open."""
+    c = paired_ratio(adapted, pretrained, **kwargs)
     if c.seeds < MIN_SEEDS:
-        return False, f"full fine-tuning / pretrained {c.text()}: fewer than {MIN_SEEDS} seeds, no verdict"
+        return False, f"{label} / pretrained {c.text()}: fewer than {MIN_SEEDS} seeds, no verdict"
     if not c.better:
-        return False, f"full fine-tuning / pretrained {c.text()}: adaptation does not help beyond the seed spread"
-    return True, f"full fine-tuning / pretrained {c.text()}"
+        return False, f"{label} / pretrained {c.text()}: adaptation does not help beyond the seed spread"
+    return True, f"{label} / pretrained {c.text()}"
