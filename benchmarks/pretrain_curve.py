@@ -1,0 +1,173 @@
+"""The pretraining's accuracy against training samples (issue 24): evaluate checkpoints of one run on the bar's
+splits, then plot the bar's numbers against samples on a log axis. The curve is the speed-accuracy trade of
+pretraining: what 3x or 10x the samples buy, and so what a GPU would.
+
+  python benchmarks/pretrain_curve.py evaluate ~/runs/pretrain_long/snapshots/*.ckpt   # the 12 test columns and
+                                                                                        # the 5 held-out shapes
+  python benchmarks/pretrain_curve.py evaluate CKPT --split valid --out DIR             # e.g. choosing a lever
+  python benchmarks/pretrain_curve.py plot                                              # curve.png, curve.md
+
+Each point is one `python evaluate.py` run (no wall projection), kept as its metrics.json summary under
+docs/results/pretrain_study/curve/ (or --out), named by the checkpoint's training step; samples = step x the
+run's graphs per step (--batch-size, 8 for the long run). Rerunning skips points already evaluated.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "results" / "pretrain_study" / "curve"
+SHIPPED_SAMPLES = 88_000  # the shipped model: 11,000 steps of 8
+SPLITS = {"test": ("pretrain", "test"), "shapes": ("pretrain_shapes", "test"), "valid": ("pretrain", "valid")}
+# The bar (issue 24 "Done when"), read from evaluate.py's summary: (key, label, target, lower is better)
+BAR = [("deposit_length_error_median", "deposit-length error, median", 0.05),
+       ("deposit_length_error_worst", "deposit-length error, worst", 0.10),
+       ("deposit_height_error_median", "deposit-height error, median", 0.05)]  # fmt: skip
+
+
+def checkpoint_step(path: Path) -> int:
+    import torch
+
+    return int(torch.load(path, map_location="cpu", weights_only=True)["global_step"])
+
+
+def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | None = None) -> Path:
+    """One point: ``evaluate.py`` on ``split`` (test, shapes or valid), its summary and provenance in a JSON."""
+    step = checkpoint_step(ckpt)
+    name = f"{label or 'step'}_{step:06d}_{split}.json"
+    target = out / name
+    if target.is_file():
+        print(f"{target} exists: skipped")
+        return target
+    preset, which = SPLITS[split]
+    run_dir = out / "runs" / name.removesuffix(".json")
+    command = [sys.executable, "evaluate.py", f"ckpt_path='{ckpt}'",  # quoted: snapshot names hold '='
+               f"data={preset}", f"split={which}",
+               "render_count=0", "wall_projection=false", f"hydra.run.dir={run_dir}", "wandb.enabled=false"]
+    print("$", " ".join(command), flush=True)
+    subprocess.run(command, cwd=ROOT, check=True)
+    report = json.loads((run_dir / "metrics.json").read_text())
+    from matgns.lit.checkpoints import file_sha256
+
+    record = {"checkpoint": str(ckpt), "sha256": file_sha256(ckpt), "step": step, "samples": step * batch_size,
+              "split": split, "command": " ".join(command[1:]), "summary": report["summary"],
+              "trajectories": report.get("trajectories")}  # fmt: skip
+    out.mkdir(parents=True, exist_ok=True)
+    target.write_text(json.dumps(record, indent=1, default=float) + "\n")
+    return target
+
+
+def points(out: Path, label: str = "step") -> dict[str, list[dict[str, Any]]]:
+    found: dict[str, list[dict[str, Any]]] = {}
+    for path in sorted(out.glob(f"{label}_*.json")):
+        record = json.loads(path.read_text())
+        found.setdefault(record["split"], []).append(record)
+    return {k: sorted(v, key=lambda r: r["samples"]) for k, v in found.items()}
+
+
+def _value(summary: dict, key: str) -> float:
+    value = summary.get(key)
+    return float("nan") if value is None else float(value)
+
+
+def _inside(record: dict[str, Any]) -> int:
+    """How many of the point's rollouts ran their full length inside the box."""
+    rollouts = record["trajectories"] or []
+    return int(sum(float(t.get("in_box", 0.0)) * float(t.get("full_length", 0.0)) for t in rollouts))
+
+
+def table(found: dict[str, list[dict[str, Any]]]) -> str:
+    head = ["split", "step", "samples", "x 88K", "in the box, full length", "rollout MSE (m^2)", "frozen / GNS",
+            "constant velocity / GNS", *[label for _, label, _ in BAR],
+            "deposit-length error, median of those that reached the end (n)"]  # fmt: skip
+    lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
+    for split, records in found.items():
+        for r in records:
+            s = r["summary"]
+            inside = _inside(r)
+            cells = [split, f"{r['step']:,}", f"{r['samples']:,}", f"{r['samples'] / SHIPPED_SAMPLES:.2g}",
+                     f"{inside:.0f} of {len(r['trajectories'] or [])}", f"{_value(s, 'rollout_mse'):.3g}",
+                     f"{_value(s, 'frozen_mse_over_gns'):.3g}", f"{_value(s, 'constant_velocity_mse_over_gns'):.3g}"]
+            cells += [f"{100 * _value(s, key):.1f} %" for key, _, _ in BAR]
+            reached = [float(t["deposit_length_error"]) for t in r["trajectories"] or []
+                       if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+            cells.append(f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)")
+            lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def plot(found: dict[str, list[dict[str, Any]]], path: Path) -> Path:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11, 3.8), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_in, ax_dep, ax_mse = fig.subplots(1, 3)
+    for k, (split, records) in enumerate(found.items()):
+        x = [r["samples"] for r in records]
+        color = f"C{k}"
+        share = [_inside(r) / max(1, len(r["trajectories"] or [])) for r in records]
+        ax_in.plot(x, share, "o-", color=color, label=split)
+        for key, label, _ in BAR[:2]:
+            ax_dep.plot(x, [100 * _value(r["summary"], key) for r in records], "o-" if "median" in key else "s--",
+                        color=color, label=f"{split}: {label.split(', ')[1]}")  # fmt: skip
+        ax_mse.plot(x, [_value(r["summary"], "rollout_mse") for r in records], "o-", color=color, label=split)
+    ax_dep.axhline(5, color="grey", lw=0.8)
+    ax_dep.axhline(10, color="grey", lw=0.8, ls="--")
+    for ax, title, ylabel in ((ax_in, "rollouts inside the box, full length", "share"),
+                              (ax_dep, "deposit-length error (NaN: a rollout left the box)", "% of L_MPM"),
+                              (ax_mse, "rollout MSE (reached steps)", "m^2")):  # fmt: skip
+        ax.set(xscale="log", xlabel="training samples", title=title, ylabel=ylabel)
+        ax.axvline(SHIPPED_SAMPLES, color="black", lw=0.6, ls=":")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    ax_mse.set_yscale("log")
+    fig.savefig(path, dpi=120)
+    return path
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    e = sub.add_parser("evaluate", help="evaluate checkpoints on the bar's splits")
+    e.add_argument("checkpoints", nargs="+", type=Path)
+    e.add_argument("--split", action="append", choices=list(SPLITS), help="default: test and shapes")
+    e.add_argument("--out", type=Path, default=OUT)
+    e.add_argument("--label", default="step", help="file-name prefix (default: step)")
+    e.add_argument("--batch-size", type=int, default=8, help="graphs per training step (the long run: 8)")
+    p = sub.add_parser("plot", help="curve.png and curve.md from the evaluated points")
+    p.add_argument("--out", type=Path, default=OUT)
+    p.add_argument("--label", default="step")
+    args = parser.parse_args()
+    if args.command == "evaluate":
+        if args.batch_size < 1:
+            parser.error(f"--batch-size={args.batch_size}: want >= 1")
+        for ckpt in args.checkpoints:
+            if not ckpt.is_file():
+                parser.error(f"{ckpt}: no such checkpoint")
+        for ckpt in args.checkpoints:
+            for split in args.split or ["test", "shapes"]:
+                print(evaluate(ckpt, split, args.out, args.batch_size, args.label))
+        return 0
+    found = points(args.out, args.label)
+    if not found:
+        print(f"no points under {args.out}: run `evaluate` first", file=sys.stderr)
+        return 1
+    text = table(found)
+    (args.out / "curve.md").write_text("# Accuracy against training samples (`python benchmarks/pretrain_curve.py "
+                                       "plot`)\n\n" + text)  # fmt: skip
+    print(text)
+    print(plot(found, args.out / "curve.png"))
+    return 0 if all(math.isfinite(r["samples"]) for v in found.values() for r in v) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

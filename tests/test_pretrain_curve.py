@@ -1,0 +1,37 @@
+"""benchmarks/pretrain_curve.py: the accuracy-against-samples table and figure read the evaluated points."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location("pretrain_curve", ROOT / "benchmarks" / "pretrain_curve.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _record(step, errors, in_box):
+    rollouts = [{"in_box": float(b), "full_length": 1.0, "deposit_length_error": e} for e, b in zip(errors, in_box)]
+    summary = {"rollout_mse": 1e-4 * 1000 / step, "frozen_mse_over_gns": 10.0, "constant_velocity_mse_over_gns": 3.0,
+               "deposit_length_error_median": float("nan"), "deposit_length_error_worst": float("nan"),
+               "deposit_height_error_median": float("nan")}  # fmt: skip
+    return {"step": step, "samples": 8 * step, "split": "valid", "summary": summary, "trajectories": rollouts}
+
+
+def test_points_are_ordered_by_samples_and_the_table_counts_rollouts_inside_the_box(tmp_path):
+    curve = _script()
+    (tmp_path / "long_011000_valid.json").write_text(json.dumps(_record(11000, [0.04, 0.06, None], [1, 1, 0])))
+    (tmp_path / "long_005500_valid.json").write_text(json.dumps(_record(5500, [0.2, None, None], [1, 0, 0])))
+    found = curve.points(tmp_path, "long")
+    assert [r["step"] for r in found["valid"]] == [5500, 11000]
+    text = curve.table(found)
+    rows = [line for line in text.splitlines() if line.startswith("| valid")]
+    assert "| 44,000 | 0.5 | 1 of 3 |" in rows[0] and "| 20.0 % (1) |" in rows[0]
+    assert "| 88,000 | 1 | 2 of 3 |" in rows[1] and "| 5.0 % (2) |" in rows[1]
+    assert curve.plot(found, tmp_path / "curve.png").stat().st_size > 10_000
