@@ -38,6 +38,10 @@ material: null
 target_index: 0
 target_file: null
 allow_pickle: false      # reference .npz files store pickled tuples (see the README)
+# The target as a measurement (m): Gaussian noise of this std added to its particles after the 6 input frames
+# (seeded by `seed`). 0: the stored trajectory exactly. A target from another MPM time step: generate the preset
+# again with e.g. `mpm.courant=0.25 dataset_dir=data/cohesion_cpu_courant0.25` and pass its test.h5 as target_file.
+target_noise_std: 0.0
 # Which of the checkpoint's material keys to invert (null: its only one; with several, the others are held at the
 # target's true values). forward=mpm: one of data.material_keys (the others stay as the target's planned material).
 parameter: null
@@ -46,7 +50,8 @@ prior: null
 priors:
   cohesion: [500.0, 1375.0]       # the paper's prior (source 500..1250 Pa, extrapolated 1375 Pa)
   friction_angle: [17.5, 42.5]    # the friction study's test range
-# mped (the paper's max pairwise distance, ill-posed: see inverse.md) | mean_distance | chamfer | runout_height
+# mped (the paper's max pairwise distance over all pairs, ill-posed: see inverse.md) | max_paired_distance (the
+# max over particle i against target particle i: 0 at agreement) | mean_distance | chamfer | runout_height
 objective: mped
 # Rollout steps after the 6 input frames; the objective compares frame 5 + horizon. null: the whole target.
 horizon: null
@@ -55,6 +60,9 @@ seed: 0
 bo:
   n_trials: 9              # the paper's budget
   startup_trials: 3        # random points before the GP (Optuna's default of 10 would be all random here)
+  # Bayesian optimisations from seed, seed + 1, ... (each its own random initial design): the estimate is the median
+  # of their estimates, each the best point its GP chose, reported apart from its initial design's best (issue 25)
+  seeds: 5
 gradient:
   optimizer: adam          # adam | lbfgs
   lr: null                 # null: adam 0.05, lbfgs 0.1 (steps in prior widths; L-BFGS: the first trial step)

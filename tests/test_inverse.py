@@ -22,7 +22,7 @@ from matgns.data.trajectory import KINEMATIC_TYPE, SAND_TYPE
 from matgns.lit import load_module
 from matgns.models.film import FiLMConfig, FiLMGNS
 from matgns.models.gns import GNS, GNSConfig
-from matgns.objectives import chamfer, make_objective, mean_distance, mped, runout_height
+from matgns.objectives import chamfer, make_objective, max_paired_distance, mean_distance, mped, runout_height
 from matgns.rollout import rollout
 from matgns.tasks.invert import load_target
 from matgns.workflows.inverse import (
@@ -50,6 +50,15 @@ def test_mped_is_the_largest_distance_over_all_pairs_and_not_zero_for_identical_
     assert float(mped(X, Y)) == pytest.approx(3.0)
     assert float(mped(X, X)) == pytest.approx(1.0)  # the cloud's diameter: MPED measures spread, not agreement
     assert float(mped(Y, Y)) == pytest.approx(math.sqrt(10.0))
+
+
+def test_max_paired_distance_is_the_worst_particle_against_its_own_target_and_zero_at_agreement():
+    """The reading of the paper's MPED that can reach its reported 5.8e-5 at the optimum (issue 25)."""
+    assert float(max_paired_distance(X, Y)) == pytest.approx(2.0)  # |x1 - y1| = 2 > |x0 - y0| = 1
+    assert float(max_paired_distance(X, X)) == 0.0
+    assert float(max_paired_distance(X, X + 5.8e-5)) == pytest.approx(5.8e-5 * math.sqrt(2), rel=1e-3)
+    with pytest.raises(ValueError, match="same particle count"):
+        max_paired_distance(X, Y[:1])
 
 
 def test_mean_distance_pairs_particle_i_with_particle_i():
@@ -83,7 +92,8 @@ def test_objectives_refuse_clouds_they_cannot_compare():
         chamfer(X, torch.zeros(2, 3))
     with pytest.raises(ValueError, match="particles >= 1"):
         mped(X[:0], Y)
-    with pytest.raises(ValueError, match="objective='mse'; allowed: mped, mean_distance, chamfer, runout_height"):
+    with pytest.raises(ValueError, match="objective='mse'; allowed: mped, max_paired_distance, mean_distance, "
+                                         "chamfer, runout_height"):
         make_objective("mse")
 
 
@@ -138,10 +148,65 @@ def test_bayesian_optimisation_finds_a_planted_minimum_within_its_budget():
     result = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)
     assert result["evaluations"] == 12 and len(calls) == result["rollouts"] <= 12 and result["failed_evaluations"] == 0
     assert len(set(calls)) == len(calls)  # a value proposed twice is not rolled out twice
-    assert abs(result["estimate"] - planted) < 0.01
-    assert result["trace"][-1]["best_value"] == result["estimate"]
+    assert abs(result["estimate"] - planted) < 0.01 and result["chosen_by"] == "gp"
+    assert result["trace"][-1]["best_value"] == result["best_overall"]["value"]
+    first = min(result["trace"][:3], key=lambda t: t["loss"])  # the 3 random points, reported apart
+    assert result["initial_best"] == {"value": first["value"], "loss": first["loss"]}
     again = bayesian_optimize(fn, 0.0, 2.0, n_trials=12, seed=0, startup_trials=3)
     assert [t["value"] for t in again["trace"]] == [t["value"] for t in result["trace"]]  # seeded
+
+
+def test_the_estimate_is_what_the_gp_chose_not_a_lucky_initial_point():
+    """Issue 25: the MPM + mean-distance "0.07 %" was the second random start, not a point the GP chose. A loss
+    whose minimum a random start happens to hit stays the initial design's best; the estimate is the GP's."""
+    def fn(v: float) -> float:
+        return (v - 0.5) ** 2
+
+    probe = bayesian_optimize(fn, 0.0, 2.0, n_trials=3, seed=0, startup_trials=3)  # all random: where they land
+    target = probe["trace"][1]["value"]  # plant the minimum on the second random start
+
+    result = bayesian_optimize(lambda v: abs(v - target), 0.0, 2.0, n_trials=5, seed=0, startup_trials=3)
+    assert result["initial_best"]["value"] == target and result["initial_best"]["loss"] == 0.0
+    assert result["chosen_by"] == "gp" and result["estimate"] in [t["value"] for t in result["trace"][3:]]
+    assert result["best_overall"]["value"] == target
+    assert probe["chosen_by"] == "initial design" and probe["estimate"] == probe["best_overall"]["value"]
+
+
+def test_bayesian_seeds_report_the_median_estimate_and_every_seed():
+    from matgns.workflows.inverse import bayesian_seeds
+
+    calls = []
+
+    def fn(v: float) -> float:
+        calls.append(v)
+        return (v - 0.731) ** 2
+
+    result = bayesian_seeds(fn, 0.0, 2.0, seeds=[0, 1, 2, 3, 4], true_value=0.731, n_trials=8, startup_trials=3)
+    estimates = sorted(r["estimate"] for r in result["per_seed"])
+    assert [r["seed"] for r in result["per_seed"]] == [0, 1, 2, 3, 4]
+    assert result["estimate"] == estimates[2] and result["estimate_range"] == [estimates[0], estimates[-1]]
+    assert result["rel_error"] == pytest.approx(abs(estimates[2] - 0.731) / 0.731)
+    assert len(calls) == result["rollouts"]  # the median is an evaluated point: no extra rollout
+    assert len({r["initial_best"]["value"] for r in result["per_seed"]}) == 5  # each seed its own random start
+    with pytest.raises(ValueError, match="at least one seed"):
+        bayesian_seeds(fn, 0.0, 2.0, seeds=[])
+
+
+def test_a_noisy_target_keeps_its_input_frames_and_walls_and_is_seeded():
+    from matgns.workflows.inverse import INPUT_FRAMES, observe
+
+    positions = torch.rand(20, 10, 2, dtype=torch.float64)
+    types = torch.full((10,), 5)
+    types[-2:] = KINEMATIC_TYPE
+    noisy = observe(positions, types, 1e-3, seed=7)
+    torch.testing.assert_close(noisy[:INPUT_FRAMES], positions[:INPUT_FRAMES], rtol=0, atol=0)
+    torch.testing.assert_close(noisy[:, -2:], positions[:, -2:], rtol=0, atol=0)  # kinematic particles exact
+    diff = (noisy - positions)[INPUT_FRAMES:, :-2]
+    assert float(diff.std()) == pytest.approx(1e-3, rel=0.15) and abs(float(diff.mean())) < 3e-4
+    torch.testing.assert_close(observe(positions, types, 1e-3, seed=7), noisy, rtol=0, atol=0)
+    assert observe(positions, types, 0.0) is positions
+    with pytest.raises(ValueError, match="target_noise_std=-1.0: want >= 0 m"):
+        observe(positions, types, -1.0)
 
 
 def test_bayesian_optimisation_counts_non_finite_rollouts_as_failed_trials():
@@ -278,9 +343,12 @@ def compose_train(tmp: Path, *overrides: str):
 
 
 def compose_invert(data_dir: Path, out: Path, *overrides: str):
+    # one BO seed unless a test asks for more: the end-to-end tests check the plumbing (bayesian_seeds is tested
+    # on its own), and forward=mpm counts its simulations
+    seeds = [] if any(o.startswith("bo.seeds=") for o in overrides) else ["bo.seeds=1"]
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        return compose("invert", overrides=["experiment=smoke", f"paths.data_dir={data_dir}",
-                                            f"paths.output_dir={out}", "progress=false", *overrides])  # fmt: skip
+        return compose("invert", overrides=["experiment=smoke", f"paths.data_dir={data_dir}", f"paths.output_dir={out}",
+                                            "progress=false", *seeds, *overrides])  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -314,11 +382,16 @@ def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path
     assert target["true_value"] == 1125.0 and target["horizon"] == 15 and target["final_frame"] == 20
     mean, std = report["parameter"]["normalization"]
     assert target["true_kappa"] == pytest.approx((1.125 - mean) / std)
-    for method, evaluations in (("bo", 3), ("gradient", 2)):
-        r = report[method]
-        assert r["evaluations"] == evaluations == len(r["trace"])
-        best = min(r["trace"], key=lambda t: t["loss"])  # the estimate is the evaluated value with the lowest loss
-        assert r["estimate"] == best["value"] and r["loss"] == best["loss"]
+    grad = report["gradient"]
+    assert grad["evaluations"] == 2 == len(grad["trace"])
+    best = min(grad["trace"], key=lambda t: t["loss"])  # the estimate is the evaluated value with the lowest loss
+    assert grad["estimate"] == best["value"] and grad["loss"] == best["loss"]
+    bo = report["bo"]  # 5 seeds by default (conf/invert.yaml): the median of the GP's choices, each seed's beside
+    assert bo["evaluations"] == 3 == len(bo["trace"]) and bo["seeds"] == [0, 1, 2, 3, 4]
+    chosen = sorted(r["estimate"] for r in bo["per_seed"])
+    assert bo["estimate"] == chosen[2] and all(r["chosen_by"] == "gp" for r in bo["per_seed"])
+    assert "Bayesian optimisation per seed (3 trials each" in (out / "inverse.md").read_text()
+    for r in (grad, bo):
         assert r["abs_error"] == pytest.approx(abs(r["estimate"] - 1125.0))
         assert r["rel_error"] == pytest.approx(r["abs_error"] / 1125.0) and r["wall_time_s"] > 0
     first, second = report["gradient"]["trace"]
@@ -346,7 +419,7 @@ def test_invert_script_writes_both_methods_table_and_plots(checkpoints, tmp_path
     assert float(loss) == pytest.approx(first["loss"], rel=1e-6)
     assert float(value.grad) == pytest.approx(first["grad"], rel=1e-4) and float(value.grad) != 0.0
     assert all(len(v) == 3 for v in report["landscape"]["losses"].values())
-    assert set(report["at_truth"]) == {"mped", "mean_distance", "chamfer", "runout_height"}
+    assert set(report["at_truth"]) == {"mped", "max_paired_distance", "mean_distance", "chamfer", "runout_height"}
     assert any("MPED" in note for note in report["notes"])
     md = (out / "inverse.md").read_text()
     assert "| Bayesian optimisation (GP) |" in md and "| gradient (adam, lr 0.05) |" in md and "| true value |" in md

@@ -111,8 +111,10 @@ def test_invert_with_the_mpm_forward_writes_the_report(tiny_data, tmp_path, capl
     saved = json.loads((tmp_path / "inverse.json").read_text())
     assert saved["forward"] == report["forward"] == "mpm" and saved["checkpoint"] is None
     bo = saved["bo"]
-    assert bo["evaluations"] == 3 == len(bo["trace"])  # (the estimate is the best trial: asserted next)
-    assert bo["estimate"] == min(bo["trace"], key=lambda t: t["loss"])["value"]
+    assert bo["evaluations"] == 3 == len(bo["trace"]) and bo["seeds"] == [0]  # one seed (compose_invert)
+    # the estimate is the best point the GP chose (trial 3), not the initial design's best (trials 1-2)
+    assert bo["estimate"] == bo["trace"][2]["value"] and bo["per_seed"][0]["chosen_by"] == "gp"
+    assert bo["per_seed"][0]["initial_best"]["value"] in (bo["trace"][0]["value"], bo["trace"][1]["value"])
     assert all(t["wall_time_s"] > 0 for t in bo["trace"] if not t["cached"])
     assert saved["at_truth"]["mean_distance"] == 0.0 and saved["mpm"]["max_deviation_at_truth_m"] == 0.0
     runs = saved["mpm"]["simulations"]

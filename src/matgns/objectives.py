@@ -1,8 +1,8 @@
 """Distances between a rolled-out and a target particle cloud at one frame, as torch functions (gradients flow).
 
 Each takes ``predicted`` [N, D] and ``target`` [M, D] (kinematic particles already removed) and returns a
-scalar tensor. Only ``mean_distance`` needs the same particles in the same order (N == M); the others compare
-the clouds as sets.
+scalar tensor. ``mean_distance`` and ``max_paired_distance`` need the same particles in the same order (N == M);
+the others compare the clouds as sets.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import torch
 # exact to rounding, at the same O(N M) memory.
 CDIST_MODE = "donot_use_mm_for_euclid_dist"
 
-OBJECTIVES = ("mped", "mean_distance", "chamfer", "runout_height")
+OBJECTIVES = ("mped", "max_paired_distance", "mean_distance", "chamfer", "runout_height")
 Objective = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
 
@@ -42,6 +42,15 @@ def mped(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """
     _check_clouds("mped", predicted, target)
     return torch.cdist(predicted, target, compute_mode=CDIST_MODE).max()
+
+
+def max_paired_distance(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """max over particles of |x_i - y_i| (m): the paper's "maximum pairwise Euclidean distance" read as pairs of
+    the same particle, not all pairs. Why it is here: the paper reports MPED = 5.81e-5 at its optimum, far below
+    any deposit's diameter, which the all-pairs max (``mped``) can never reach; this reading is 0 when the clouds
+    agree. Its gradient reaches the single worst particle."""
+    _check_clouds("max_paired_distance", predicted, target, same_count=True)
+    return (predicted - target).norm(dim=-1).max()
 
 
 def mean_distance(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
@@ -84,6 +93,8 @@ def make_objective(name: str, initial: torch.Tensor | None = None) -> Objective:
         raise ValueError(f"objective={name!r}; allowed: {', '.join(OBJECTIVES)}")
     if name == "mped":
         return mped
+    if name == "max_paired_distance":
+        return max_paired_distance
     if name == "mean_distance":
         return mean_distance
     if name == "chamfer":

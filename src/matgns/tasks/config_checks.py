@@ -737,6 +737,17 @@ def check_invert_settings(cfg: DictConfig) -> None:
         raise ValueError(f"horizon={cfg.horizon} must be >= 1 rollout steps (or null: the whole target)")
     if int(cfg.bo.n_trials) < 1 or int(cfg.bo.startup_trials) < 0:
         raise ValueError(f"bo.n_trials={cfg.bo.n_trials} must be >= 1, bo.startup_trials={cfg.bo.startup_trials} >= 0")
+    noise = cfg.get("target_noise_std") or 0.0
+    if isinstance(noise, bool) or not isinstance(noise, (int, float)) or not noise >= 0:
+        raise ValueError(f"target_noise_std={noise!r} must be a number >= 0 (m; 0: the stored target exactly)")
+    seeds = cfg.bo.get("seeds", 1)
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
+        raise ValueError(f"bo.seeds={seeds!r} must be an integer >= 1 (Bayesian optimisations from seed, seed + 1, "
+                         f"...; 5 for a result that does not rest on one random start)")  # fmt: skip
+    if int(cfg.bo.startup_trials) >= int(cfg.bo.n_trials):
+        log.warning("bo.startup_trials=%s >= bo.n_trials=%s: every trial is random and the Gaussian process "
+                    "chooses no point; the estimate is the random design's best", cfg.bo.startup_trials,
+                    cfg.bo.n_trials)  # fmt: skip
     if cfg.gradient.optimizer not in inverse.OPTIMIZERS:
         raise ValueError(f"gradient.optimizer={cfg.gradient.optimizer!r}; allowed: {', '.join(inverse.OPTIMIZERS)}")
     if int(cfg.gradient.steps) < 1 or (cfg.gradient.lr is not None and not float(cfg.gradient.lr) > 0):

@@ -27,7 +27,7 @@ from matgns.workflows.inverse import (
     MPMInverseProblem,
     Parameter,
     TargetObjective,
-    bayesian_optimize,
+    bayesian_seeds,
     check_model,
     check_prior,
     gradient_optimize,
@@ -35,6 +35,7 @@ from matgns.workflows.inverse import (
     make_parameter,
     mpm_forward,
     mpm_parameter,
+    observe,
     report_markdown,
     report_notes,
     with_errors,
@@ -71,6 +72,7 @@ def _parameter_record(parameter: Parameter, low: float, high: float, normalizati
 def _target_record(target: dict[str, Any], problem: TargetObjective, true_value: float | None,
                    true_kappa: float | None) -> dict:  # fmt: skip
     return {"name": target["name"], "source": target["source"], "true_value": true_value, "true_kappa": true_kappa,
+            "noise_std": target.get("noise_std", 0.0),
             "frames": int(problem.positions.shape[0]), "particles": int(problem.positions.shape[1]),
             "horizon": problem.steps, "final_frame": problem.final_frame}  # fmt: skip
 
@@ -151,9 +153,10 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
              parameter.material_key, parameter.unit, report["target"]["name"], low, high, cfg.objective,
              problem.steps, report["forward"])  # fmt: skip
     if "bo" in cfg.methods:
-        bo = bayesian_optimize(problem.evaluate, low, high, n_trials=int(cfg.bo.n_trials), seed=int(cfg.seed),
-                               startup_trials=int(cfg.bo.startup_trials), progress=progress)  # fmt: skip
-        report["bo"] = with_errors(bo | {"seconds_per_evaluation": bo["wall_time_s"] / bo["rollouts"]}, true_value)
+        seeds = [int(cfg.seed) + k for k in range(int(cfg.bo.get("seeds", 1)))]
+        report["bo"] = bayesian_seeds(problem.evaluate, low, high, seeds=seeds, true_value=true_value,
+                                      n_trials=int(cfg.bo.n_trials), startup_trials=int(cfg.bo.startup_trials),
+                                      progress=progress)  # fmt: skip
     if "gradient" in cfg.methods:  # check_settings refuses it with forward=mpm
         g = cfg.gradient
         grad = gradient_optimize(problem.loss, low, high, init=None if g.init is None else float(g.init),
@@ -189,7 +192,16 @@ def run_invert(cfg: DictConfig) -> dict[str, Any]:
 
 def load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | None) -> dict[str, Any]:
     """The target trajectory: ``target_file`` (a matgns .h5 split or a reference / plain .npz) or trajectory
-    ``target_index`` of ``split`` of the dataset, restricted to ``material=`` values."""
+    ``target_index`` of ``split`` of the dataset, restricted to ``material=`` values; with ``target_noise_std``
+    > 0 as a noisy measurement (``inverse.observe``)."""
+    target = _load_target(cfg, material, feature)
+    noise = float(cfg.get("target_noise_std") or 0.0)
+    target["positions"] = observe(target["positions"], target["particle_type"], noise, int(cfg.seed))
+    target["noise_std"] = noise
+    return target
+
+
+def _load_target(cfg: DictConfig, material: Mapping[str, Any], feature: str | None) -> dict[str, Any]:
     index = int(cfg.target_index)
     if index < 0:
         raise ValueError(f"target_index={index} must be >= 0")

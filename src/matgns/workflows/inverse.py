@@ -162,6 +162,22 @@ def check_prior(prior: Sequence[float], parameter: Parameter) -> tuple[float, fl
 # --------------------------------------------------------------------------------------------- checks
 
 
+def observe(positions: torch.Tensor, particle_type: torch.Tensor, noise_std: float, seed: int = 0) -> torch.Tensor:
+    """The target as a noisy measurement: N(0, noise_std^2) (m) added to every coordinate of the non-kinematic
+    particles in the frames after the ``INPUT_FRAMES`` a rollout starts from (the initial state stays known), from
+    a generator seeded by ``seed``. Why: a target the forward model made itself, exactly, is an inverse crime; a
+    measured deposit never is (issue 25)."""
+    if not noise_std >= 0.0:
+        raise ValueError(f"target_noise_std={noise_std}: want >= 0 m")
+    if noise_std == 0.0:
+        return positions
+    generator = torch.Generator().manual_seed(int(seed))
+    noise = torch.randn(positions.shape, generator=generator, dtype=torch.float64).to(positions.dtype) * noise_std
+    noise[:INPUT_FRAMES] = 0.0
+    noise[:, particle_type == KINEMATIC_TYPE] = 0.0
+    return positions + noise
+
+
 def check_model(model: torch.nn.Module) -> str:
     """``film`` or ``baseline``: the conditioned models the inversion can drive; otherwise a clear error."""
     if isinstance(model, FiLMGNS):
@@ -543,6 +559,11 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
     ``startup_trials`` random points first (Optuna's default, 10, would spend the paper's whole budget of 9
     on random search). A non-finite loss is told as a failed trial (the GP ignores it) and counted. A value
     proposed again reuses its loss (``rollouts`` counts the distinct ones; ``evaluations`` the trials).
+
+    The estimate is the best point the Gaussian process chose (``chosen_by``: gp), reported apart from the best
+    of the random initial design (``initial_best``): with a 1-D prior and a handful of trials a lucky random draw
+    can land near the truth, and that is not the optimiser's doing (issue 25). Only when every trial was random
+    (``startup_trials >= n_trials``) is the estimate the initial design's best (``chosen_by``: initial design).
     """
     import optuna
 
@@ -581,9 +602,39 @@ def bayesian_optimize(fn: Callable[[float], float], low: float, high: float, *, 
     good = [t for t in trace if t["finite"]]
     if not good:
         raise RuntimeError(f"every one of the {n_trials} Bayesian-optimisation rollouts gave a non-finite loss")
-    best = min(good, key=lambda t: t["loss"])
-    return {"estimate": best["value"], "loss": best["loss"], "evaluations": n_trials, "rollouts": len(cache),
-            "failed_evaluations": n_trials - len(good), "wall_time_s": wall, "trace": trace}  # fmt: skip
+    initial = [t for t in good if t["evaluation"] <= startup_trials]
+    chosen = [t for t in good if t["evaluation"] > startup_trials]
+    best = min(chosen or initial, key=lambda t: t["loss"])
+    first = min(initial, key=lambda t: t["loss"]) if initial else None
+    overall = min(good, key=lambda t: t["loss"])
+    return {"estimate": best["value"], "loss": best["loss"], "chosen_by": "gp" if chosen else "initial design",
+            "initial_best": None if first is None else {"value": first["value"], "loss": first["loss"]},
+            "best_overall": {"value": overall["value"], "loss": overall["loss"]}, "seed": seed,
+            "evaluations": n_trials, "rollouts": len(cache), "failed_evaluations": n_trials - len(good),
+            "wall_time_s": wall, "trace": trace}  # fmt: skip
+
+
+def bayesian_seeds(fn: Callable[[float], float], low: float, high: float, *, seeds: Sequence[int],
+                   true_value: float | None = None, **kwargs) -> dict[str, Any]:  # fmt: skip
+    """Bayesian optimisation repeated with each of ``seeds`` (its own initial design and GP draws): the estimate
+    is the (lower) median of the seeds' estimates, with each seed's estimate, initial-design best and error in
+    ``per_seed``. One seed's result is one draw of a random search start (issue 25: five seeds at least)."""
+    if not seeds:
+        raise ValueError("bo.seeds: want at least one seed")
+    runs = [with_errors(bayesian_optimize(fn, low, high, seed=int(k), **kwargs), true_value) for k in seeds]
+    estimates = [r["estimate"] for r in runs]
+    middle = sorted(runs, key=lambda r: r["estimate"])[(len(runs) - 1) // 2]  # the lower median: an evaluated point
+    median = float(middle["estimate"])
+    per_seed = [{k: r[k] for k in ("seed", "estimate", "loss", "chosen_by", "initial_best", "best_overall",
+                                   "abs_error", "rel_error", "failed_evaluations")} for r in runs]  # fmt: skip
+    wall = sum(r["wall_time_s"] for r in runs)
+    rollouts = sum(r["rollouts"] for r in runs)
+    out = {"estimate": median, "loss": middle["loss"], "chosen_by": "median of the seeds' GP choices",
+           "estimate_range": [min(estimates), max(estimates)], "seeds": [int(k) for k in seeds],
+           "per_seed": per_seed, "evaluations": runs[0]["evaluations"], "rollouts": rollouts,
+           "failed_evaluations": sum(r["failed_evaluations"] for r in runs), "wall_time_s": wall,
+           "seconds_per_evaluation": wall / max(1, rollouts), "trace": runs[0]["trace"]}  # fmt: skip
+    return with_errors(out, true_value)
 
 
 class _BudgetSpent(Exception):
@@ -712,7 +763,8 @@ def report_markdown(report: Mapping[str, Any]) -> str:
     else:
         model = f"- checkpoint: `{report['checkpoint']}` ({report['model']})"
     lines = [f"# Inverse problem: {p['material_key']} of `{t['name']}`", "", model,
-             f"- target: `{t['name']}` from {t['source']}; true value {_fmt(t['true_value'])} {unit}",
+             f"- target: `{t['name']}` from {t['source']}; true value {_fmt(t['true_value'])} {unit}"
+             + (f"; measured with N(0, {t['noise_std']:g} m) noise" if t.get("noise_std") else ""),
              f"- objective: `{report['objective']}` at frame {t['final_frame']} ({t['horizon']} rollout steps)",
              f"- prior: [{p['prior'][0]:g}, {p['prior'][1]:g}] {unit}", "",
              f"| method | estimate ({unit}) | abs. error ({unit}) | rel. error | loss | evaluations | wall time (s) |",
@@ -728,6 +780,18 @@ def report_markdown(report: Mapping[str, Any]) -> str:
         evals = f"{r['evaluations']}" + (f" ({rollouts} rollouts)" if rollouts != r["evaluations"] else "")
         lines.append(f"| {label} | {_fmt(r['estimate'])} | {_fmt(r['abs_error'])} | {_fmt(rel, '.2f')} % | "
                      f"{_fmt(r['loss'], '.6g')} | {evals} | {r['wall_time_s']:.1f} |")  # fmt: skip
+    bo = report.get("bo") or {}
+    if bo.get("per_seed"):
+        lines += ["", f"Bayesian optimisation per seed ({bo['evaluations']} trials each; the estimate is the best "
+                  f"point the GP chose, the initial design's best beside it):", "",
+                  f"| seed | estimate ({unit}) | rel. error | loss | initial design's best ({unit}) |",
+                  "|---:|---:|---:|---:|---:|"]  # fmt: skip
+        for r in bo["per_seed"]:
+            rel = None if r["rel_error"] is None else 100 * r["rel_error"]
+            first = r.get("initial_best") or {}
+            lines.append(f"| {r['seed']} | {_fmt(r['estimate'])}{'' if r['chosen_by'] == 'gp' else ' (random)'} | "
+                         f"{_fmt(rel, '.2f')} % | {_fmt(r['loss'], '.6g')} | {_fmt(first.get('value'))} |")  # fmt: skip
+        lines.append("")
     grid = report.get("landscape") or {}
     if grid.get("values"):
         losses = grid["losses"][report["objective"]]
@@ -754,7 +818,9 @@ def report_notes(report: Mapping[str, Any]) -> list[str]:
     if objective == "mped":
         notes.append("MPED (max over all pairs) measures how spread out the two clouds are together, not whether "
                      "they agree: identical clouds score their diameter, not 0. Read its estimates with the "
-                     "landscape plot; mean_distance or chamfer are well-posed alternatives.")  # fmt: skip
+                     "landscape plot; max_paired_distance (the same max over particle i against its own target "
+                     "i, 0 at agreement: a reading of the paper's formula whose optimum can be as small as its "
+                     "reported 5.8e-5), mean_distance or chamfer are well-posed alternatives.")  # fmt: skip
     for method in METHODS:
         r = report.get(method)
         if r is None:
@@ -805,7 +871,9 @@ def _figure(figsize: tuple[float, float], ncols: int, nrows: int = 1):
 def plot_landscape(report: Mapping[str, Any], path: Path) -> Path:
     """Each objective against the parameter on the grid; the true value, estimates and evaluated points."""
     grid, unit, objective = report["landscape"], report["parameter"]["unit"], report["objective"]
-    fig, axes = _figure((10, 7), 2, 2)
+    fig, axes = _figure((14, 7), 3, 2)
+    for ax in axes[len(OBJECTIVES):]:
+        ax.set_visible(False)
     true_value = report["target"]["true_value"]
     for ax, name in zip(axes, OBJECTIVES):
         ax.plot(grid["values"], grid["losses"][name], "o-", color="C7" if name != objective else "C0", ms=3)
