@@ -165,6 +165,26 @@ def test_adaptation_methods_train_only_their_parameters(trained, tmp_path, metho
         assert module.gns.film_config.blocks == 1
 
 
+def test_an_epoch_budget_trains_that_many_passes_over_the_samples(trained, tmp_path, caplog):
+    """model.epochs (the paper adapts for 25 epochs; issue 25's equal budgets): ceil(epochs x samples / batch)
+    optimiser steps, whatever model.max_steps says, and the decision logged."""
+    import logging
+    import math
+
+    _, pre = trained
+    cfg = compose_train(tmp_path, "model=finetune", "data=friction", f"model.pretrained={pre['last_checkpoint']}",
+                        "ablation.layers=1", "model.epochs=0.5", "final_check_steps=0")  # fmt: skip
+    with caplog.at_level(logging.INFO, logger="matgns"):
+        result = run_train(cfg)
+    (line,) = [r.getMessage() for r in caplog.records if r.getMessage().startswith("model.epochs=0.5")]
+    import re
+
+    samples, batch = map(int, re.search(r"over (\d+) training samples in steps of (\d+)", line).groups())
+    assert result["global_step"] == math.ceil(0.5 * samples / batch) != int(cfg.model.max_steps)
+    with pytest.raises(Exception, match=r"model.epochs=2 with model=baseline: .* allowed: model.epochs=null"):
+        run_train(compose_train(tmp_path / "b", "model=baseline", "data=friction", "model.epochs=2"))
+
+
 def test_film_conditions_on_a_vector_kappa(trained, tmp_path):
     """data=friction_cohesion: kappa = (norm tan phi, norm c), one conditioner for both; the backbone is frozen."""
     _, pre = trained

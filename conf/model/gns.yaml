@@ -3,6 +3,9 @@
 method: pretrain
 pretrained: null
 max_steps: ${scale.train.max_steps}
+# passes over the training samples instead of max_steps (null: max_steps; the paper adapts for 25 epochs): the
+# steps are logged (tasks/train.epoch_steps); a single-stage method only (not model=baseline)
+epochs: null
 batch_size: ${scale.train.batch_size}   # graphs per step (loader.batch_size)
 # torch.compile every interaction block (GNS.compile_blocks); scale=cpu: true
 compile: ${scale.compile}

@@ -398,6 +398,8 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     positive_int = (lambda v: v >= 1, ">= 1")
     check_key(cfg, "model.max_steps", *positive_int, integer=True)
     check_key(cfg, "trainer.max_steps", *positive_int, integer=True)
+    check_key(cfg, "model.epochs", lambda v: v > 0, "> 0 passes over the training samples (or null: model.max_steps)",
+              none_ok=True)  # fmt: skip
     check_key(cfg, "trainer.val_check_interval", lambda v: v > 0, "> 0 (steps, or a fraction of an epoch)",
               none_ok=True)  # fmt: skip
     check_key(cfg, "loader.batch_size", *positive_int, integer=True)
@@ -437,6 +439,9 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
     if cls.sees_material and not list(cfg.material_keys or []):
         raise ConfigError(f"model={method} needs material_keys=[...] (from the data preset: data=friction, "
                           f"data=cohesion or data=friction_cohesion; data={cfg.data.name} varies none)")  # fmt: skip
+    if cls.stages > 1 and cfg.model.get("epochs") is not None:
+        raise ConfigError(f"model.epochs={cfg.model.epochs} with model={method}: its stages take step budgets "
+                          "(model.max_steps, model.stage1.max_steps); allowed: model.epochs=null")  # fmt: skip
     if cls.stages > 1:  # a staged run (the baseline): its stages' budgets; it resumes only as a whole run
         check_key(cfg, "model.stage1.max_steps", *positive_int, integer=True)
         check_key(cfg, "model.stage1.patience", lambda v: v >= 0, ">= 0", integer=True)

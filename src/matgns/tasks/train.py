@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import logging
+import math
 from pathlib import Path
 
 import lightning as L
@@ -56,7 +57,8 @@ def run_train(cfg: DictConfig) -> dict:
             module.hparams["parent"] = parent_record(pretrained)  # provenance: in every checkpoint and the summary
             log.info("%s from %s (sha256 %s)", method, pretrained, module.hparams["parent"]["sha256"][:12])
         run_dir = Path(cfg.paths.output_dir)
-        summary = training.fit_stage(stages, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir))
+        summary = training.fit_stage(stages, module, datamodule, run_dir, resume=_resume_point(cfg, run_dir),
+                                     max_steps=epoch_steps(cfg, datamodule))  # fmt: skip
     if summary.get("global_rank", 0) != 0:  # DDP: the other ranks stop here; rank 0 checks and reports
         return summary
     if int(cfg.final_check_steps) > 0 and not summary["fast_dev_run"]:
@@ -74,6 +76,25 @@ def run_train(cfg: DictConfig) -> dict:
                                            f"run; final_check_steps=0 skips the check")  # fmt: skip
         log.warning("%s; final_check_required=false: the run still succeeds", text)
     return summary
+
+
+def epoch_steps(cfg: DictConfig, datamodule) -> int | None:
+    """``model.epochs`` as optimizer steps: ceil(epochs x training samples / (graphs per step x processes)), or
+    None (``model.max_steps`` holds). Why: the paper budgets adaptation in epochs (25), and a claim about data
+    (the early window, 12 columns) compares like with like only at equal passes over each set (issue 25)."""
+    epochs = cfg.model.get("epochs")
+    if epochs is None:
+        return None
+    samples = len(datamodule.train_dataset)
+    devices, nodes = cfg.trainer.get("devices", 1), cfg.trainer.get("num_nodes", 1)
+    if not all(isinstance(v, int) and v >= 1 for v in (devices, nodes)):
+        raise ValueError(f"model.epochs={epochs} with trainer.devices={devices}, trainer.num_nodes={nodes}: set both "
+                         "to numbers so that an epoch's steps are known")  # fmt: skip
+    per_step = int(datamodule.batch_size) * devices * nodes
+    steps = max(1, math.ceil(float(epochs) * samples / per_step))
+    log.info("model.epochs=%g: %g passes over %d training samples in steps of %d = %d steps (model.max_steps=%s "
+             "not used)", float(epochs), float(epochs), samples, per_step, steps, cfg.model.max_steps)  # fmt: skip
+    return steps
 
 
 def describe_run(cfg: DictConfig) -> str:
