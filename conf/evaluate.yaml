@@ -22,7 +22,7 @@ material: null          # only these values of the varied material key (e.g. mat
 max_frames: null        # truncate trajectories (null: whole trajectories)
 render_count: 2         # side-by-side GIFs (ground truth vs GNS) for the first trajectories
 save_pkl: false         # also the reference rollout pickles (initial_positions, predicted_rollout, ...)
-one_step_frames: 32
+one_step_frames: 32      # evenly spaced frames of the one-step error (null: every frame)
 # Clamp predicted positions into the box after every step (a wall the model did not learn). Off: a model that
 # leaves the box is seen to; README "A usable cpu-scale GNS" reports both.
 wall_projection: false

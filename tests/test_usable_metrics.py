@@ -177,3 +177,23 @@ def test_evaluation_mse_of_a_stopped_rollout_covers_the_whole_horizon():
     expected = (np.sum((0.01 * steps) ** 2 / 2) + (60 - n) * last_gap) / (60 - length)
     assert row["rollout_mse"] == pytest.approx(expected, rel=1e-5)
     assert row["rollout_mse"] > 2 * reached
+
+
+def test_the_one_step_error_over_every_frame_is_the_mean_of_each_frames_error():
+    """one_step_frames=None: every frame (the paper's test loss), where 4 sampled frames give their own mean."""
+    from matgns.models import GNS, GNSConfig
+    from matgns.workflows.evaluation import one_step_errors
+
+    torch.manual_seed(0)
+    meta = {"dim": 2, "bounds": [[0.0, 1.0], [0.0, 1.0]], "vel_mean": [0.0, 0.0], "vel_std": [3e-4, 3e-4],
+            "acc_mean": [0.0, 0.0], "acc_std": [1e-4, 1e-4]}  # fmt: skip
+    model = GNS(GNSConfig(latent_dim=8, hidden_dim=8, num_message_passing=1, connectivity_radius=0.1, noise_std=0.0),
+                meta).eval()  # fmt: skip
+    positions = 0.3 + 0.4 * torch.rand(1, 12, 2) + torch.cumsum(1e-3 * torch.randn(14, 12, 2), dim=0)
+    types = torch.full((12,), 5)
+    every = one_step_errors(model, positions, types, None, None)
+    # frame t alone: the 6 frames before it and itself
+    each = [one_step_errors(model, positions[t - 6 : t + 1], types, None, 1)["one_step_acc_mse"] for t in range(6, 14)]
+    assert every["one_step_acc_mse"] == pytest.approx(float(np.mean(each)), rel=1e-6)
+    sampled = one_step_errors(model, positions, types, None, 4)["one_step_acc_mse"]
+    assert sampled != pytest.approx(every["one_step_acc_mse"], rel=1e-9)

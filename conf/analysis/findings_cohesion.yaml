@@ -11,7 +11,7 @@ study_methods: {}
 split: test
 per_material: null   # every test column of a material (15; issue 25: 3 of 15 made the quartiles an interpolation)
 max_frames: null
-one_step_frames: 16
+one_step_frames: null   # every frame: the paper's test loss (16 sampled frames can be dominated by one impact)
 horizon: 95               # a whole cpu-scale trajectory: 100 frames, 6 of them inputs (paper scale: set it)
 qualitative_material: null
 times: [0.5, 1.0, 2.0, 3.0]

@@ -16,7 +16,7 @@ study_methods:
 split: test
 per_material: 3          # test trajectories per material (null: all 15; 3 keeps a cpu-scale run to minutes)
 max_frames: null         # truncate rollouts (null: whole trajectories)
-one_step_frames: 16
+one_step_frames: 16      # frames of the one-step error per trajectory (null: every frame, the paper's test loss)
 horizon: 100             # rollout_mse_first: the MSE over the first steps every compared rollout must reach
 qualitative_material: null   # the trajectory of the qualitative figure (null: the first extrapolated one)
 times: [0.5, 1.0, 2.0, 3.0]  # t / tau_c of its panels

@@ -144,7 +144,7 @@ def run_materials(cfg: DictConfig) -> dict:
     result = analyses.run_materials(
         resolved, _checkpoints(cfg, rollout_max_frames=a.get("max_frames")), plain(cfg.data),
         Path(cfg.paths.output_dir), split=str(a.split), per_material=a.get("per_material"),
-        one_step_frames=int(a.one_step_frames), horizon=int(a.horizon),
+        one_step_frames=None if a.one_step_frames is None else int(a.one_step_frames), horizon=int(a.horizon),
         wall_projection=bool(a.get("wall_projection", False)), times=list(a.times),
         qualitative_material=plain(a.get("qualitative_material")),
         naive_baselines=bool(a.get("naive_baselines", True)), progress=bool(cfg.get("progress", True)))  # fmt: skip

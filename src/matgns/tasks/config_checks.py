@@ -648,7 +648,7 @@ def _evaluate(cfg: DictConfig) -> None:
     check_key(cfg, "max_frames", lambda v: v >= 7, ">= 7 (6 input frames + 1), or null", integer=True,
                  none_ok=True)  # fmt: skip
     check_key(cfg, "render_count", lambda v: v >= 0, ">= 0", integer=True)
-    check_key(cfg, "one_step_frames", lambda v: v >= 1, ">= 1", integer=True)
+    check_key(cfg, "one_step_frames", lambda v: v >= 1, ">= 1, or null (every frame)", integer=True, none_ok=True)
     if not isinstance(cfg.get("wall_projection", False), bool):
         raise ConfigError(f"wall_projection={cfg.wall_projection!r}; allowed: true or false")
     if str(cfg.get("precision", "32")) not in PRECISIONS:
@@ -706,6 +706,8 @@ def _analyze(cfg: DictConfig) -> None:
     split = str(cfg.analysis.get("split", "test"))
     if split not in SPLITS:
         raise ConfigError(f"analysis.split={split!r}; allowed: {', '.join(SPLITS)}")
+    check_key(cfg, "analysis.one_step_frames", lambda v: v >= 1, ">= 1, or null (every frame)", integer=True,
+              none_ok=True)  # fmt: skip
     for key in ("wall_projection", "naive_baselines"):
         if not isinstance(cfg.analysis.get(key, False), bool):
             raise ConfigError(f"analysis.{key}={cfg.analysis[key]!r}; allowed: true or false")

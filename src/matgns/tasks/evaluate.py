@@ -44,7 +44,8 @@ def run_evaluate(cfg: DictConfig) -> dict:
     device = next(module.parameters()).device.type
     with torch.autocast(device, dtype=torch.bfloat16, enabled=str(cfg.get("precision", "32")) == "bf16"):
         report = evaluate_split(module.gns, dataset, out, render_count=int(cfg.render_count),
-                                save_pkl=bool(cfg.save_pkl), one_step_frames=int(cfg.one_step_frames),
+                                save_pkl=bool(cfg.save_pkl),
+                                one_step_frames=None if cfg.one_step_frames is None else int(cfg.one_step_frames),
                                 wall_projection=bool(cfg.wall_projection))  # fmt: skip
     s = report["summary"]
     print(f"checkpoint {ckpt}\n{cfg.split}: {len(report['trajectories'])} trajectories, "

@@ -71,9 +71,9 @@ def seed_paths(spec: Any, value: Any = None) -> list[str]:
 
 
 def run_materials(resolved: Mapping[str, Any], loader: Checkpoints, data: Mapping[str, Any], out: Path, *,
-                  split: str, per_material: int | None, one_step_frames: int, horizon: int, wall_projection: bool,
-                  times: Sequence[float], qualitative_material: Any = None, naive_baselines: bool = True,
-                  progress: bool = True) -> dict:  # fmt: skip
+                  split: str, per_material: int | None, one_step_frames: int | None, horizon: int,
+                  wall_projection: bool, times: Sequence[float], qualitative_material: Any = None,
+                  naive_baselines: bool = True, progress: bool = True) -> dict:  # fmt: skip
     """Roll every method (label -> checkpoint, a list of seeds' checkpoints, or {material key: either}) out on
     the split's trajectories of its material, and the naive simulators beside them (``naive_baselines``); write
     the per-material table, box plots and energy curves into ``out``."""
@@ -106,7 +106,7 @@ def run_materials(resolved: Mapping[str, Any], loader: Checkpoints, data: Mappin
         item = loader.dataset(module, split, per_material)[t["index"]]
         row = {"method": label, "seed": seed, "trajectory": t["name"], "material": t["value"],
                "category": t["category"]}  # fmt: skip
-        rows.append(row | evaluate_trajectory(module.gns, item, int(one_step_frames), int(horizon),
+        rows.append(row | evaluate_trajectory(module.gns, item, one_step_frames, int(horizon),
                                               bool(wall_projection)))  # fmt: skip
     if naive_baselines:
         length = first_module.gns.config.input_sequence_length

@@ -136,9 +136,11 @@ def bar_summary(table: Sequence[Mapping[str, Any]]) -> dict[str, float]:
 
 
 def one_step_errors(model, positions: torch.Tensor, particle_type: torch.Tensor, material: torch.Tensor | None,
-                    frames: int = 32) -> dict[str, float]:  # fmt: skip
-    """Teacher-forced one-step normalised-acceleration and position MSE on evenly spaced frames."""
+                    frames: int | None = 32) -> dict[str, float]:  # fmt: skip
+    """Teacher-forced one-step normalised-acceleration and position MSE on ``frames`` evenly spaced frames, or on
+    every frame (None: the mean the paper's test loss is; a few sampled frames can be dominated by one impact)."""
     length = model.config.input_sequence_length
+    frames = positions.shape[0] - length if frames is None else frames
     batch = torch.zeros(positions.shape[1], dtype=torch.long)
     mask = particle_type != KINEMATIC_TYPE
     acc, pos = [], []
@@ -180,7 +182,7 @@ def plot_runout_height(rows: Sequence[Mapping[str, Any]], path: Path) -> Path:
 
 
 def evaluate_split(model, dataset, out_dir: str | Path, *, render_count: int = 2, save_pkl: bool = False,
-                   one_step_frames: int = 32, wall_projection: bool = False) -> dict[str, Any]:  # fmt: skip
+                   one_step_frames: int | None = 32, wall_projection: bool = False) -> dict[str, Any]:  # fmt: skip
     """Roll out every trajectory of ``dataset`` (a TrajectoryDataset) over its whole length and write the
     evaluation outputs (``wall_projection``: positions clamped into the box each step, ``rollout``)."""
     from matgns.viz import animate

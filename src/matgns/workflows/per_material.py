@@ -58,7 +58,7 @@ def categorise(value: Any, source: Sequence, interpolated: Sequence, extrapolate
     return "other"
 
 
-def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int, horizon: int = 100,
+def evaluate_trajectory(model, traj: Mapping[str, Any], one_step_frames: int | None, horizon: int = 100,
                         wall_projection: bool = False) -> dict[str, Any]:  # fmt: skip
     """The per-trajectory numbers of one method (see module docs), plus the rollout for the figures.
 
