@@ -572,7 +572,7 @@ COMMANDS = {
     "Energy": ["python analyze.py analysis=findings_friction",
                "python analyze.py analysis=findings_cohesion data=cohesion"],
     "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=<the C4 / C5 FiLM run>"],
-    "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film data=cohesion material=1125",
+    "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film_s42 data=cohesion material=1125",
            "python invert.py forward=mpm data=cohesion material=1125 methods=[bo]",
            "(both again with methods=[bo] objective=mean_distance)"],
 }  # fmt: skip

@@ -232,7 +232,7 @@ def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp
     blocks | block 5 or 10 alone), two studies in one folder, each point a valid fine-tuning of the shipped model;
     its analysis preset reads that folder and names every point of both grids."""
     points, folders, studies = {}, set(), set()
-    for grid, count in (("findings_layers", 15), ("findings_single_blocks", 6)):
+    for grid, count in (("findings_layers", 15 * 3), ("findings_single_blocks", 6 * 3)):
         base = compose_cfg("train", tmp_path, f"experiment={grid}", hydra_config=True)
         own = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
         assert len(own) == count and not set(own) & set(points)
@@ -246,10 +246,13 @@ def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp
         validate_config(cfg, "train")
         assert cfg.model.method == "finetune" and cfg.model.pretrained == "shipped" and cfg.material in (20, 35, 40)
         blocks[name] = cfg.ablation.layers or tuple(cfg.ablation.blocks)
-    assert blocks["finetune_l3_phi40"] == 3 and blocks["finetune_b4_phi20"] == (4,) and "finetune_b9_phi35" in blocks
+        assert cfg.seed == int(name.rsplit("_s", 1)[1])  # 3 training seeds per configuration (issue 25)
+    assert blocks["finetune_l3_phi40_s42"] == 3 and blocks["finetune_b4_phi20_s44"] == (4,)
+    assert "finetune_b9_phi35_s43" in blocks
     analysis = compose_cfg("analyze", tmp_path, "analysis=findings_layers").analysis
     assert Path(analysis.study_dir).name == Path(next(iter(folders))).name
-    assert {p.format(prefix="phi", m=40) for p in analysis.study_methods.values()} <= set(points)
+    named = {p.format(prefix="phi", m=40, seed=k) for p in analysis.study_methods.values() for k in analysis.seeds}
+    assert named <= set(points) and len(named) == 7 * 3
     assert len(analysis.study_methods) == 7
 
 
@@ -264,15 +267,22 @@ def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_nam
     base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
     points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
     seen = set()
-    for overrides in points.values():
+    for name, overrides in points.items():
         cfg = compose_cfg("train", tmp_path, f"experiment={study}", *overrides)
         validate_config(cfg, "train")
-        assert cfg.data.name == data and "shipped" in (cfg.model.get("pretrained"),
-                                                       cfg.model.get("stage1", {}).get("pretrained"))
+        own = "pretrain" if name.startswith("continued") else data  # the continued-training control
+        assert cfg.data.name == own and "shipped" in (cfg.model.get("pretrained"),
+                                                      cfg.model.get("stage1", {}).get("pretrained"))
         seen.add(cfg.model.method)
     assert seen == methods
     analysis = compose_cfg("analyze", tmp_path, f"analysis={study}", f"data={data}").analysis
-    folders = [p for spec in analysis.methods.values() for p in (spec.values() if hasattr(spec, "values") else [spec])]
+
+    def flat(spec):  # a checkpoint, a list of seeds' checkpoints, or {material: either}
+        if hasattr(spec, "values"):
+            return [p for v in spec.values() for p in flat(v)]
+        return list(spec) if not isinstance(spec, str) else [spec]
+
+    folders = [p for spec in analysis.methods.values() for p in flat(spec)]
     ours = {Path(p).name for p in folders if f"/{study}_cpu/" in p}
     assert ours == set(points) and analysis.methods.pretrained == "shipped"
     layers = compose_cfg("train", tmp_path, "experiment=findings_layers", hydra_config=True).hydra.sweeper.points
@@ -553,3 +563,20 @@ def test_the_cpu_scale_speed_mode_is_chosen_for_the_machine_and_logged(tmp_path,
     cfg = compose_cfg("train", tmp_path, "scale.precision=bf16-mixed", "scale.compile=false")
     builders.resolve_speed_mode(cfg)
     assert (cfg.trainer.precision, cfg.model.compile) == ("bf16-mixed", False) and "speed mode" not in caplog.text
+
+
+def test_a_seeded_study_pattern_gives_one_checkpoint_per_seed_found(tmp_path):
+    """analysis.study_methods with {seed} (the replicated findings studies): the folders of every seed in
+    analysis.seeds that exists, as a list, per material; a seed not trained (yet) is left out."""
+    from matgns.tasks.analyze import method_specs
+
+    study = tmp_path / "study"
+    for name in ("finetune_l1_phi20_s42", "finetune_l1_phi20_s43", "finetune_l10_phi40_s44"):
+        (study / name).mkdir(parents=True)
+    cfg = compose_cfg("analyze", tmp_path, "analysis=findings_layers", f"analysis.study_dir={study}")
+    specs = method_specs(cfg)
+    assert specs["first 1"] == {20.0: [str(study / "finetune_l1_phi20_s42"), str(study / "finetune_l1_phi20_s43")]}
+    assert specs["first 10"] == {40.0: [str(study / "finetune_l10_phi40_s44")]} and "first 2" not in specs
+    with pytest.raises(ValueError, match="has {seed} but analysis.seeds is empty"):
+        method_specs(compose_cfg("analyze", tmp_path, "analysis=findings_layers", f"analysis.study_dir={study}",
+                                 "analysis.seeds=[]"))  # fmt: skip

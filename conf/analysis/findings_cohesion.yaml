@@ -4,8 +4,14 @@
 name: materials
 methods:
   pretrained: shipped
-  FiLM: ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film
-  baseline: ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline
+  FiLM:
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film_s42
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film_s43
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film_s44
+  baseline:
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s42
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s43
+    - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s44
 study_dir: null
 study_methods: {}
 split: test

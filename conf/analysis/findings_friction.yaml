@@ -5,13 +5,36 @@
 name: materials
 methods:
   pretrained: shipped
+  # one checkpoint per training seed (the studies train 3)
   first block:
-    20: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi20
-    25: ${paths.log_dir}/studies/findings_friction_${scale.name}/finetune_l1_phi25
-    35: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi35
-    40: ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi40
-  FiLM: ${paths.log_dir}/studies/findings_friction_${scale.name}/film
-  baseline: ${paths.log_dir}/studies/findings_friction_${scale.name}/baseline
+    20:
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi20_s42
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi20_s43
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi20_s44
+    25:
+      - ${paths.log_dir}/studies/findings_friction_${scale.name}/finetune_l1_phi25_s42
+      - ${paths.log_dir}/studies/findings_friction_${scale.name}/finetune_l1_phi25_s43
+      - ${paths.log_dir}/studies/findings_friction_${scale.name}/finetune_l1_phi25_s44
+    35:
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi35_s42
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi35_s43
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi35_s44
+    40:
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi40_s42
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi40_s43
+      - ${paths.log_dir}/studies/findings_layers_${scale.name}/finetune_l1_phi40_s44
+  FiLM:
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/film_s42
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/film_s43
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/film_s44
+  baseline:
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/baseline_s42
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/baseline_s43
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/baseline_s44
+  continued training:
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s42
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s43
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s44
 study_dir: null
 study_methods: {}
 split: test

@@ -6,14 +6,15 @@ methods:
   pretrained: shipped
 study_dir: ${paths.log_dir}/studies/findings_layers_${scale.name}
 # label -> point of the study ({prefix}: the preset's point_prefix, {m}: the material)
+seeds: [42, 43, 44]   # the study's training seeds (conf/experiment/findings_layers.yaml)
 study_methods:
-  first 1: finetune_l1_{prefix}{m}
-  first 2: finetune_l2_{prefix}{m}
-  first 3: finetune_l3_{prefix}{m}
-  first 5: finetune_l5_{prefix}{m}
-  first 10: finetune_l10_{prefix}{m}
-  block 5 alone: finetune_b4_{prefix}{m}
-  block 10 alone: finetune_b9_{prefix}{m}
+  first 1: finetune_l1_{prefix}{m}_s{seed}
+  first 2: finetune_l2_{prefix}{m}_s{seed}
+  first 3: finetune_l3_{prefix}{m}_s{seed}
+  first 5: finetune_l5_{prefix}{m}_s{seed}
+  first 10: finetune_l10_{prefix}{m}_s{seed}
+  block 5 alone: finetune_b4_{prefix}{m}_s{seed}
+  block 10 alone: finetune_b9_{prefix}{m}_s{seed}
 split: test
 per_material: null   # every test column of a material (15; issue 25: 3 of 15 made the quartiles an interpolation)
 max_frames: null

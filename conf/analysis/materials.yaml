@@ -13,6 +13,8 @@ study_methods:
   fine-tuned: finetune_l1_{prefix}{m}
   FiLM: film
   baseline: baseline
+# The seeds of a replicated study: a study_methods pattern with {seed} gives one checkpoint per seed (a list)
+seeds: []
 split: test
 per_material: 3          # test trajectories per material (null: all 15; 3 keeps a cpu-scale run to minutes)
 max_frames: null         # truncate rollouts (null: whole trajectories)

@@ -21,5 +21,9 @@ hydra:
     sampler:
       name: grid
     points:
-      film: ["model=film", "data=cohesion", "model.pretrained=shipped"]
-      baseline: ["model=baseline", "data=cohesion", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]
+      film_s{seed}:
+        overrides: ["model=film", "data=cohesion", "model.pretrained=shipped"]
+        product: {seed: [42, 43, 44]}
+      baseline_s{seed}:
+        overrides: ["model=baseline", "data=cohesion", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]
+        product: {seed: [42, 43, 44]}

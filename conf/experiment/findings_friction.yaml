@@ -22,6 +22,17 @@ hydra:
     sampler:
       name: grid
     points:
-      finetune_l1_phi25: ["model=finetune", "data=friction", "material=25", "ablation.layers=1", "model.pretrained=shipped"]
-      film: ["model=film", "data=friction", "model.pretrained=shipped"]
-      baseline: ["model=baseline", "data=friction", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]
+      finetune_l1_phi25_s{seed}:
+        overrides: ["model=finetune", "data=friction", "material=25", "ablation.layers=1", "model.pretrained=shipped"]
+        product: {seed: [42, 43, 44]}
+      film_s{seed}:
+        overrides: ["model=film", "data=friction", "model.pretrained=shipped"]
+        product: {seed: [42, 43, 44]}
+      baseline_s{seed}:
+        overrides: ["model=baseline", "data=friction", "model.stage1.pretrained=shipped", "model.max_steps=1000", "model.optimizer.lr=1.0e-4"]
+        product: {seed: [42, 43, 44]}
+      # the continued-training control (issue 25): the pretrained model trained as long again on its own data, all
+      # of it trainable, so that a gain of FiLM over the pretrained model is not just more training
+      continued_s{seed}:
+        overrides: ["model=finetune", "data=pretrain", "ablation.layers=10", "ablation.encoder=true", "ablation.decoder=true", "model.pretrained=shipped"]
+        product: {seed: [42, 43, 44]}

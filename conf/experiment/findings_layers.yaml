@@ -1,6 +1,6 @@
 # @package _global_
 # Finding C1 at cpu scale (README "The paper's findings at cpu scale"): fine-tune the pretrained GNS (by default
-# the shipped one) on friction angles it never saw, training the first 1, 2, 3, 5 or 10 blocks (15 points); the
+# the shipped one) on friction angles it never saw, training the first 1, 2, 3, 5 or 10 blocks, 3 seeds each (45 points); the
 # fifth or the last block alone are experiment=findings_single_blocks (6 points, same folder, its own study; block 1
 # alone is the first point here). One Optuna grid study, sqlite storage: `python train.py -m
 # experiment=findings_layers` runs every point once, and rerunning it after an interruption runs only the unfinished
@@ -21,6 +21,7 @@ hydra:
     sampler:
       name: grid
     points:
-      finetune_l{ablation.layers}_phi{material}:
+      # 3 training seeds per configuration (issue 25: a verdict rests on differences larger than the seeds' spread)
+      finetune_l{ablation.layers}_phi{material}_s{seed}:
         overrides: ["model=finetune", "data=friction", "model.pretrained=shipped"]
-        product: {material: [20, 35, 40], ablation.layers: [1, 2, 3, 5, 10]}
+        product: {material: [20, 35, 40], ablation.layers: [1, 2, 3, 5, 10], seed: [42, 43, 44]}

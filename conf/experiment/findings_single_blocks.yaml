@@ -18,6 +18,6 @@ hydra:
     sampler:
       name: grid
     points:
-      finetune_b{ablation.blocks}_phi{material}:
+      finetune_b{ablation.blocks}_phi{material}_s{seed}:
         overrides: ["model=finetune", "data=friction", "model.pretrained=shipped"]
-        product: {material: [20, 35, 40], ablation.blocks: [[4], [9]]}
+        product: {material: [20, 35, 40], ablation.blocks: [[4], [9]], seed: [42, 43, 44]}

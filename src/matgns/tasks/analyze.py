@@ -94,8 +94,9 @@ def resolve_checkpoint(spec: str, cfg: DictConfig) -> str:
 
 
 def method_specs(cfg: DictConfig) -> dict[str, Any]:
-    """label -> checkpoint spec, or {material value: spec}; from ``analysis.methods`` and ``analysis.study_dir``
-    (each ``analysis.study_methods`` pattern whose folder exists there)."""
+    """label -> checkpoint spec, a list of them (one per seed), or {material value: either}; from
+    ``analysis.methods`` and ``analysis.study_dir`` (each ``analysis.study_methods`` pattern whose folders exist
+    there; a pattern with ``{seed}`` gives the list of its folders over ``analysis.seeds``)."""
     specs: dict[str, Any] = OmegaConf.to_container(cfg.analysis.methods, resolve=True) if cfg.analysis.methods else {}
     study = cfg.analysis.get("study_dir")
     if study:
@@ -103,16 +104,28 @@ def method_specs(cfg: DictConfig) -> dict[str, Any]:
         if not study.is_dir():
             raise FileNotFoundError(f"analysis.study_dir={study} is not a folder (a paper study's output folder)")
         prefix = str(cfg.data.get("point_prefix", ""))
+        seeds = list(cfg.analysis.get("seeds") or [])
+
+        def folders(pattern: str, **names: str) -> str | list[str] | None:
+            if "{seed}" not in pattern:
+                folder = study / pattern.format(**names)
+                return str(folder) if folder.is_dir() else None
+            if not seeds:
+                raise ValueError(f"analysis.study_methods: {pattern!r} has {{seed}} but analysis.seeds is empty")
+            found = [str(f) for f in (study / pattern.format(seed=k, **names) for k in seeds) if f.is_dir()]
+            return found or None
+
         for label, pattern in OmegaConf.to_container(cfg.analysis.study_methods, resolve=True).items():
             if "{m}" not in pattern:
-                if (study / pattern).is_dir():
-                    specs.setdefault(label, str(study / pattern))
+                found = folders(pattern, prefix=prefix)
+                if found:
+                    specs.setdefault(label, found)
                 continue
             per: dict = {}
             for value in cfg.data.source:
-                folder = study / pattern.format(prefix=prefix, m=f"{float(value):g}")
-                if folder.is_dir():
-                    per[float(value)] = str(folder)
+                found = folders(pattern, prefix=prefix, m=f"{float(value):g}")
+                if found:
+                    per[float(value)] = found
             if per:
                 specs.setdefault(label, per)
     if not specs:
