@@ -6,6 +6,8 @@ pretraining: what 3x or 10x the samples buy, and so what a GPU would.
                                                                                         # the 5 held-out shapes
   python benchmarks/pretrain_curve.py evaluate CKPT --split valid --out DIR             # e.g. choosing a lever
   python benchmarks/pretrain_curve.py plot                                              # curve.png, curve.md
+  python benchmarks/pretrain_curve.py levers --collect ema=~/runs/levers/ema --eval ~/runs/levers/eval
+  python benchmarks/pretrain_curve.py levers                                            # the lever table
 
 Each point is one `python evaluate.py` run (no wall projection), kept as its metrics.json summary under
 docs/results/pretrain_study/curve/ (or --out), named by the checkpoint's training step; samples = step x the
@@ -134,6 +136,83 @@ def plot(found: dict[str, list[dict[str, Any]]], path: Path) -> Path:
     return path
 
 
+LEVERS = ROOT / "docs" / "results" / "pretrain_study" / "levers"
+VALIDATION_KEYS = ("step", "val/rollout_mse", "val/one_step_acc_mse", "val/rollout_failures")
+
+
+def validation_rows(run: Path) -> list[dict[str, str]]:
+    """A run's in-training validations (every CSV logger version of its folder: one per resume), by step."""
+    import csv
+
+    rows: dict[int, dict[str, str]] = {}
+    for path in sorted(run.glob("csv/version_*/metrics.csv")):
+        with path.open() as f:
+            for r in csv.DictReader(f):
+                if r.get("val/rollout_mse"):
+                    rows[int(r["step"])] = {k: r[k] for k in VALIDATION_KEYS}
+    return [rows[k] for k in sorted(rows)]
+
+
+def _points_of(folder: Path, name: str) -> list[Path]:
+    """``<name>_<6-digit step>_valid.json`` of exactly this name (``control`` is not ``control_seed43``)."""
+    import re
+
+    return sorted(p for p in folder.glob("*_valid.json") if re.fullmatch(re.escape(name) + r"_\d{6}_valid\.json",
+                                                                          p.name))  # fmt: skip
+
+
+def collect_lever(name: str, run: Path, evaluated: Path | None) -> list[Path]:
+    """Copy a lever branch's validations and its evaluated points (``<name>_<step>_valid.json``) into
+    docs/results/pretrain_study/levers/ (small files: no checkpoints)."""
+    import csv
+    import shutil
+
+    LEVERS.mkdir(parents=True, exist_ok=True)
+    rows = validation_rows(run)
+    if not rows:
+        raise FileNotFoundError(f"{run}: no validation rows under csv/version_*/metrics.csv")
+    out = [LEVERS / f"{name}_validation.csv"]
+    with out[0].open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(VALIDATION_KEYS))
+        writer.writeheader()
+        writer.writerows(rows)
+    config = run / ".hydra" / "overrides.yaml"
+    if config.is_file():
+        out.append(Path(shutil.copy2(config, LEVERS / f"{name}_overrides.yaml")))
+    for path in _points_of(evaluated or run, name):
+        out.append(Path(shutil.copy2(path, LEVERS / path.name)))
+    return out
+
+
+def lever_table(folder: Path = LEVERS) -> str:
+    """Per lever branch: the validation rollout MSE over the 8 validation columns and how many of their rollouts
+    left the box, at each validation all branches share, and the evaluated points."""
+    import csv
+
+    names = sorted(p.name.removesuffix("_validation.csv") for p in folder.glob("*_validation.csv"))
+    per = [{int(r["step"]) for r in csv.DictReader((folder / f"{n}_validation.csv").open())} for n in names]
+    steps = sorted(set.intersection(*per)) if per else []  # the validations every branch has
+    head = ["branch", *[f"val. rollout MSE, failures at {s + 1:,}" for s in steps],
+            "evaluated at", "in the box, full length", "rollout MSE (m^2)", "deposit-length error median (n)"]
+    lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
+    for n in names:
+        rows = {int(r["step"]): r for r in csv.DictReader((folder / f"{n}_validation.csv").open())}
+        cells = [n] + [f"{float(rows[s]['val/rollout_mse']):.2g}, {float(rows[s]['val/rollout_failures']):.0f}"
+                       if s in rows else "-" for s in steps]  # fmt: skip
+        points = [json.loads(p.read_text()) for p in _points_of(folder, n)]
+        for r in points or [None]:
+            if r is None:
+                lines.append("| " + " | ".join(cells + ["-", "-", "-", "-"]) + " |")
+                continue
+            reached = [float(t["deposit_length_error"]) for t in r["trajectories"] or []
+                       if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+            dep = f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)"
+            lines.append("| " + " | ".join(cells + [f"{r['step']:,}", f"{_inside(r)} of {len(r['trajectories'])}",
+                                                     f"{_value(r['summary'], 'rollout_mse'):.2g}", dep]) + " |")
+            cells = [n] + ["" for _ in steps]
+    return "\n".join(lines) + "\n"
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -143,6 +222,9 @@ def main() -> int:
     e.add_argument("--out", type=Path, default=OUT)
     e.add_argument("--label", default="step", help="file-name prefix (default: step)")
     e.add_argument("--batch-size", type=int, default=8, help="graphs per training step (the long run: 8)")
+    lv = sub.add_parser("levers", help="the lever branches' table (after --collect NAME=RUN_DIR)")
+    lv.add_argument("--collect", action="append", default=[], metavar="NAME=RUN_DIR")
+    lv.add_argument("--eval", type=Path, default=None, help="where `evaluate --label NAME` wrote the branch's points")
     p = sub.add_parser("plot", help="curve.png and curve.md from the evaluated points")
     p.add_argument("--out", type=Path, default=OUT)
     p.add_argument("--label", default="step")
@@ -156,6 +238,16 @@ def main() -> int:
         for ckpt in args.checkpoints:
             for split in args.split or ["test", "shapes"]:
                 print(evaluate(ckpt, split, args.out, args.batch_size, args.label))
+        return 0
+    if args.command == "levers":
+        for item in args.collect:
+            name, _, run = item.partition("=")
+            if not name or not run:
+                parser.error(f"--collect {item!r}: want NAME=RUN_DIR")
+            print("\n".join(map(str, collect_lever(name, Path(run).expanduser(), args.eval))))
+        text = lever_table()
+        (LEVERS / "levers.md").write_text("# Lever branches (`python benchmarks/pretrain_curve.py levers`)\n\n" + text)
+        print(text)
         return 0
     found = points(args.out, args.label)
     if not found:

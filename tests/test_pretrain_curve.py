@@ -35,3 +35,17 @@ def test_points_are_ordered_by_samples_and_the_table_counts_rollouts_inside_the_
     assert "| 44,000 | 0.5 | 1 of 3 |" in rows[0] and "| 20.0 % (1) |" in rows[0]
     assert "| 88,000 | 1 | 2 of 3 |" in rows[1] and "| 5.0 % (2) |" in rows[1]
     assert curve.plot(found, tmp_path / "curve.png").stat().st_size > 10_000
+
+
+def test_the_lever_table_lines_up_the_shared_validations_and_keeps_names_apart(tmp_path):
+    curve = _script()
+    for name, steps in (("control", (999, 4999, 5999)), ("control_seed43", (4999, 5999))):
+        lines = ["step,val/rollout_mse,val/one_step_acc_mse,val/rollout_failures"]
+        lines += [f"{s},{1e-3 * (1 + k)},0.2,{k}" for k, s in enumerate(steps)]
+        (tmp_path / f"{name}_validation.csv").write_text("\n".join(lines) + "\n")
+    (tmp_path / "control_seed43_007500_valid.json").write_text(json.dumps(_record(7500, [0.1, 0.3], [1, 1])))
+    assert curve._points_of(tmp_path, "control") == []  # control_seed43's point is not control's
+    table = curve.lever_table(tmp_path)
+    assert "at 5,000 |" in table and "at 1,000" not in table  # only the validations both branches have
+    assert "| control_seed43 | 0.001, 0 | 0.002, 1 | 7,500 | 2 of 2 |" in table and "| 20.0 % (2) |" in table
+    assert "| control | 0.002, 1 | 0.003, 2 | - | - | - | - |" in table
