@@ -1,0 +1,12 @@
+- scale.train.max_steps=110000
+- scale.train.decay_steps=110000
+- scale.precision=32-true
+- scale.compile=false
+- progress=false
+- +callbacks.snapshots._target_=lightning.pytorch.callbacks.ModelCheckpoint
+- +callbacks.snapshots.dirpath=/root/runs/pretrain_long/snapshots
+- +callbacks.snapshots.every_n_train_steps=5500
+- +callbacks.snapshots.save_top_k=-1
+- +callbacks.snapshots.filename='step-{step}'
+- +callbacks.snapshots.save_last=false
+- +callbacks.snapshots.enable_version_counter=false

@@ -1,0 +1,7 @@
+- scale.train.max_steps=8500
+- scale.train.decay_steps=110000
+- scale.precision=32-true
+- scale.compile=false
+- progress=false
+- ckpt_path=/root/runs/levers/parent-4500.ckpt
+- scale.model.noise_std=3.0e-4
