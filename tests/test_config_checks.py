@@ -580,3 +580,17 @@ def test_a_seeded_study_pattern_gives_one_checkpoint_per_seed_found(tmp_path):
     with pytest.raises(ValueError, match="has {seed} but analysis.seeds is empty"):
         method_specs(compose_cfg("analyze", tmp_path, "analysis=findings_layers", f"analysis.study_dir={study}",
                                  "analysis.seeds=[]"))  # fmt: skip
+
+
+def test_the_learning_rate_search_gives_every_method_the_same_grid(tmp_path):
+    """experiment=findings_lr (issue 25's equal budgets): fine-tuning, FiLM and the baseline each over 1e-4, 3e-4
+    and 1e-3 from the shipped model, the single-stage methods for 25 epochs; every point a valid run."""
+    base = compose_cfg("train", tmp_path, "experiment=findings_lr", hydra_config=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+    rates: dict[str, set] = {}
+    for overrides in points.values():
+        cfg = compose_cfg("train", tmp_path, "experiment=findings_lr", *overrides)
+        validate_config(cfg, "train")
+        rates.setdefault(cfg.model.method, set()).add(float(cfg.model.optimizer.lr))
+        assert cfg.model.epochs == (None if cfg.model.method == "baseline" else 25)
+    assert rates == {m: {1e-4, 3e-4, 1e-3} for m in ("finetune", "film", "baseline")} and len(points) == 9

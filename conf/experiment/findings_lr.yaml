@@ -1,0 +1,32 @@
+# @package _global_
+# Equal budgets, step one (issue 25): each adaptation method at its own tuned learning rate, from the same small
+# search. FiLM used 1e-3 and fine-tuning and the baseline 1e-4 because their configs said so; here every method
+# gets the same grid (1e-4, 3e-4, 1e-3; 25 epochs, model.epochs) on the friction sources from the shipped model, and
+# its tuned rate is the one with the lowest best validation rollout MSE (the leak-free validation columns). One
+# Optuna grid study, resumable; then `python benchmarks/findings.py` reads the points' train_summary.json.
+# `python train.py -m experiment=findings_lr`
+defaults:
+  - override /hydra/sweeper: matgns_optuna
+
+optimized_metric: val/rollout_mse
+
+hydra:
+  sweep:
+    dir: ${paths.log_dir}/studies/findings_lr_${scale.name}
+    subdir: ${study_point}
+  sweeper:
+    study_name: findings_lr_${scale.name}
+    n_trials: 1000          # the grid ends the study
+    sampler:
+      name: grid
+    points:
+      finetune_l1_phi40_lr{model.optimizer.lr}:
+        overrides: ["model=finetune", "data=friction", "material=40", "ablation.layers=1", "model.pretrained=shipped", "model.epochs=25"]
+        product: {model.optimizer.lr: [1.0e-4, 3.0e-4, 1.0e-3]}
+      film_lr{model.optimizer.lr}:
+        overrides: ["model=film", "data=friction", "model.pretrained=shipped", "model.epochs=25"]
+        product: {model.optimizer.lr: [1.0e-4, 3.0e-4, 1.0e-3]}
+      # the baseline's stage 2 (its budget in steps: a staged method takes no model.epochs)
+      baseline_lr{model.optimizer.lr}:
+        overrides: ["model=baseline", "data=friction", "model.stage1.pretrained=shipped", "model.max_steps=1000"]
+        product: {model.optimizer.lr: [1.0e-4, 3.0e-4, 1.0e-3]}
