@@ -22,5 +22,6 @@ exec python train.py scale.train.max_steps=110000 scale.train.decay_steps=110000
   +callbacks.snapshots._target_=lightning.pytorch.callbacks.ModelCheckpoint \
   +callbacks.snapshots.dirpath="$run_dir/snapshots" \
   +callbacks.snapshots.every_n_train_steps=5500 +callbacks.snapshots.save_top_k=-1 \
-  "+callbacks.snapshots.filename='step-{step}'" +callbacks.snapshots.save_last=false \
+  "+callbacks.snapshots.filename='step-{step}'" +callbacks.snapshots.auto_insert_metric_name=false \
+  +callbacks.snapshots.save_last=false \
   +callbacks.snapshots.enable_version_counter=false "${resume[@]}" "$@"
