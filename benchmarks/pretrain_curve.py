@@ -27,6 +27,7 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "results" / "pretrain_study" / "curve"
+RUNS = ROOT / "outputs" / "pretrain_curve"  # the evaluate.py run folders (git-ignored)
 SHIPPED_SAMPLES = 88_000  # the shipped model: 11,000 steps of 8
 SPLITS = {"test": ("pretrain", "test"), "shapes": ("pretrain_shapes", "test"), "valid": ("pretrain", "valid")}
 # The bar (issue 24 "Done when"), read from evaluate.py's summary: (key, label, target, lower is better)
@@ -50,7 +51,7 @@ def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | No
         print(f"{target} exists: skipped")
         return target
     preset, which = SPLITS[split]
-    run_dir = out / "runs" / name.removesuffix(".json")
+    run_dir = RUNS / name.removesuffix(".json")  # rollouts and GIFs stay out of the committed results
     command = [sys.executable, "evaluate.py", f"ckpt_path='{ckpt}'",  # quoted: snapshot names hold '='
                f"data={preset}", f"split={which}",
                "render_count=0", "wall_projection=false", f"hydra.run.dir={run_dir}", "wandb.enabled=false"]
