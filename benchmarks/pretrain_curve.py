@@ -8,6 +8,7 @@ pretraining: what 3x or 10x the samples buy, and so what a GPU would.
   python benchmarks/pretrain_curve.py plot                                              # curve.png, curve.md
   python benchmarks/pretrain_curve.py levers --collect ema=~/runs/levers/ema --eval ~/runs/levers/eval
   python benchmarks/pretrain_curve.py levers                                            # the lever table
+  python benchmarks/pretrain_curve.py keep SNAPSHOT                                     # commit a point's weights
 
 Each point is one `python evaluate.py` run (no wall projection), kept as its metrics.json summary under
 docs/results/pretrain_study/curve/ (or --out), named by the checkpoint's training step; samples = step x the
@@ -137,6 +138,26 @@ def plot(found: dict[str, list[dict[str, Any]]], path: Path) -> Path:
     return path
 
 
+KEPT = ROOT / "checkpoints" / "pretrain_long" / "curve"
+TRAINING_STATE = ("optimizer_states", "lr_schedulers", "loops", "callbacks")
+
+
+def keep_weights(ckpt: Path, folder: Path = KEPT) -> Path:
+    """A curve point's checkpoint without its training state (optimiser, loops, callbacks): ~1/3 of the size,
+    still loadable by evaluate.py, analyze.py and as model.pretrained; named by its step."""
+    import torch
+
+    from matgns.atomic import atomic_path
+
+    state = torch.load(ckpt, map_location="cpu", weights_only=True)
+    light = {k: v for k, v in state.items() if k not in TRAINING_STATE}
+    folder.mkdir(parents=True, exist_ok=True)
+    target = folder / f"step-{int(state['global_step'])}.ckpt"
+    with atomic_path(target, keep_suffix=True) as tmp:
+        torch.save(light, tmp)
+    return target
+
+
 LEVERS = ROOT / "docs" / "results" / "pretrain_study" / "levers"
 VALIDATION_KEYS = ("step", "val/rollout_mse", "val/one_step_acc_mse", "val/rollout_failures")
 
@@ -223,6 +244,8 @@ def main() -> int:
     e.add_argument("--out", type=Path, default=OUT)
     e.add_argument("--label", default="step", help="file-name prefix (default: step)")
     e.add_argument("--batch-size", type=int, default=8, help="graphs per training step (the long run: 8)")
+    k = sub.add_parser("keep", help="a curve point's weights without training state (checkpoints/pretrain_long/curve/)")
+    k.add_argument("checkpoints", nargs="+", type=Path)
     lv = sub.add_parser("levers", help="the lever branches' table (after --collect NAME=RUN_DIR)")
     lv.add_argument("--collect", action="append", default=[], metavar="NAME=RUN_DIR")
     lv.add_argument("--eval", type=Path, default=None, help="where `evaluate --label NAME` wrote the branch's points")
@@ -239,6 +262,10 @@ def main() -> int:
         for ckpt in args.checkpoints:
             for split in args.split or ["test", "shapes"]:
                 print(evaluate(ckpt, split, args.out, args.batch_size, args.label))
+        return 0
+    if args.command == "keep":
+        for ckpt in args.checkpoints:
+            print(keep_weights(ckpt))
         return 0
     if args.command == "levers":
         for item in args.collect:

@@ -49,3 +49,17 @@ def test_the_lever_table_lines_up_the_shared_validations_and_keeps_names_apart(t
     assert "at 5,000 |" in table and "at 1,000" not in table  # only the validations both branches have
     assert "| control_seed43 | 0.001, 0 | 0.002, 1 | 7,500 | 2 of 2 |" in table and "| 20.0 % (2) |" in table
     assert "| control | 0.002, 1 | 0.003, 2 | - | - | - | - |" in table
+
+
+def test_a_kept_curve_point_drops_the_training_state_and_keeps_the_weights(tmp_path):
+    import torch
+
+    curve = _script()
+    state = {"global_step": 11000, "state_dict": {"w": torch.ones(3)}, "hyper_parameters": {"model": {}},
+             "optimizer_states": [{"big": torch.zeros(1000)}], "loops": {}, "callbacks": {}, "lr_schedulers": []}
+    torch.save(state, tmp_path / "snap.ckpt")
+    kept = curve.keep_weights(tmp_path / "snap.ckpt", tmp_path / "kept")
+    assert kept.name == "step-11000.ckpt"
+    light = torch.load(kept, weights_only=True)
+    assert set(light) == {"global_step", "state_dict", "hyper_parameters"} and torch.equal(light["state_dict"]["w"],
+                                                                                          torch.ones(3))  # fmt: skip
