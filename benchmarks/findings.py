@@ -214,23 +214,17 @@ def _rows(finding: str, sub: str = "") -> list[dict]:
 
 def paired(rows: list[dict], method: str, reference: str, material: float, metric: str = PRIMARY):
     """(method [seeds, columns], reference [seeds, columns]) on the test columns both were rolled out on, or
-    None when either has none."""
-    import numpy as np
+    None when either has none (``per_material.seed_matrix`` on the shared columns)."""
+    from matgns.workflows.per_material import seed_matrix
 
-    def cells(name: str) -> dict[tuple[float, str], float]:
-        return {(float(r.get("seed") or 0), r["trajectory"]): float("nan") if r.get(metric) is None else
-                float(r[metric]) for r in rows if r["method"] == name and _num(r["material"]) == material}  # fmt: skip
+    def of(name: str) -> list[dict]:
+        return [r for r in rows if r["method"] == name and _num(r["material"]) == material]
 
-    a, b = cells(method), cells(reference)
-    columns = sorted({c for _, c in a} & {c for _, c in b})
+    a, b = of(method), of(reference)
+    columns = sorted({r["trajectory"] for r in a} & {r["trajectory"] for r in b})
     if not columns:
         return None
-
-    def matrix(found: dict) -> np.ndarray:
-        seeds = sorted({s for s, _ in found})
-        return np.array([[found.get((s, c), np.nan) for c in columns] for s in seeds])
-
-    return matrix(a), matrix(b)
+    return seed_matrix(a, metric, columns), seed_matrix(b, metric, columns)
 
 
 def gate(finding: str, s: Summary, rows: list[dict] | None = None) -> tuple[bool, str]:

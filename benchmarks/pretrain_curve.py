@@ -88,6 +88,13 @@ def _inside(record: dict[str, Any]) -> int:
     return int(sum(float(t.get("in_box", 0.0)) * float(t.get("full_length", 0.0)) for t in rollouts))
 
 
+def _reached_deposit(record: dict[str, Any]) -> str:
+    """The median deposit-length error over the point's rollouts that reached the end, and how many did."""
+    reached = [float(t["deposit_length_error"]) for t in record["trajectories"] or []
+               if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+    return f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)"
+
+
 def table(found: dict[str, list[dict[str, Any]]]) -> str:
     head = ["split", "step", "samples", "x 88K", "in the box, full length", "rollout MSE (m^2)", "frozen / GNS",
             "constant velocity / GNS", *[label for _, label, _ in BAR],
@@ -101,9 +108,7 @@ def table(found: dict[str, list[dict[str, Any]]]) -> str:
                      f"{inside:.0f} of {len(r['trajectories'] or [])}", f"{_value(s, 'rollout_mse'):.3g}",
                      f"{_value(s, 'frozen_mse_over_gns'):.3g}", f"{_value(s, 'constant_velocity_mse_over_gns'):.3g}"]
             cells += [f"{100 * _value(s, key):.1f} %" for key, _, _ in BAR]
-            reached = [float(t["deposit_length_error"]) for t in r["trajectories"] or []
-                       if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
-            cells.append(f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)")
+            cells.append(_reached_deposit(r))
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -226,11 +231,9 @@ def lever_table(folder: Path = LEVERS) -> str:
             if r is None:
                 lines.append("| " + " | ".join(cells + ["-", "-", "-", "-"]) + " |")
                 continue
-            reached = [float(t["deposit_length_error"]) for t in r["trajectories"] or []
-                       if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
-            dep = f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)"
             lines.append("| " + " | ".join(cells + [f"{r['step']:,}", f"{_inside(r)} of {len(r['trajectories'])}",
-                                                     f"{_value(r['summary'], 'rollout_mse'):.2g}", dep]) + " |")
+                                                     f"{_value(r['summary'], 'rollout_mse'):.2g}",
+                                                     _reached_deposit(r)]) + " |")  # fmt: skip
             cells = [n] + ["" for _ in steps]
     return "\n".join(lines) + "\n"
 

@@ -123,13 +123,14 @@ def _label(value: Any) -> str:
     return "/".join(f"{v:g}" for v in np.atleast_1d(value))
 
 
-def seed_matrix(rows: Sequence[Mapping[str, Any]], metric: str) -> np.ndarray:
+def seed_matrix(rows: Sequence[Mapping[str, Any]], metric: str, columns: Sequence[str] | None = None) -> np.ndarray:
     """``metric`` of one (method, material) group as [seeds, trajectories] (NaN where a cell is missing), the
-    layout ``matgns.stats`` resamples; rows without a ``seed`` are seed 0."""
+    layout ``matgns.stats`` resamples; rows without a ``seed`` are seed 0. ``columns``: these trajectories in this
+    order (another method's, for a paired comparison; rows of other trajectories left out)."""
     seeds = sorted({float(r.get("seed") or 0) for r in rows})
-    names = list(dict.fromkeys(r["trajectory"] for r in rows))
+    names = list(columns) if columns is not None else list(dict.fromkeys(r["trajectory"] for r in rows))
     out = np.full((len(seeds), len(names)), np.nan)
-    for r in rows:
+    for r in (r for r in rows if r["trajectory"] in names):
         value = r.get(metric)
         out[seeds.index(float(r.get("seed") or 0)), names.index(r["trajectory"])] = np.nan if value is None else value
     return out
