@@ -37,7 +37,8 @@ END = "<!-- findings:end -->"
 RESULT_FILES = ("materials_summary.json", "materials_summary.csv", "materials.csv", "materials.md",
                 "materials_rollout_mse.png", "materials_energy.png", "materials_one_step_acc_mse.png",
                 "sensitivity.json", "sensitivity.csv", "sensitivity_cdf.png", "film_pca.json", "film_pca.png",
-                "inverse.json", "inverse.md", "landscape.png", "traces.png", "overlay.png")  # fmt: skip
+                "inverse.json", "inverse.md", "landscape.png", "traces.png", "overlay.png", "timing.json",
+                "timing.md")  # fmt: skip
 TRAIN_KEYS = ("method", "material", "n_per_material", "window", "parameters", "trainable_parameters", "global_step",
               "wall_time_s", "best_score", "initialized_from_kind", "precision", "device")  # fmt: skip
 # Every rule below applies once its finding's gate is open (see GATES): otherwise the verdict is "untestable at
@@ -55,6 +56,11 @@ VERDICTS = {
           "partly if > 1.5x on both",
     "Energy": "reproduced if FiLM's median potential and kinetic energy errors are below the pretrained model's at "
               "every material of C4 and C5; partly if both at more than half of them; with >= 3 FiLM seeds",
+    "C7": "reproduced if FiLM from a third of the columns (4 per source cohesion) comes within 1.25x of the baseline "
+          "from all 12 (upper end of the paired interval of the one-step acceleration MSE ratio) at every test "
+          "cohesion; partly if at more than half of them",
+    "C8": "reproduced if fine-tuning and FiLM at 25 epochs each take under 10 % of the pretraining's wall time, "
+          "measured on one machine; partly if one of them does",
     "PCA": "reproduced if PC1 orders the material (absolute Spearman correlation >= 0.9) in every FiLM-modulated part; "
            "partly if in some",
     "C6": "reproduced if Bayesian optimisation through FiLM with the paper's objective (MPED) comes within 5 % of the "
@@ -203,8 +209,9 @@ def _ratio(a: float | None, b: float | None) -> float | None:
 # the finding rests on. Shut, the finding is "untestable at this scale" and its rule's result is shown beside.
 PRIMARY = "one_step_acc_mse"
 UNTESTABLE = "untestable at this scale"
+# finding -> (adapted model, category of the materials; None: all)
 GATES = {"C1": ("first 10", None), "C3": ("full window", None), "C4": ("first block", "source"),
-         "C5": ("FiLM", "extrapolated")}  # finding -> (adapted model, category of the materials; None: all)
+         "C5": ("FiLM", "extrapolated"), "C7": ("FiLM 4 per material", "source")}
 
 
 def _rows(finding: str, sub: str = "") -> list[dict]:
@@ -434,6 +441,84 @@ def finding_c5() -> Finding | None:
     return ours, verdict, _per_material_table(s, "Pa")
 
 
+C7_FILM, C7_BASELINE, C7_BASELINE_SMALL = "FiLM 4 per material", "baseline 12 per material", "baseline 4 per material"
+C7_LIMIT = 1.25  # FiLM from a third of the data "within" the baseline: the upper end of the paired interval
+
+
+def finding_c7() -> Finding | None:
+    """Data efficiency: FiLM from 4 columns per material against the baseline from 12 (the paper's 3-fold claim,
+    12 against 36), paired on every test column of every cohesion, on the paper's metric."""
+    from matgns.stats import paired_ratio
+
+    s, rows = _summary("C7"), _rows("C7")
+    if s is None or C7_FILM not in s.methods or not rows:
+        return None
+    compared, lines = {}, ["| cohesion | category | FiLM 4 / baseline 12 | FiLM 4 / baseline 4 | FiLM 4 / pretrained |",
+                           "|---|---|---|---|---|"]  # fmt: skip
+    for v in s.materials:
+        cells = []
+        for reference in (C7_BASELINE, C7_BASELINE_SMALL, "pretrained"):
+            pair = paired(rows, C7_FILM, reference, v)
+            c = None if pair is None else paired_ratio(*pair)
+            if reference == C7_BASELINE and c is not None:
+                compared[v] = c
+            cells.append("-" if c is None else c.text())
+        lines.append(f"| {_m(v)} Pa | {s.category[v]} | " + " | ".join(cells) + " |")
+    within = [v for v, c in compared.items() if c.high <= C7_LIMIT]
+    verdict = ("reproduced" if compared and len(within) == len(s.materials) else
+               "partly" if len(within) > len(s.materials) / 2 else "not reproduced")  # fmt: skip
+    ratios = [c.ratio for c in compared.values()]
+    ours = (f"FiLM from 4 columns per material / baseline from 12, {PRIMARY}: within {C7_LIMIT}x at {len(within)} of "
+            f"{len(s.materials)} cohesions (median ratio {_g(statistics.median(ratios)) if ratios else '-'})")
+    ours, verdict = _gated("C7", s, ours, verdict)
+    return ours, verdict, "\n".join(lines)
+
+
+# The paper's compute-time table (A100, 25 epochs for every adaptation), and the share of the pretraining's time.
+C8_PAPER = {"pretrain": (192.96 * 60, 780), "finetune": (10.0, 25), "film": (2.65 * 60, 25)}  # minutes, epochs
+C8_SHARE = 0.10
+
+
+def finding_c8() -> Finding | None:
+    """The compute-time table at cpu scale (``analysis=timing`` over the C8 study, its pretraining run included)
+    beside the paper's, and each adaptation's wall time as a share of the pretraining's, on one machine."""
+    report = _load("C8", "timing.json")
+    if not report:
+        return None
+    newest = {}
+    for run in report["runs"]:
+        newest[run["method"]] = run  # newest last (run_timing's order)
+    if "pretrain" not in newest:
+        return "incomplete: no pretraining run in the timing study", "-", ""
+    pre = newest["pretrain"]["wall_time_s"] / 60
+    lines = ["| stage | paper: time | paper: epochs | paper: share of pretraining | ours: time | ours: epochs | "
+             "ours: steps | ours: share of pretraining |", "|---|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    shares = {}
+    for method, (minutes, epochs) in C8_PAPER.items():
+        run = newest.get(method)
+        ours = "-" if run is None else f"{run['wall_time_s'] / 60:.1f} min"
+        share = None if run is None else run["wall_time_s"] / 60 / pre
+        if method != "pretrain" and share is not None:
+            shares[method] = share
+        ep = "-" if run is None or run.get("epochs") is None else _g(float(run["epochs"]))
+        lines.append(f"| {method} | {minutes:.0f} min | {epochs} | {100 * minutes / C8_PAPER['pretrain'][0]:.2g} % | "
+                     f"{ours} | {ep} | {'-' if run is None else run['steps']} | "
+                     f"{'-' if share is None else f'{100 * share:.2g} %'} |")  # fmt: skip
+    traj = report.get("trajectory") or {}
+    if traj:
+        lines += ["", f"One trajectory of the same scene on {report['device']}: MPM {traj['mpm_s']:.1f} s, GNS rollout "
+                  f"{traj['gns_s']:.1f} s ({traj['frames']} frames)."]  # fmt: skip
+    devices = {r.get("device") for r in newest.values()}
+    if len(devices) > 1:
+        return (f"the runs were timed on {len(devices)} machines ({', '.join(map(str, devices))}): one is needed",
+                "-", "\n".join(lines))  # fmt: skip
+    under = [m for m in ("finetune", "film") if m in shares and shares[m] < C8_SHARE]
+    verdict = ("reproduced" if len(under) == 2 else "partly" if under else "not reproduced")
+    ours = ("; ".join(f"{m} {100 * shares[m]:.2g} % of the pretraining's {pre:.0f} min" for m in shares) +
+            f" (pretraining: {_g(float(newest['pretrain'].get('epochs') or 0))} epochs here, 780 in the paper)")
+    return ours, verdict, "\n".join(lines)
+
+
 # gns: the C5 FiLM model (bf16, AMX Xeon); gns_float32*: the same preset retrained in float32 on another CPU.
 C6_RUNS = {"gns": ("FiLM surrogate", "mped"), "mpm": ("our MPM", "mped"),
            "gns_float32": ("FiLM surrogate, retrained in float32", "mped"),
@@ -543,6 +628,10 @@ PAPER = {
     "C5": ("FiLM on blocks 1-5 beats the pretrained model on extrapolated cohesion", '"nearly an order of magnitude"'),
     "C6": ("Bayesian optimisation through the FiLM surrogate recovers cohesion",
            "1.1171 kPa for a true 1.125 kPa (0.7 %) at iteration 9"),
+    "C7": ("FiLM from 12 trajectories per material matches the multi-task baseline from 36",
+           '"a 3-fold data reduction"'),
+    "C8": ("fine-tuning and FiLM cost a small part of the pretraining's compute (25 epochs each)",
+           "pretraining 192.96 h / 780 epochs; fine-tuning 10 min; FiLM 2.65 h (A100)"),
     "Energy": ("FiLM-based models maintain closer adherence to energy conservation (energy figure)",
                '"smaller energy deviations over time"'),
     "PCA": ("FiLM's parameters form a smooth, continuous manifold of material behaviour (PCA)",
@@ -563,6 +652,10 @@ COMMANDS = {
            "python analyze.py analysis=findings_friction"],
     "C5": ["python train.py -m experiment=findings_cohesion",
            "python analyze.py analysis=findings_cohesion data=cohesion"],
+    "C7": ["python train.py -m experiment=findings_data (after C5)",
+           "python analyze.py analysis=findings_data data=cohesion"],
+    "C8": ["python train.py -m experiment=findings_compute",
+           "python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu"],
     "Energy": ["python analyze.py analysis=findings_friction",
                "python analyze.py analysis=findings_cohesion data=cohesion"],
     "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=<the C4 / C5 FiLM run>"],
@@ -572,7 +665,7 @@ COMMANDS = {
 }  # fmt: skip
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6,
-    "Energy": finding_energy, "PCA": finding_pca}
+    "C7": finding_c7, "C8": finding_c8, "Energy": finding_energy, "PCA": finding_pca}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
 DERIVED = {"Energy": ["C4", "C5"], "PCA": ["C4/pca", "C5/pca"]}  # findings read from other findings' results
 FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],

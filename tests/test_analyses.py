@@ -177,6 +177,13 @@ def test_timing_table_reads_the_runs_and_times_mpm_against_gns(runs, tmp_path):
     methods = {r["method"] for r in result["runs"]}
     assert methods == {"pretrain", "finetune", "film"}
     assert all(r["steps"] == 4 and r["wall_time_s"] > 0 for r in result["runs"])
+    from matgns.runtime import cpu_name
+
+    for r in result["runs"]:  # fractional passes (finding C8's epochs) and the processor, not just "cpu"
+        summary = json.loads((tmp / "logs" / r["run"] / "train_summary.json").read_text())
+        assert summary["samples_seen"] % 4 == 0 and summary["samples_seen"] >= 4  # 4 steps of whole batches
+        assert r["epochs"] == pytest.approx(summary["samples_seen"] / summary["train_samples"])
+        assert r["device"] == cpu_name() and r["epochs"] != int(r["epochs"])
     t = result["trajectory"]
     assert t["frames"] == 15 and t["mpm_s"] > 0 and t["gns_s"] > 0
     text = (tmp_path / "timing.md").read_text()

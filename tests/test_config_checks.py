@@ -259,11 +259,13 @@ def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp
 @pytest.mark.parametrize(("study", "data", "methods"), [
     ("findings_friction", "friction", {"finetune", "film", "baseline"}),
     ("findings_cohesion", "cohesion", {"film", "baseline"}),
+    ("findings_data", "cohesion", {"film", "baseline"}),
 ])  # fmt: skip
 def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_name_every_point(tmp_path, study, data,
                                                                                             methods):
-    """experiment=findings_friction / findings_cohesion (C4, C5): valid runs from the shipped model, the baseline's
-    stage 1 the shipped model too; the analysis preset reads each point of its study (and C1's fine-tunings)."""
+    """experiment=findings_friction / findings_cohesion / findings_data (C4, C5, C7): valid runs from the shipped
+    model, the baseline's stage 1 the shipped model too; the analysis preset reads each point of its study (and C1's
+    fine-tunings, C5's models for C7). C7's own points train on a third of the columns (4 of 12 per material)."""
     base = compose_cfg("train", tmp_path, f"experiment={study}", hydra_config=True)
     points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
     seen = set()
@@ -271,6 +273,7 @@ def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_nam
         cfg = compose_cfg("train", tmp_path, f"experiment={study}", *overrides)
         validate_config(cfg, "train")
         own = "pretrain" if name.startswith("continued") else data  # the continued-training control
+        assert cfg.data.n_per_material == (4 if study == "findings_data" else None)
         assert cfg.data.name == own and "shipped" in (cfg.model.get("pretrained"),
                                                       cfg.model.get("stage1", {}).get("pretrained"))
         seen.add(cfg.model.method)
@@ -288,6 +291,10 @@ def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_nam
     layers = compose_cfg("train", tmp_path, "experiment=findings_layers", hydra_config=True).hydra.sweeper.points
     c1 = set(expand_points(OmegaConf.to_container(layers, resolve=True)))
     assert {Path(p).name for p in folders if "/findings_layers_cpu/" in p} <= c1
+    if study == "findings_data":  # the 12-column models are C5's points
+        c5 = compose_cfg("train", tmp_path, "experiment=findings_cohesion", hydra_config=True).hydra.sweeper.points
+        named = {Path(p).name for p in folders if "/findings_cohesion_cpu/" in p}
+        assert named == set(expand_points(OmegaConf.to_container(c5, resolve=True)))
 
 
 # ----------------------------------------------------------------------------------------- checkpoint mismatches
@@ -306,6 +313,15 @@ def test_fine_tuning_from_a_checkpoint_of_another_architecture_is_refused_early(
     assert f"model.pretrained={ckpt}" in text and key in text and f"{ours} here, {theirs} in the checkpoint" in text
     validate_config(compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1",
                                 f"model.pretrained={fake_checkpoint(tmp_path / 'same.ckpt')}"), "train")  # fmt: skip
+
+
+def test_a_warm_start_of_a_plain_gns_from_another_architecture_is_refused_early(tmp_path):
+    """model=gns with model.pretrained (a warm start) checks the checkpoint as the adaptation methods do."""
+    ckpt = fake_checkpoint(tmp_path / "other.ckpt", latent=32)
+    text = message(compose_cfg("train", tmp_path, *TINY, f"model.pretrained={ckpt}"), "train")
+    assert f"model.pretrained={ckpt}" in text and "model.net.latent_dim = 16 here, 32 in the checkpoint" in text
+    validate_config(compose_cfg("train", tmp_path, *TINY, f"model.pretrained={fake_checkpoint(tmp_path / 's.ckpt')}"),
+                    "train")
 
 
 @pytest.mark.parametrize(("sizes", "key", "ours", "theirs"), [
@@ -594,3 +610,19 @@ def test_the_learning_rate_search_gives_every_method_the_same_grid(tmp_path):
         rates.setdefault(cfg.model.method, set()).add(float(cfg.model.optimizer.lr))
         assert cfg.model.epochs == (None if cfg.model.method == "baseline" else 25)
     assert rates == {m: {1e-4, 3e-4, 1e-3} for m in ("finetune", "film", "baseline")} and len(points) == 9
+
+
+def test_the_compute_time_study_runs_the_three_stages_of_the_papers_table(tmp_path):
+    """experiment=findings_compute (finding C8): the shipped pretraining recipe, and fine-tuning and FiLM at the
+    paper's 25 epochs, in one study (timings compare only within one machine); every point a valid run."""
+    base = compose_cfg("train", tmp_path, "experiment=findings_compute", hydra_config=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+    seen = {}
+    for overrides in points.values():
+        cfg = compose_cfg("train", tmp_path, "experiment=findings_compute", *overrides)
+        validate_config(cfg, "train")
+        seen[cfg.model.method] = cfg
+    assert set(seen) == {"pretrain", "finetune", "film"}
+    assert seen["pretrain"].model.max_steps == 11000 and seen["pretrain"].model.epochs is None
+    assert seen["pretrain"].model.pretrained is None  # from scratch, not a warm start
+    assert seen["finetune"].model.epochs == seen["film"].model.epochs == 25

@@ -246,3 +246,70 @@ def test_a_note_written_for_other_results_or_without_a_stamp_fails_the_check(fin
     assert "note on C3 was written for other results" in stale and "notes --stamp C3" in stale
     (unstamped,) = findings.stale_notes(f"{findings.END}\n- C3: no stamp\n")
     assert "has no [results <fingerprint>] stamp" in unstamped
+
+
+def _cells(methods: dict[str, float], materials: dict[float, str], seeds: int = 3, columns: int = 15) -> list[dict]:
+    """The pretrained model (one seed) and each method at ``factor`` x its error (+-10 % per seed and column) on
+    the same test columns of each material."""
+    import numpy as np
+
+    rng = np.random.default_rng(1)
+    out = []
+    for v, category in materials.items():
+        base = rng.lognormal(np.log(0.2), 0.5, size=columns)
+        cell = {"material": v, "category": category, "failed_at_step": ""}
+        out += [cell | {"method": "pretrained", "seed": 0, "trajectory": f"t{v}_{c}", "one_step_acc_mse": base[c]}
+                for c in range(columns)]  # fmt: skip
+        for method, factor in methods.items():
+            for k in range(seeds):
+                noise = rng.uniform(0.9, 1.1, size=columns)
+                out += [cell | {"method": method, "seed": k, "trajectory": f"t{v}_{c}",
+                                "one_step_acc_mse": factor * base[c] * noise[c]} for c in range(columns)]  # fmt: skip
+    return out
+
+
+@pytest.mark.parametrize(("baseline_12", "verdict"), [(0.5, "reproduced"), ([0.5, 0.5, 0.2], "partly"),
+                                                      (0.2, "not reproduced")])  # fmt: skip
+def test_the_data_efficiency_verdict_pairs_film_from_a_third_of_the_columns_with_the_baseline(findings, baseline_12,
+                                                                                            verdict):
+    """C7: FiLM from 4 columns per material within 1.25x of the baseline from 12 (the interval's upper end) at every
+    cohesion: reproduced; at more than half: partly. The gate: FiLM from 4 beats the pretrained model."""
+    materials = {500.0: "source", 1000.0: "source", 1375.0: "extrapolated"}
+    factors = baseline_12 if isinstance(baseline_12, list) else [baseline_12] * 3
+    cells, rows = [], []
+    for (v, category), factor in zip(materials.items(), factors):
+        cells += [c for c in _cells({"FiLM 4 per material": 0.5, "baseline 12 per material": factor,
+                                     "baseline 4 per material": 0.8}, {v: category}) ]  # fmt: skip
+        rows += [_row(m, v, 1e-3, category) for m in ("pretrained", "FiLM 4 per material",
+                                                      "baseline 12 per material", "baseline 4 per material")]
+    _write(findings, "C7", rows)
+    _materials_csv(findings, "C7", cells)
+    ours, got, table = findings.finding_c7()
+    assert got == verdict and "gate open" in ours
+    assert "| 1375 Pa | extrapolated |" in table and "3 of 3 seeds below 1" in table  # FiLM 4 / baseline 4
+    _materials_csv(findings, "C7", [c for c in cells if c["seed"] == 0])  # one seed: untestable
+    assert findings.finding_c7()[1] == findings.UNTESTABLE
+
+
+def test_the_compute_time_verdict_is_each_adaptations_share_of_the_pretraining_on_one_machine(findings):
+    """C8: fine-tuning and FiLM under 10 % of the pretraining's wall time: reproduced; one of them: partly; runs
+    timed on several machines give no verdict; no pretraining run: incomplete."""
+
+    def run(method, seconds, epochs, device="AMD EPYC"):
+        return {"method": method, "wall_time_s": seconds, "epochs": epochs, "steps": 100, "device": device}
+
+    def write(runs):
+        (findings.RESULTS / "C8").mkdir(parents=True, exist_ok=True)
+        (findings.RESULTS / "C8" / "timing.json").write_text(json.dumps({"device": "AMD EPYC", "runs": runs,
+            "trajectory": {"mpm_s": 30.0, "gns_s": 2.0, "frames": 94}}))  # fmt: skip
+
+    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25), run("film", 1200, 25)])
+    ours, verdict, table = findings.finding_c8()
+    assert verdict == "partly" and "finetune 3.3 %" in ours and "film 20 %" in ours and "9.4 epochs here" in ours
+    assert "| pretrain | 11578 min | 780 | 1e+02 % |" in table and "MPM 30.0 s" in table
+    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25), run("film", 500, 25)])
+    assert findings.finding_c8()[1] == "reproduced"
+    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25, "Xeon"), run("film", 500, 25)])
+    assert "2 machines" in findings.finding_c8()[0] and findings.finding_c8()[1] == "-"
+    write([run("finetune", 200, 25)])
+    assert findings.finding_c8()[0].startswith("incomplete")

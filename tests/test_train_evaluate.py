@@ -165,6 +165,32 @@ def test_adaptation_methods_train_only_their_parameters(trained, tmp_path, metho
         assert module.gns.film_config.blocks == 1
 
 
+def test_a_plain_gns_warm_starts_from_a_checkpoints_weights_with_a_fresh_schedule(trained, tmp_path):
+    """model=gns with model.pretrained (issue 24's learning-rate lever): the network starts as the checkpoint's, the
+    loop and schedule start at step 0 at the configured rate (a resume would restore the old rates), the parent is
+    recorded; a checkpoint with added modules (FiLM) is refused before training."""
+    _, pre = trained
+    cfg = compose_train(tmp_path, f"model.pretrained={pre['last_checkpoint']}", "model.optimizer.lr=1e-12",
+                        "model.optimizer.lr_min=1e-13", "model.max_steps=2", "final_check_steps=0",
+                        "logger=csv")  # fmt: skip
+    result = run_train(cfg)
+    assert result["global_step"] == 2
+    parent = torch.load(pre["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    warm = torch.load(result["last_checkpoint"], map_location="cpu", weights_only=False)
+    drift = max((warm["state_dict"][k] - v).abs().max().item() for k, v in backbone(parent).items())
+    assert drift < 1e-6  # 2 steps at lr 1e-12 from the parent's weights (from scratch: O(0.1))
+    assert warm["hyper_parameters"]["parent"]["path"] == str(Path(pre["last_checkpoint"]).resolve())
+    assert warm["lr_schedulers"][0]["base_lrs"] == [1e-12]
+    scratch = run_train(compose_train(tmp_path / "scratch", "model.max_steps=2", "final_check_steps=0"))
+    fresh = torch.load(scratch["last_checkpoint"], map_location="cpu", weights_only=True)["state_dict"]
+    assert max((fresh[k] - v).abs().max().item() for k, v in backbone(parent).items()) > 1e-3
+    film = run_train(compose_train(tmp_path / "film", "model=film", "data=friction", "model.max_steps=2",
+                                   f"model.pretrained={pre['last_checkpoint']}", "final_check_steps=0"))  # fmt: skip
+    refused = r"model.pretrained=.*does not fit this config: model.method = 'pretrain' here, 'film'"
+    with pytest.raises(Exception, match=refused):
+        run_train(compose_train(tmp_path / "bad", f"model.pretrained={film['last_checkpoint']}", "model.max_steps=1"))
+
+
 def test_an_epoch_budget_trains_that_many_passes_over_the_samples(trained, tmp_path, caplog):
     """model.epochs (the paper adapts for 25 epochs; issue 25's equal budgets): ceil(epochs x samples / batch)
     optimiser steps, whatever model.max_steps says, and the decision logged."""

@@ -1,6 +1,9 @@
 # The GNS (matgns.models.GNSConfig) and its optimiser. Sizes come from `scale` (cpu: latent 64; paper: 128).
 # method pretrain: a plain GNS trained from scratch on one material.
 method: pretrain
+# null: from scratch. A checkpoint (path, run folder, best or last): a warm start from its network weights with a
+# fresh optimiser and learning-rate schedule, so scale.train.lr and decay_steps hold from step 0 (a resume by
+# ckpt_path restores the old rates; issue 24's learning-rate lever). Same model sizes and dataset facts required.
 pretrained: null
 max_steps: ${scale.train.max_steps}
 # passes over the training samples instead of max_steps (null: max_steps; the paper adapts for 25 epochs): the

@@ -99,6 +99,16 @@ def method_of(cfg: DictConfig):
     return method_class(str(cfg.model.get("method", "pretrain")))
 
 
+def starts_from_checkpoint(cfg: DictConfig) -> bool:
+    """Whether the run's network starts from ``model.pretrained``: always for the adaptation methods, and for a
+    plain GNS (``model=gns``) when it is set, a warm start (its weights; a fresh optimiser and schedule, so
+    ``scale.train.lr`` and the decay hold from step 0, which a resume by ``ckpt_path`` cannot change)."""
+    cls = method_of(cfg)
+    if cls.from_pretrained:
+        return True
+    return cls.stages == 1 and cfg.model.get("pretrained") not in (None, "", "null")
+
+
 def material_keys(cfg: DictConfig) -> list[str]:
     """The material keys this run trains with (only the methods that see the material have any)."""
     return method_of(cfg).training_keys(list(cfg.material_keys or []))

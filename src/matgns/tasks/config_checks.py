@@ -34,7 +34,7 @@ from matgns.models.gns import GNSConfig
 from matgns.mpm.material import MohrCoulomb
 from matgns.objectives import OBJECTIVES
 from matgns.runtime import ALLOCATOR_MODES
-from matgns.tasks.builders import plain, speed_mode, trains_on_gpu
+from matgns.tasks.builders import plain, speed_mode, starts_from_checkpoint, trains_on_gpu
 from matgns.workflows import inverse
 from matgns.workflows.generation import check_sharding, dataset_is_current, plan_dataset, solver_config
 from matgns.workflows.training import machine_name
@@ -548,7 +548,7 @@ def _train(cfg: DictConfig) -> None:
     cls = method_class(method)  # what the method trains and which inputs it needs
     net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
     ours = _adaptation(cfg, cls, net.num_message_passing)
-    if cls.from_pretrained:
+    if starts_from_checkpoint(cfg):  # the adaptation methods, or a plain GNS's warm start
         path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained", shipped_fallback=True)
         hparams = _load_hparams(path, "model.pretrained")
         pairs = _net_pairs(net, hparams, facts)

@@ -49,7 +49,7 @@ def run_train(cfg: DictConfig) -> dict:
         datamodule = builders.build_datamodule(cfg, dataset_dir, material_keys=keys)
         datamodule.setup("fit")
         module = builders.build_module(cfg, datamodule, keys)
-        if cls.from_pretrained:
+        if builders.starts_from_checkpoint(cfg):
             pretrained = resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", shipped_fallback=True)
             if pretrained is None:
                 raise ValueError(f"model={method} needs model.pretrained (a checkpoint, `best` or `last`)")
@@ -103,8 +103,13 @@ def describe_run(cfg: DictConfig) -> str:
     cls = builders.method_of(cfg)
     material = cfg.get("material")
     data = f"data={cfg.data.name} ({'all its materials' if material is None else f'material={material}'})"
-    start = (f"from the pretrained model {cfg.model.pretrained} (model.pretrained) on a new material,"
-             if cls.from_pretrained else "from scratch on")  # fmt: skip
+    if cls.from_pretrained:
+        start = f"from the pretrained model {cfg.model.pretrained} (model.pretrained) on a new material,"
+    elif builders.starts_from_checkpoint(cfg):
+        start = (f"warm-started from the weights of {cfg.model.pretrained} (model.pretrained; a fresh optimiser "
+                 f"and learning-rate schedule) on")  # fmt: skip
+    else:
+        start = "from scratch on"
     ablation = OmegaConf.to_container(cfg.ablation, resolve=True) if "ablation" in cfg else {}
     summary = cls.run_summary(OmegaConf.to_container(cfg.model, resolve=True), ablation)
     study = "the layer ablation (ablation=layers): " if _group_choice("ablation") == "layers" else ""

@@ -192,9 +192,17 @@ def run_timing(root: Path, timing: Mapping[str, Any], out: Path) -> dict:
         if s.get("fast_dev_run"):
             continue
         wall = float(s.get("wall_time_s") or 0.0) + float((s.get("stage1") or {}).get("wall_time_s") or 0.0)
+        epochs = s.get("epochs")  # completed epochs; newer summaries give the fraction
+        if s.get("train_samples") and s.get("samples_seen") is not None:
+            epochs = float(s["samples_seen"]) / float(s["train_samples"])
+        if s.get("resumed_from"):
+            log.warning("run_timing: %s was resumed (from %s): its wall time covers only the last part",
+                        summary.parent, s["resumed_from"])  # fmt: skip
         rows.append({"run": str(summary.parent.relative_to(root)), "method": s.get("method"),
-                     "steps": s.get("global_step"), "epochs": s.get("epochs"), "wall_time_s": wall,
-                     "trainable_parameters": s.get("trainable_parameters"), "device": s.get("device")})  # fmt: skip
+                     "steps": s.get("global_step"), "epochs": epochs, "wall_time_s": wall,
+                     "trainable_parameters": s.get("trainable_parameters"),
+                     "device": (s.get("numerics") or {}).get("machine") or s.get("device"),
+                     "resumed": bool(s.get("resumed_from"))})  # fmt: skip
     per_method = {}
     for r in rows:
         per_method.setdefault(r["method"], r)  # newest last: keep the newest of each method
@@ -203,7 +211,8 @@ def run_timing(root: Path, timing: Mapping[str, Any], out: Path) -> dict:
     lines = [f"Device: {device}", "", "| stage | wall time | steps | epochs | trainable parameters |",
              "|---|---:|---:|---:|---:|"]  # fmt: skip
     for method, r in per_method.items():
-        lines.append(f"| {method} (`{r['run']}`) | {r['wall_time_s'] / 60:.1f} min | {r['steps']} | {r['epochs']} | "
+        epochs = "-" if r["epochs"] is None else f"{float(r['epochs']):.3g}"
+        lines.append(f"| {method} (`{r['run']}`) | {r['wall_time_s'] / 60:.1f} min | {r['steps']} | {epochs} | "
                      f"{r['trainable_parameters']:,} |")  # fmt: skip
     lines += ["", "| one trajectory (same scene, same machine) | frames | wall time | per frame |",
               "|---|---:|---:|---:|"]  # fmt: skip

@@ -166,6 +166,9 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
         **counts,
         "global_step": int(trainer.global_step),
         "epochs": int(trainer.current_epoch),
+        # passes over the training samples as a fraction (the compute-time table's epochs, finding C8)
+        "train_samples": len(datamodule.train_dataset) if datamodule.train_dataset is not None else None,
+        "samples_seen": int(trainer.global_step) * int(datamodule.batch_size) * int(trainer.world_size),
         "wall_time_s": wall,
         "resumed_from": resume,
         "best_checkpoint": (getattr(ckpt, "best_model_path", "") or "") if ckpt else "",

@@ -1,0 +1,28 @@
+# @package _global_
+# Finding C8 at cpu scale, the compute-time table (the paper's Table "Computational time comparison": pretraining
+# 192.96 h / 780 epochs, fine-tuning 10 min / 25 epochs, FiLM 2.65 h / 25 epochs, one A100). Timings compare only
+# within one machine, so the three stages run in one study here: the cpu-scale pretraining recipe as shipped
+# (11,000 steps of 8 on data=pretrain), fine-tuning the first block at 40 deg and FiLM on the friction sources, each
+# adaptation at the paper's 25 epochs (model.epochs) from the shipped model. Run it on an otherwise idle machine:
+# `python train.py -m experiment=findings_compute`, then
+# `python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu` and
+# `python benchmarks/findings.py collect C8 --from <that analysis folder>`. A resumed point's wall time covers only
+# its last part (analysis=timing warns): rerun such a point from scratch for the table.
+defaults:
+  - override /hydra/sweeper: matgns_optuna
+
+optimized_metric: val/rollout_mse
+
+hydra:
+  sweep:
+    dir: ${paths.log_dir}/studies/findings_compute_${scale.name}
+    subdir: ${study_point}
+  sweeper:
+    study_name: findings_compute_${scale.name}
+    n_trials: 1000          # the grid ends the study
+    sampler:
+      name: grid
+    points:
+      pretrain: ["model=gns", "data=pretrain"]
+      finetune_l1_phi40_e25: ["model=finetune", "data=friction", "material=40", "ablation.layers=1", "model.pretrained=shipped", "model.epochs=25"]
+      film_e25: ["model=film", "data=friction", "model.pretrained=shipped", "model.epochs=25"]
