@@ -413,6 +413,10 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
                   integer=True)  # fmt: skip
     check_key(cfg, "model.optimizer.decay_steps", lambda v: v > 0, "> 0 steps")
     check_key(cfg, "model.optimizer.lr_min", lambda v: v >= 0, ">= 0")
+    lr = float(OmegaConf.select(cfg, "model.optimizer.lr"))
+    check_key(cfg, "model.optimizer.lr_min", lambda v: v <= lr,
+              f"[0, model.optimizer.lr={lr:g}]: the schedule never goes below lr_min, so a larger floor would "
+              f"silently replace the learning rate")  # fmt: skip
     check_key(cfg, "model.validation.rollout_steps", *positive_int, integer=True)
     check_key(cfg, "model.validation.one_step_frames", *positive_int, integer=True)
     check_key(cfg, "final_check_steps", lambda v: v >= 0, ">= 0 (0: no check)", integer=True)
@@ -548,6 +552,7 @@ def _train(cfg: DictConfig) -> None:
     cls = method_class(method)  # what the method trains and which inputs it needs
     net = build_net_config(cfg, facts, cls.material_dim(list(cfg.material_keys or [])))
     ours = _adaptation(cfg, cls, net.num_message_passing)
+    _check_targets(cfg)  # before any checkpoint is opened
     if starts_from_checkpoint(cfg):  # the adaptation methods, or a plain GNS's warm start
         path = _resolve_ckpt(cfg.model.pretrained, cfg, "pretrain", "model.pretrained", shipped_fallback=True)
         hparams = _load_hparams(path, "model.pretrained")
@@ -591,7 +596,6 @@ def _train(cfg: DictConfig) -> None:
         _require_match(key, path, pairs, "resume a checkpoint of this run's method, ablation, model sizes and "
                        "dataset (or choose another hydra.run.dir)")  # fmt: skip
         _check_resumed_numerics(cfg, key, path, hparams.get("numerics"))
-    _check_targets(cfg)
 
 
 def _check_resumed_numerics(cfg: DictConfig, key: str, path: str, recorded: Mapping | None) -> None:
