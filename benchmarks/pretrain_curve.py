@@ -43,9 +43,11 @@ def checkpoint_step(path: Path) -> int:
     return int(torch.load(path, map_location="cpu", weights_only=True)["global_step"])
 
 
-def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | None = None) -> Path:
-    """One point: ``evaluate.py`` on ``split`` (test, shapes or valid), its summary and provenance in a JSON."""
-    step = checkpoint_step(ckpt)
+def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | None = None,
+             step_offset: int = 0) -> Path:  # fmt: skip
+    """One point: ``evaluate.py`` on ``split`` (test, shapes or valid), its summary and provenance in a JSON.
+    ``step_offset``: the steps its weights had before a warm start (whose own steps count from 0)."""
+    step = checkpoint_step(ckpt) + step_offset
     name = f"{label or 'step'}_{step:06d}_{split}.json"
     target = out / name
     if target.is_file():
@@ -61,7 +63,8 @@ def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | No
     report = json.loads((run_dir / "metrics.json").read_text())
     from matgns.lit.checkpoints import file_sha256
 
-    record = {"checkpoint": str(ckpt), "sha256": file_sha256(ckpt), "step": step, "samples": step * batch_size,
+    record = {"checkpoint": str(ckpt), "sha256": file_sha256(ckpt), "step": step, "step_offset": step_offset,
+              "samples": step * batch_size,
               "split": split, "command": " ".join(command[1:]), "summary": report["summary"],
               "trajectories": report.get("trajectories")}  # fmt: skip
     out.mkdir(parents=True, exist_ok=True)
@@ -167,8 +170,9 @@ LEVERS = ROOT / "docs" / "results" / "pretrain_study" / "levers"
 VALIDATION_KEYS = ("step", "val/rollout_mse", "val/one_step_acc_mse", "val/rollout_failures")
 
 
-def validation_rows(run: Path) -> list[dict[str, str]]:
-    """A run's in-training validations (every CSV logger version of its folder: one per resume), by step."""
+def validation_rows(run: Path, step_offset: int = 0) -> list[dict[str, str]]:
+    """A run's in-training validations (every CSV logger version of its folder: one per resume), by step
+    (+ ``step_offset``: a warm-started branch counts its steps from 0)."""
     import csv
 
     rows: dict[int, dict[str, str]] = {}
@@ -176,7 +180,8 @@ def validation_rows(run: Path) -> list[dict[str, str]]:
         with path.open() as f:
             for r in csv.DictReader(f):
                 if r.get("val/rollout_mse"):
-                    rows[int(r["step"])] = {k: r[k] for k in VALIDATION_KEYS}
+                    step = int(r["step"]) + step_offset
+                    rows[step] = {k: r[k] for k in VALIDATION_KEYS} | {"step": str(step)}
     return [rows[k] for k in sorted(rows)]
 
 
@@ -188,14 +193,14 @@ def _points_of(folder: Path, name: str) -> list[Path]:
                                                                           p.name))  # fmt: skip
 
 
-def collect_lever(name: str, run: Path, evaluated: Path | None) -> list[Path]:
+def collect_lever(name: str, run: Path, evaluated: Path | None, step_offset: int = 0) -> list[Path]:
     """Copy a lever branch's validations and its evaluated points (``<name>_<step>_valid.json``) into
     docs/results/pretrain_study/levers/ (small files: no checkpoints)."""
     import csv
     import shutil
 
     LEVERS.mkdir(parents=True, exist_ok=True)
-    rows = validation_rows(run)
+    rows = validation_rows(run, step_offset)
     if not rows:
         raise FileNotFoundError(f"{run}: no validation rows under csv/version_*/metrics.csv")
     out = [LEVERS / f"{name}_validation.csv"]
@@ -213,12 +218,13 @@ def collect_lever(name: str, run: Path, evaluated: Path | None) -> list[Path]:
 
 def lever_table(folder: Path = LEVERS) -> str:
     """Per lever branch: the validation rollout MSE over the 8 validation columns and how many of their rollouts
-    left the box, at each validation all branches share, and the evaluated points."""
+    left the box, at each validation at least two branches share, and the evaluated points."""
     import csv
 
     names = sorted(p.name.removesuffix("_validation.csv") for p in folder.glob("*_validation.csv"))
     per = [{int(r["step"]) for r in csv.DictReader((folder / f"{n}_validation.csv").open())} for n in names]
-    steps = sorted(set.intersection(*per)) if per else []  # the validations every branch has
+    # the validations at least two branches share (a warm-started branch validates at other steps than a resumed one)
+    steps = sorted(s for s in set().union(*per) if sum(s in p for p in per) >= 2)
     head = ["branch", *[f"val. rollout MSE, failures at {s + 1:,}" for s in steps],
             "evaluated at", "in the box, full length", "rollout MSE (m^2)", "deposit-length error median (n)"]
     lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
@@ -247,11 +253,14 @@ def main() -> int:
     e.add_argument("--out", type=Path, default=OUT)
     e.add_argument("--label", default="step", help="file-name prefix (default: step)")
     e.add_argument("--batch-size", type=int, default=8, help="graphs per training step (the long run: 8)")
+    offset_help = "steps the weights had before a warm start (model.pretrained): its own steps count from 0"
+    e.add_argument("--step-offset", type=int, default=0, help=offset_help)
     k = sub.add_parser("keep", help="a curve point's weights without training state (checkpoints/pretrain_long/curve/)")
     k.add_argument("checkpoints", nargs="+", type=Path)
     lv = sub.add_parser("levers", help="the lever branches' table (after --collect NAME=RUN_DIR)")
     lv.add_argument("--collect", action="append", default=[], metavar="NAME=RUN_DIR")
     lv.add_argument("--eval", type=Path, default=None, help="where `evaluate --label NAME` wrote the branch's points")
+    lv.add_argument("--step-offset", type=int, default=0, help=offset_help + " (for every --collect of this call)")
     p = sub.add_parser("plot", help="curve.png and curve.md from the evaluated points")
     p.add_argument("--out", type=Path, default=OUT)
     p.add_argument("--label", default="step")
@@ -259,12 +268,14 @@ def main() -> int:
     if args.command == "evaluate":
         if args.batch_size < 1:
             parser.error(f"--batch-size={args.batch_size}: want >= 1")
+        if args.step_offset < 0:
+            parser.error(f"--step-offset={args.step_offset}: want >= 0")
         for ckpt in args.checkpoints:
             if not ckpt.is_file():
                 parser.error(f"{ckpt}: no such checkpoint")
         for ckpt in args.checkpoints:
             for split in args.split or ["test", "shapes"]:
-                print(evaluate(ckpt, split, args.out, args.batch_size, args.label))
+                print(evaluate(ckpt, split, args.out, args.batch_size, args.label, args.step_offset))
         return 0
     if args.command == "keep":
         for ckpt in args.checkpoints:
@@ -275,7 +286,7 @@ def main() -> int:
             name, _, run = item.partition("=")
             if not name or not run:
                 parser.error(f"--collect {item!r}: want NAME=RUN_DIR")
-            print("\n".join(map(str, collect_lever(name, Path(run).expanduser(), args.eval))))
+            print("\n".join(map(str, collect_lever(name, Path(run).expanduser(), args.eval, args.step_offset))))
         text = lever_table()
         (LEVERS / "levers.md").write_text("# Lever branches (`python benchmarks/pretrain_curve.py levers`)\n\n" + text)
         print(text)

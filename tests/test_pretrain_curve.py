@@ -46,7 +46,7 @@ def test_the_lever_table_lines_up_the_shared_validations_and_keeps_names_apart(t
     (tmp_path / "control_seed43_007500_valid.json").write_text(json.dumps(_record(7500, [0.1, 0.3], [1, 1])))
     assert curve._points_of(tmp_path, "control") == []  # control_seed43's point is not control's
     table = curve.lever_table(tmp_path)
-    assert "at 5,000 |" in table and "at 1,000" not in table  # only the validations both branches have
+    assert "at 5,000 |" in table and "at 1,000" not in table  # only the validations two branches share
     assert "| control_seed43 | 0.001, 0 | 0.002, 1 | 7,500 | 2 of 2 |" in table and "| 20.0 % (2) |" in table
     assert "| control | 0.002, 1 | 0.003, 2 | - | - | - | - |" in table
 
@@ -63,3 +63,14 @@ def test_a_kept_curve_point_drops_the_training_state_and_keeps_the_weights(tmp_p
     light = torch.load(kept, weights_only=True)
     assert set(light) == {"global_step", "state_dict", "hyper_parameters"} and torch.equal(light["state_dict"]["w"],
                                                                                           torch.ones(3))  # fmt: skip
+
+
+def test_a_warm_started_branch_lines_up_with_resumed_ones_by_its_offset_steps(tmp_path):
+    curve = _script()
+    run = tmp_path / "run" / "csv" / "version_0"
+    run.mkdir(parents=True)
+    (run / "metrics.csv").write_text("step,val/rollout_mse,val/one_step_acc_mse,val/rollout_failures,train/loss\n"
+                                     "999,0.001,0.2,3,\n1200,,,,0.5\n1999,0.002,0.3,0,\n")  # fmt: skip
+    rows = curve.validation_rows(tmp_path / "run", step_offset=4500)
+    assert [r["step"] for r in rows] == ["5499", "6499"] and rows[0]["val/rollout_failures"] == "3"
+    assert [r["step"] for r in curve.validation_rows(tmp_path / "run")] == ["999", "1999"]
