@@ -114,6 +114,7 @@ BAD_TRAIN = [  # (overrides, the key, the value, what is allowed) -- each must a
     (["model.optimizer.lr=-0.001"], "model.optimizer.lr", "-0.001", "> 0"),
     (["model.optimizer.decay_steps=0"], "model.optimizer.decay_steps", "0", "> 0"),
     (["model.optimizer.lr=1e-7"], "model.optimizer.lr_min", "1e-06", "[0, model.optimizer.lr=1e-07]"),  # a floor
+    (["scale.train.mirror=2"], "model.mirror", "2", "[0, 1]"),
     (["scale.train.val_check_interval=0"], "trainer.val_check_interval", "0", "> 0"),
     (["scale.model.latent_dim=0"], "model.net.latent_dim", "0", ">= 1"),
     (["scale.model.num_message_passing=0"], "model.net.num_message_passing", "0", ">= 1"),

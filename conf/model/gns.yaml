@@ -30,6 +30,9 @@ net:
 pushforward:
   probability: ${scale.train.pushforward}
   steps: 1
+# Mirror augmentation: this share of the training samples is reflected about the box's vertical mid-plane
+# (x -> x_lo + x_hi - x), which leaves a granular flow in a box under vertical gravity a true flow. 0: none.
+mirror: ${scale.train.mirror}
 optimizer:
   lr: ${scale.train.lr}
   decay_steps: ${scale.train.decay_steps}

@@ -33,6 +33,7 @@ model:
 train:
   batch_size: 8
   pushforward: 0.0      # model.pushforward.probability (push-forward training: README "The GNS")
+  mirror: 0.0           # model.mirror (share of training samples reflected left-right)
   lr: 1.0e-3
   decay_steps: 11000
   max_steps: 11000

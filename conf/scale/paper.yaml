@@ -18,6 +18,7 @@ model:
 train:
   batch_size: 2
   pushforward: 0.0      # model.pushforward.probability
+  mirror: 0.0           # model.mirror (share of training samples reflected left-right)
   lr: 1.0e-4
   decay_steps: 5.0e6
   max_steps: 2000000

@@ -117,6 +117,7 @@ class GNSModule(L.LightningModule):
         adaptation: Mapping[str, Any] | None = None,
         seed: int = 0,
         pushforward: Mapping[str, Any] | None = None,
+        mirror: float = 0.0,
     ):
         super().__init__()
         self.save_hyperparameters()
@@ -136,6 +137,9 @@ class GNSModule(L.LightningModule):
         self.rollout_failures: list[dict] = []
         self.noise_seed = int(seed)
         self.pushforward = {"probability": 0.0, "steps": 1} | dict(pushforward or {})
+        if not 0.0 <= float(mirror) <= 1.0:
+            raise ValueError(f"mirror={mirror!r}: the share of training samples reflected must be in [0, 1]")
+        self.mirror = float(mirror)
 
     def on_save_checkpoint(self, checkpoint: dict[str, Any]) -> None:
         checkpoint[self.METHOD_KEY] = str(self.hparams["adaptation"].get("method", "pretrain"))
@@ -163,6 +167,35 @@ class GNSModule(L.LightningModule):
             parts.append(random_walk_noise(seq[rows].cpu(), types[rows].cpu(), self.gns.config.noise_std,
                                            torch.Generator().manual_seed(seed)))  # fmt: skip
         return torch.cat(parts).to(device=seq.device, dtype=seq.dtype)
+
+    def mirrored(self, sample: Mapping[str, torch.Tensor], step: int | None) -> Mapping[str, torch.Tensor]:
+        """Mirror augmentation: each graph of the batch is reflected about the box's vertical mid-plane
+        (x -> x_lo + x_hi - x) with probability ``mirror``, a draw from (seed, step, trajectory, frame), so a
+        resumed run makes the same choices. A granular flow in a box under vertical gravity, of an isotropic
+        material, is symmetric under that reflection: the mirrored sample is as true as the simulated one, and
+        the training sees twice the scenes for the same simulations."""
+        if self.mirror <= 0.0 or step is None:
+            return sample
+        ptr = sample["ptr"].tolist()
+        graphs = len(ptr) - 1
+        trajectory = sample.get("trajectory", torch.full((graphs,), -1)).tolist()
+        frame = sample.get("frame", torch.arange(graphs)).tolist()
+        flip = torch.zeros(ptr[-1], dtype=torch.bool)
+        for g in range(graphs):
+            entropy = [self.noise_seed, int(step), int(trajectory[g]) + 1, int(frame[g]), 0x4D]
+            draw = np.random.SeedSequence(entropy).generate_state(1, np.uint64)[0]
+            flip[ptr[g] : ptr[g + 1]] = float(draw) / 2.0**64 < self.mirror
+        if not bool(flip.any()):
+            return sample
+        flip = flip.to(sample["position_seq"].device)
+        lo, hi = self.gns.bounds[0]
+        out = dict(sample)
+        for key in ("position_seq", "target_position", "lead_in"):
+            if key in sample:
+                value = sample[key].clone()
+                value[flip, ..., 0] = (lo + hi).to(value.dtype) - value[flip, ..., 0]
+                out[key] = value
+        return out
 
     def pushes_forward(self, step: int | None) -> bool:
         """Whether training step ``step`` is a push-forward step: a draw from (seed, step), so a resumed run
@@ -193,7 +226,9 @@ class GNSModule(L.LightningModule):
     def one_step_loss(self, sample: Mapping[str, torch.Tensor], step: int | None = None) -> torch.Tensor:
         """MSE of the normalised acceleration over non-kinematic particles, on noisy inputs (the noise of
         ``sample_noise`` for ``step``; from the global generator if no step is given). On a push-forward step
-        (``pushes_forward``) the inputs are the model's own ``push_forward`` window instead."""
+        (``pushes_forward``) the inputs are the model's own ``push_forward`` window instead. With ``mirror``
+        some samples are first reflected (``mirrored``)."""
+        sample = self.mirrored(sample, step)
         types = sample["particle_type"]
         noise = None if step is None else self.sample_noise(sample, step)
         if "lead_in" in sample and self.pushes_forward(step):

@@ -139,6 +139,7 @@ def build_module(cfg: DictConfig, datamodule, keys: list[str]):
         material={"keys": keys, "normalization": {k: list(v) for k, v in norm.items()}},
         adaptation=adaptation(cfg), seed=int(cfg.get("seed", 0)),
         pushforward=OmegaConf.to_container(cfg.model.pushforward, resolve=True) if "pushforward" in cfg.model else None,
+        mirror=float(cfg.model.get("mirror", 0.0)),
     )  # fmt: skip
     if cfg.model.get("compile", False):
         module.gns.compile_blocks()

@@ -411,6 +411,8 @@ def _train_scalars(cfg: DictConfig, method: str) -> None:
         check_key(cfg, "model.pushforward.probability", lambda v: 0 <= v <= 1, "[0, 1] (share of the steps)")
         check_key(cfg, "model.pushforward.steps", lambda v: v >= 1, ">= 1 frames rolled without gradient",
                   integer=True)  # fmt: skip
+    if OmegaConf.select(cfg, "model.mirror") is not None:
+        check_key(cfg, "model.mirror", lambda v: 0 <= v <= 1, "[0, 1] (share of the training samples reflected)")
     check_key(cfg, "model.optimizer.decay_steps", lambda v: v > 0, "> 0 steps")
     check_key(cfg, "model.optimizer.lr_min", lambda v: v >= 0, ">= 0")
     lr = float(OmegaConf.select(cfg, "model.optimizer.lr"))
