@@ -403,6 +403,7 @@ def test_fuzzed_metadata_json_loads_or_fails_naming_it(template, changes, drop, 
                                                                         "acc_std")}}, "dim 2"),  # fmt: skip
         ({"dim": "2"}, "key 'dim'='2' must be 1, 2 or 3"),
         ({"vel_std": [1.0, -1.0]}, "key 'vel_std'"),
+        ({"vel_mean": [0, 3.4028235677973366e38]}, "float32's range"),  # finite in JSON, inf in the model's float32
         ({"bounds": [[1.0, 0.0], [0.0, 1.0]]}, "key 'bounds'"),
         ({"dt": 0}, "key 'dt'=0 must be a finite number > 0"),
         ({"vary": 5}, "key 'vary'=5"),

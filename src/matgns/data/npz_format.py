@@ -177,6 +177,9 @@ def load_metadata_json(
     return meta
 
 
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
 def _number(value: Any) -> float | None:
     """``value`` as a finite float, or None for anything else (bools, strings, NaN, inf, lists)."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -198,8 +201,11 @@ def _check_metadata_values(path: Path, meta: Mapping[str, Any]) -> None:
         if key in meta:
             values = meta[key] if isinstance(meta[key], list) else [meta[key]]
             nums = [_number(v) for v in values]
+            if any(v is not None and abs(v) > FLOAT32_MAX for v in nums):  # the model holds them in float32
+                nums = [None]
             if not values or any(v is None for v in nums) or (key.endswith("_std") and min(nums) < 0):
                 allowed = "finite numbers >= 0" if key.endswith("_std") else "finite numbers"
+                allowed += f" of float32's range (|x| <= {FLOAT32_MAX:.4g})"
                 raise DatasetError(f"{path}: key '{key}'={meta[key]!r} must be a list of {allowed}")
     if "bounds" in meta:
         pairs = meta["bounds"] if isinstance(meta["bounds"], list) else [meta["bounds"]]
