@@ -99,8 +99,15 @@ def diagnose(ckpt: str, dataset: Path, split: str, rest: float) -> dict:
             resting = np.all(np.linalg.norm(np.diff(x[quarter:], axis=0), axis=-1) < rest, axis=0)
             if resting.any():
                 sink = x[-1, resting, 1] - pred[-1, resting, 1]
+                # the layer on the floor (within R of it at the end): its MPM height, and its mean vertical
+                # velocity in the rollout over the last quarter (0 for a model that keeps it at rest)
+                bottom = resting & (x[-1, :, 1] < radius)
+                creep = (pred[-1, bottom, 1] - pred[quarter, bottom, 1]) / (len(x) - 1 - quarter)
                 drift.append({"name": traj.name, "resting": int(resting.sum()), "mean_sink_m": float(sink.mean()),
-                              "below_floor": int((pred[:, resting, 1] < 0).any(axis=0).sum())})  # fmt: skip
+                              "below_floor": int((pred[:, resting, 1] < 0).any(axis=0).sum()),
+                              "bottom_layer": int(bottom.sum()),
+                              "bottom_height_median_m": float(np.median(x[-1, bottom, 1])) if bottom.any() else None,
+                              "bottom_creep_m_per_frame": float(creep.mean()) if bottom.any() else None})  # fmt: skip
     table = []
     for name, r in sums.items():
         table.append({"class": name, "share_of_particle_frames": r["pf"] / r["pf_total"],
@@ -147,9 +154,13 @@ def markdown(report: dict) -> str:
               f"the floor, mean position ({w['top1pct_mean_x_m']:.3f}, {w['top1pct_mean_y_m']:.3f}) m; frames "
               f"{w['top1pct_frames']}", "",
               "| trajectory | resting particles (last quarter, MPM) | mean sink in the rollout (m) | of them below the "
-              "floor at some frame |", "|---|---:|---:|---:|"]  # fmt: skip
+              "floor at some frame | on the floor (within R) | their MPM height, median (m) | their rollout creep over "
+              "the last quarter (m per frame, + up) |", "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     for d in report["resting_drift"]:
-        lines.append(f"| {d['name']} | {d['resting']} | {d['mean_sink_m']:.4f} | {d['below_floor']} |")
+        height, creep = d.get("bottom_height_median_m"), d.get("bottom_creep_m_per_frame")
+        lines.append(f"| {d['name']} | {d['resting']} | {d['mean_sink_m']:.4f} | {d['below_floor']} | "
+                     f"{d.get('bottom_layer', '-')} | {'-' if height is None else f'{height:.4f}'} | "
+                     f"{'-' if creep is None else f'{creep:+.2e}'} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
@@ -168,8 +179,8 @@ def main() -> None:
     print(text)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
-        args.out.with_suffix(".md").write_text(text)
+        args.out.with_name(args.out.name + ".json").write_text(json.dumps(report, indent=1) + "\n")  # names with
+        args.out.with_name(args.out.name + ".md").write_text(text)  # dots (mirror0.5) keep them
 
 
 if __name__ == "__main__":

@@ -1,0 +1,9 @@
+- model.pretrained=/root/runs/levers/parent-4500.ckpt
+- scale.train.max_steps=3000
+- scale.precision=32-true
+- scale.compile=false
+- final_check_required=false
+- progress=false
+- scale.train.lr=1e-4
+- scale.train.decay_steps=110000
+- seed=43

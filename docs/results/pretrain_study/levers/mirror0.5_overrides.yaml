@@ -1,0 +1,7 @@
+- scale.train.max_steps=7500
+- scale.train.decay_steps=110000
+- scale.precision=32-true
+- scale.compile=false
+- progress=false
+- ckpt_path=/root/runs/levers/parent-4500.ckpt
+- scale.train.mirror=0.5
