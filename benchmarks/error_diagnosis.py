@@ -102,12 +102,13 @@ def diagnose(ckpt: str, dataset: Path, split: str, rest: float) -> dict:
                 # the layer on the floor (within R of it at the end): its MPM height, and its mean vertical
                 # velocity in the rollout over the last quarter (0 for a model that keeps it at rest)
                 bottom = resting & (x[-1, :, 1] < radius)
+                on_floor = bool(bottom.any())
                 creep = (pred[-1, bottom, 1] - pred[quarter, bottom, 1]) / (len(x) - 1 - quarter)
-                ran = bool(bottom.any()) and result.num_frames >= len(x)  # a stopped rollout is held still
+                ran = on_floor and result.num_frames >= len(x)  # a stopped rollout is held still: no creep
                 drift.append({"name": traj.name, "resting": int(resting.sum()), "mean_sink_m": float(sink.mean()),
                               "below_floor": int((pred[:, resting, 1] < 0).any(axis=0).sum()),
                               "bottom_layer": int(bottom.sum()),
-                              "bottom_height_median_m": float(np.median(x[-1, bottom, 1])) if bottom.any() else None,
+                              "bottom_height_median_m": float(np.median(x[-1, bottom, 1])) if on_floor else None,
                               "bottom_creep_m_per_frame": float(creep.mean()) if ran else None})  # fmt: skip
     table = []
     for name, r in sums.items():

@@ -265,11 +265,11 @@ def main() -> int:
     p.add_argument("--out", type=Path, default=OUT)
     p.add_argument("--label", default="step")
     args = parser.parse_args()
+    if getattr(args, "step_offset", 0) < 0:
+        parser.error(f"--step-offset={args.step_offset}: want >= 0")
     if args.command == "evaluate":
         if args.batch_size < 1:
             parser.error(f"--batch-size={args.batch_size}: want >= 1")
-        if args.step_offset < 0:
-            parser.error(f"--step-offset={args.step_offset}: want >= 0")
         for ckpt in args.checkpoints:
             if not ckpt.is_file():
                 parser.error(f"{ckpt}: no such checkpoint")

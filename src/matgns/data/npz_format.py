@@ -201,9 +201,8 @@ def _check_metadata_values(path: Path, meta: Mapping[str, Any]) -> None:
         if key in meta:
             values = meta[key] if isinstance(meta[key], list) else [meta[key]]
             nums = [_number(v) for v in values]
-            if any(v is not None and abs(v) > FLOAT32_MAX for v in nums):  # the model holds them in float32
-                nums = [None]
-            if not values or any(v is None for v in nums) or (key.endswith("_std") and min(nums) < 0):
+            usable = bool(values) and all(v is not None and abs(v) <= FLOAT32_MAX for v in nums)  # float32 buffers
+            if not usable or (key.endswith("_std") and min(nums) < 0):
                 allowed = "finite numbers >= 0" if key.endswith("_std") else "finite numbers"
                 allowed += f" of float32's range (|x| <= {FLOAT32_MAX:.4g})"
                 raise DatasetError(f"{path}: key '{key}'={meta[key]!r} must be a list of {allowed}")

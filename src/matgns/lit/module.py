@@ -42,6 +42,21 @@ def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -
     return max(lr_min / lr, 0.1 ** (step / decay_steps))
 
 
+def _graph_ids(sample: Mapping[str, torch.Tensor]) -> tuple[list[int], list[int]]:
+    """(trajectory, frame) of each graph of a batch: what seeds its training noise and augmentation draws
+    (-1 and the graph's index where the sample does not carry them)."""
+    graphs = int(sample["ptr"].numel()) - 1
+    trajectory = sample.get("trajectory", torch.full((graphs,), -1)).tolist()
+    frame = sample.get("frame", torch.arange(graphs)).tolist()
+    return trajectory, frame
+
+
+def _uniform(entropy: Sequence[int]) -> float:
+    """A uniform draw in [0, 1) from ``entropy`` alone: the same choice in a resumed run as in an uninterrupted
+    one, with no random state to carry."""
+    return float(np.random.SeedSequence(list(entropy)).generate_state(1, np.uint64)[0]) / 2.0**64
+
+
 class GNSModule(L.LightningModule):
     """Trains a GNS on noisy one-step samples; validates with full rollouts of the validation trajectories.
 
@@ -156,11 +171,9 @@ class GNSModule(L.LightningModule):
         sample) and moved, so CPU and GPU runs share it.
         """
         seq, types, ptr = sample["position_seq"], sample["particle_type"], sample["ptr"].tolist()
-        graphs = len(ptr) - 1
-        trajectory = sample.get("trajectory", torch.full((graphs,), -1)).tolist()
-        frame = sample.get("frame", torch.arange(graphs)).tolist()
+        trajectory, frame = _graph_ids(sample)
         parts = []
-        for g in range(graphs):
+        for g in range(len(ptr) - 1):
             entropy = [self.noise_seed, int(step), int(trajectory[g]) + 1, int(frame[g])]
             seed = int(np.random.SeedSequence(entropy).generate_state(1, np.uint64)[0] >> 1)
             rows = slice(ptr[g], ptr[g + 1])
@@ -177,14 +190,11 @@ class GNSModule(L.LightningModule):
         if self.mirror <= 0.0 or step is None:
             return sample
         ptr = sample["ptr"].tolist()
-        graphs = len(ptr) - 1
-        trajectory = sample.get("trajectory", torch.full((graphs,), -1)).tolist()
-        frame = sample.get("frame", torch.arange(graphs)).tolist()
+        trajectory, frame = _graph_ids(sample)
         flip = torch.zeros(ptr[-1], dtype=torch.bool)
-        for g in range(graphs):
+        for g in range(len(ptr) - 1):
             entropy = [self.noise_seed, int(step), int(trajectory[g]) + 1, int(frame[g]), 0x4D]
-            draw = np.random.SeedSequence(entropy).generate_state(1, np.uint64)[0]
-            flip[ptr[g] : ptr[g + 1]] = float(draw) / 2.0**64 < self.mirror
+            flip[ptr[g] : ptr[g + 1]] = _uniform(entropy) < self.mirror
         if not bool(flip.any()):
             return sample
         flip = flip.to(sample["position_seq"].device)
@@ -203,8 +213,7 @@ class GNSModule(L.LightningModule):
         p = float(self.pushforward["probability"])
         if p <= 0.0 or step is None:
             return False
-        draw = np.random.SeedSequence([self.noise_seed, int(step), 0x9F]).generate_state(1, np.uint64)[0]
-        return float(draw) / 2.0**64 < p
+        return _uniform([self.noise_seed, int(step), 0x9F]) < p
 
     @torch.no_grad()
     def push_forward(self, sample: Mapping[str, torch.Tensor], noise: torch.Tensor | None) -> torch.Tensor:
