@@ -9,6 +9,7 @@ pretraining: what 3x or 10x the samples buy, and so what a GPU would.
   python benchmarks/pretrain_curve.py levers --collect ema=~/runs/levers/ema --eval ~/runs/levers/eval
   python benchmarks/pretrain_curve.py levers                                            # the lever table
   python benchmarks/pretrain_curve.py keep SNAPSHOT                                     # commit a point's weights
+  python benchmarks/pretrain_curve.py validations ~/runs/pretrain_long                  # its validations, committed
 
 Each point is one `python evaluate.py` run (no wall projection), kept as its metrics.json summary under
 docs/results/pretrain_study/curve/ (or --out), named by the checkpoint's training step; samples = step x the
@@ -167,7 +168,9 @@ def keep_weights(ckpt: Path, folder: Path = KEPT) -> Path:
 
 
 LEVERS = ROOT / "docs" / "results" / "pretrain_study" / "levers"
-VALIDATION_KEYS = ("step", "val/rollout_mse", "val/one_step_acc_mse", "val/rollout_failures")
+VALIDATION_KEYS = ("step", "val/rollout_mse", "val/one_step_acc_mse", "val/rollout_failures",
+                   "val/rollout_out_of_box")  # the last: logged since 2026-12-22 (empty before)
+LONG_RUN_VALIDATIONS = ROOT / "checkpoints" / "pretrain_long" / "validation.csv"
 
 
 def validation_rows(run: Path, step_offset: int = 0) -> list[dict[str, str]]:
@@ -181,8 +184,28 @@ def validation_rows(run: Path, step_offset: int = 0) -> list[dict[str, str]]:
             for r in csv.DictReader(f):
                 if r.get("val/rollout_mse"):
                     step = int(r["step"]) + step_offset
-                    rows[step] = {k: r[k] for k in VALIDATION_KEYS} | {"step": str(step)}
+                    rows[step] = {k: r.get(k, "") for k in VALIDATION_KEYS} | {"step": str(step)}
     return [rows[k] for k in sorted(rows)]
+
+
+def update_validations(run: Path, path: Path = LONG_RUN_VALIDATIONS) -> list[int]:
+    """Add the run folder's validations that ``path`` lacks (the committed record outlives run folders lost with a
+    machine; a step already recorded is kept as it is); returns the steps added."""
+    import csv
+
+    columns = [k.replace("/", "_") for k in VALIDATION_KEYS]
+    with path.open() as f:
+        kept = {int(r["step"]): r for r in csv.DictReader(f)}
+    added = [r for r in validation_rows(run) if int(r["step"]) not in kept]
+    for r in added:
+        kept[int(r["step"])] = {k.replace("/", "_"): v for k, v in r.items()}
+    from matgns.atomic import atomic_path
+
+    with atomic_path(path, keep_suffix=True) as tmp, open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, columns, restval="")
+        writer.writeheader()
+        writer.writerows(kept[k] for k in sorted(kept))
+    return [int(r["step"]) for r in added]
 
 
 def _points_of(folder: Path, name: str) -> list[Path]:
@@ -255,6 +278,8 @@ def main() -> int:
     e.add_argument("--batch-size", type=int, default=8, help="graphs per training step (the long run: 8)")
     offset_help = "steps the weights had before a warm start (model.pretrained): its own steps count from 0"
     e.add_argument("--step-offset", type=int, default=0, help=offset_help)
+    v = sub.add_parser("validations", help="add a run folder's validations to checkpoints/pretrain_long/validation.csv")
+    v.add_argument("run", type=Path, nargs="?", default=Path.home() / "runs" / "pretrain_long")
     k = sub.add_parser("keep", help="a curve point's weights without training state (checkpoints/pretrain_long/curve/)")
     k.add_argument("checkpoints", nargs="+", type=Path)
     lv = sub.add_parser("levers", help="the lever branches' table (after --collect NAME=RUN_DIR)")
@@ -276,6 +301,9 @@ def main() -> int:
         for ckpt in args.checkpoints:
             for split in args.split or ["test", "shapes"]:
                 print(evaluate(ckpt, split, args.out, args.batch_size, args.label, args.step_offset))
+        return 0
+    if args.command == "validations":
+        print(f"added steps {update_validations(args.run.expanduser())} to {LONG_RUN_VALIDATIONS}")
         return 0
     if args.command == "keep":
         for ckpt in args.checkpoints:

@@ -74,3 +74,18 @@ def test_a_warm_started_branch_lines_up_with_resumed_ones_by_its_offset_steps(tm
     rows = curve.validation_rows(tmp_path / "run", step_offset=4500)
     assert [r["step"] for r in rows] == ["5499", "6499"] and rows[0]["val/rollout_failures"] == "3"
     assert [r["step"] for r in curve.validation_rows(tmp_path / "run")] == ["999", "1999"]
+
+
+def test_the_committed_validations_gain_a_run_s_new_steps_and_keep_those_of_lost_run_folders(tmp_path):
+    curve = _script()
+    record = tmp_path / "validation.csv"
+    record.write_text("step,val_rollout_mse,val_one_step_acc_mse,val_rollout_failures\n999,0.003,0.3,0.0\n"
+                      "1999,0.002,0.2,1.0\n")  # fmt: skip
+    (tmp_path / "run" / "csv" / "version_0").mkdir(parents=True)
+    (tmp_path / "run" / "csv" / "version_0" / "metrics.csv").write_text(
+        "step,train/loss,val/rollout_mse,val/one_step_acc_mse,val/rollout_failures,val/rollout_out_of_box\n"
+        "1999,0.5,0.9,0.9,9.0,9.0\n2500,0.4,,,,\n2999,,0.001,0.1,0.0,2.0\n")  # fmt: skip
+    assert curve.update_validations(tmp_path / "run", record) == [2999]
+    lines = record.read_text().splitlines()
+    assert lines[0] == "step,val_rollout_mse,val_one_step_acc_mse,val_rollout_failures,val_rollout_out_of_box"
+    assert lines[1:] == ["999,0.003,0.3,0.0,", "1999,0.002,0.2,1.0,", "2999,0.001,0.1,0.0,2.0"]

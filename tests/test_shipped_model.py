@@ -39,9 +39,10 @@ def test_shipped_is_a_checkpoint_name_and_the_fallback_of_a_missing_pretraining(
 
 
 def test_the_shipped_model_reproduces_its_recorded_one_step_metrics_on_a_regenerated_trajectory():
-    """The card records the solver batch its reference trajectory came from (scenes, materials and the solver: the
-    ground truth before issue 23's wall fix, ``wall_normal_transfer="flip"``); the MPM regenerates it and the model
-    must give the recorded one-step errors on it."""
+    """The card records the scene, material and solver its reference test trajectory came from; the MPM
+    regenerates it alone (per-scene time steps: bit-identical to its generation batch) and the model must give
+    the recorded one-step errors on it. The solver must be today's ground truth: the fixed wall (issue 23) and
+    per-scene time steps (issue 27)."""
     from matgns.mpm.material import MohrCoulomb
     from matgns.mpm.scene import ColumnScene
     from matgns.mpm.solver import MPMSolver, SolverConfig
@@ -49,8 +50,7 @@ def test_the_shipped_model_reproduces_its_recorded_one_step_metrics_on_a_regener
     card = shipped()["matgns_card"]
     reference = card["reference_trajectory"]
     solver_fields = dict(reference["solver"]) | {"domain": tuple(reference["solver"]["domain"])}
-    # The ground truth it was trained on, stated: the pre-fix wall and one time step per launch.
-    assert solver_fields["wall_normal_transfer"] == "flip" and solver_fields["scene_time_step"] == "shared"
+    assert solver_fields["wall_normal_transfer"] == "pic" and solver_fields["scene_time_step"] == "per_scene"
     config = SolverConfig(**solver_fields)
     batch = reference["batch"]
     scenes = [ColumnScene(**(s["scene"] | {"domain": tuple(s["scene"]["domain"])})) for s in batch]
@@ -63,3 +63,15 @@ def test_the_shipped_model_reproduces_its_recorded_one_step_metrics_on_a_regener
     errors = one_step_errors(model, positions, types, None, int(reference["one_step_frames"]))
     for key in ("one_step_acc_mse", "one_step_pos_mse"):
         assert errors[key] == pytest.approx(reference[key], rel=1e-4), key
+
+
+def test_the_card_names_the_validation_rule_s_pick_and_carries_the_bar_s_numbers():
+    """Shipped by benchmarks/ship_long_run.py: the candidates sorted by the rule (fewest validation rollouts out
+    of the box, then validation MSE), the shipped one first unless the card says why not; the bar's splits."""
+    card = shipped()["matgns_card"]
+    candidates = card["selection"]["candidates"]
+    keys = [(c["valid_out_of_box"], c["valid_rollout_mse"]) for c in candidates]
+    assert keys == sorted(keys) and len(candidates) >= 2
+    assert candidates[0]["step"] == card["source"]["step"] or card["selection"]["not_the_pick"]
+    assert {"valid", "test", "shapes"} <= set(card["metrics"])
+    assert card["source"]["samples"] == 8 * card["source"]["step"]

@@ -2,7 +2,9 @@ model_checkpoint:
   _target_: lightning.pytorch.callbacks.ModelCheckpoint
   dirpath: ${paths.output_dir}/checkpoints
   filename: "best-{step}"
-  monitor: val/rollout_mse
+  # the fewest validation rollouts leaving the box, then the lowest rollout MSE (matgns.lit.module.checkpoint_score;
+  # val/rollout_mse alone chose a model that kept 0 of 12 test rollouts inside the box: docs/gns.md)
+  monitor: val/checkpoint_score
   mode: min
   save_top_k: 1
   save_last: true

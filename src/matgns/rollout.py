@@ -54,6 +54,23 @@ class RolloutResult:
         last = self.positions[-1:].expand(missing, *self.positions.shape[1:])
         return torch.cat([self.positions, last])
 
+    def graphs_out_of_box(self, bounds: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+                          input_length: int) -> torch.Tensor:  # fmt: skip
+        """[G] bool per graph of ``batch``: its rollout did not run its length inside ``bounds`` [D, 2] (the
+        usable-simulator bar's first criterion, issue 24): a predicted position of a non-kinematic particle lies
+        outside them, however little, or the rollout stopped on one of its particles. Stricter than the stop
+        checks, whose ``escape_margin`` lets a particle sink a connectivity radius into the floor unnoticed."""
+        predicted = self.positions[int(input_length) :][:, particle_type != KINEMATIC_TYPE]  # [T', N', D]
+        bounds = bounds.to(predicted)
+        outside = ((predicted < bounds[:, 0]) | (predicted > bounds[:, 1])).any(dim=(0, 2))  # [N']
+        graphs = batch[particle_type != KINEMATIC_TYPE]
+        count = int(batch.max()) + 1 if batch.numel() else 0
+        out = torch.zeros(count, dtype=torch.bool, device=batch.device)
+        out.index_fill_(0, torch.unique(graphs[outside]), True)
+        if self.failure is not None and self.failure.get("graph") is not None:
+            out[int(self.failure["graph"])] = True
+        return out
+
 
 def _limit(value: float | None, default: float, name: str) -> float:
     limit = default if value is None else float(value)

@@ -106,7 +106,7 @@ def test_a_stopped_validation_rollout_counts_over_the_whole_horizon_held_frozen(
                        meta, validation={"rollout_steps": 10, "one_step_frames": 2})  # fmt: skip
     t = torch.arange(16, dtype=torch.float32)[:, None, None]
     truth = torch.tensor([[0.3, 0.5], [0.32, 0.5]]) + torch.tensor([0.01, 0.0]) * t  # [16, 2, 2], steady drift
-    stopped = RolloutResult(truth[:8].clone(), failure={"step": 3, "reason": "left the domain"})
+    stopped = RolloutResult(truth[:8].clone(), failure={"step": 3, "graph": 0, "reason": "left the domain"})
     monkeypatch.setattr(lit_module, "rollout", lambda *a, **k: stopped)
     batch = {"positions": truth, "particle_type": torch.tensor([SAND_TYPE] * 2),
              "batch": torch.zeros(2, dtype=torch.long)}  # fmt: skip
@@ -116,4 +116,35 @@ def test_a_stopped_validation_rollout_counts_over_the_whole_horizon_held_frozen(
     expected = ((held[6:16] - truth[6:16]) ** 2).mean(dim=(1, 2))  # 0 for 2 steps, then the frozen lag
     torch.testing.assert_close(module.val_rollout.compute()["mean"], expected.mean(), rtol=1e-5, atol=0)
     assert float(expected.mean()) > 0 and len(module.rollout_failures) == 1
+    assert module.rollouts_out_of_box == 1  # the checkpoint rule's count (val/checkpoint_score)
     assert torch.equal(stopped.held_to(5), truth[:5])  # a rollout longer than asked is cut, not held
+
+
+def test_a_rollout_leaves_the_box_by_any_margin_or_by_stopping_and_counts_per_graph():
+    """The checkpoint rule's count (val/rollout_out_of_box): graph 0 dips 1 mm below the floor (inside the stop
+    checks' margin, so the rollout goes on), graph 1 stays inside, graph 2's rollout stopped on one of its
+    particles; a kinematic particle outside is not the model's."""
+    from matgns.rollout import RolloutResult
+
+    bounds = torch.tensor([[0.0, 1.0], [0.0, 1.0]])
+    positions = torch.full((8, 4, 2), 0.5)
+    positions[7, 0, 1] = -0.001  # graph 0, a predicted frame
+    positions[1, 1, 1] = -0.5  # graph 1, an input frame (ground truth): not the rollout's
+    positions[:, 3] = -0.2  # graph 1, a kinematic particle
+    types = torch.tensor([SAND_TYPE, SAND_TYPE, SAND_TYPE, KINEMATIC_TYPE])
+    batch = torch.tensor([0, 1, 2, 1])
+    assert RolloutResult(positions).graphs_out_of_box(bounds, types, batch, 6).tolist() == [True, False, False]
+    stopped = RolloutResult(positions, failure={"step": 3, "graph": 2, "reason": "left the domain"})
+    assert stopped.graphs_out_of_box(bounds, types, batch, 6).tolist() == [True, False, True]
+    positions[7, 0, 1] = 0.0  # on the floor is inside
+    assert not RolloutResult(positions).graphs_out_of_box(bounds, types, batch, 6).any()
+
+
+def test_the_checkpoint_score_ranks_rollouts_kept_inside_before_any_rollout_mse():
+    from matgns.lit.module import checkpoint_score
+
+    inside_worse_mse = checkpoint_score(torch.tensor(0.0), torch.tensor(50.0))
+    one_out_tiny_mse = checkpoint_score(torch.tensor(1.0), torch.tensor(1e-9))
+    assert float(inside_worse_mse) < 1.0 < float(one_out_tiny_mse)
+    lower = checkpoint_score(torch.tensor(2.0), torch.tensor(1e-4))
+    assert float(lower) < float(checkpoint_score(torch.tensor(2.0), torch.tensor(2e-4))) < 3.0

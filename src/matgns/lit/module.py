@@ -37,6 +37,15 @@ def build_network(config: GNSConfig, metadata: Mapping[str, Any], adaptation: Ma
     return method_class(str(adaptation.get("method", "pretrain"))).build_net(config, metadata, adaptation)
 
 
+def checkpoint_score(out_of_box: torch.Tensor, rollout_mse: torch.Tensor) -> torch.Tensor:
+    """The best checkpoint's rule (``val/checkpoint_score``, lower is better): the fewest validation rollouts that
+    leave the box first, then the lowest rollout MSE. ``mse / (1 + mse)`` is below 1, so one more rollout kept
+    inside outweighs any MSE. Why not the MSE alone: on the long run's 12 test columns the checkpoint with the
+    lowest validation MSE (step 20,000) kept none inside the box, one with a higher MSE (16,500) all 12."""
+    mse = rollout_mse.double()  # float64: at 8 rollouts out, float32 would blur MSEs 1e-6 apart
+    return out_of_box.to(mse) + mse / (1.0 + mse)
+
+
 def exponential_decay(step: int, lr: float, decay_steps: float, lr_min: float) -> float:
     """The reference schedule as a factor of ``lr``: lr * 0.1^(step / decay_steps), never below ``lr_min``."""
     return max(lr_min / lr, 0.1 ** (step / decay_steps))
@@ -150,6 +159,7 @@ class GNSModule(L.LightningModule):
         self.val_energy = EnergyError()
         self.last_rollout: dict[str, torch.Tensor] | None = None
         self.rollout_failures: list[dict] = []
+        self.rollouts_out_of_box = 0
         self.noise_seed = int(seed)
         self.pushforward = {"probability": 0.0, "steps": 1} | dict(pushforward or {})
         if not 0.0 <= float(mirror) <= 1.0:
@@ -287,6 +297,7 @@ class GNSModule(L.LightningModule):
         # val/rollout_mse over the whole horizon: a stopped rollout held frozen (RolloutResult.held_to), so that a
         # model whose rollouts fail early cannot look better than one that tracks them (the best checkpoint, sweeps)
         self.val_rollout.update(result.held_to(length + steps), positions, length, mask)
+        self.rollouts_out_of_box += int(result.graphs_out_of_box(self.gns.bounds, types, graph, length).sum())
         truth = positions[: result.num_frames]
         for g in torch.unique(graph).tolist():  # per trajectory: normalised by its own initial potential energy
             rows = graph == g
@@ -299,9 +310,14 @@ class GNSModule(L.LightningModule):
     def on_validation_epoch_end(self) -> None:
         self.log("val/one_step_acc_mse", self.val_acc_mse.compute())
         self.log("val/one_step_pos_mse", self.val_pos_mse.compute())
-        for key, value in self.val_rollout.compute().items():
+        rollout_mse = self.val_rollout.compute()
+        for key, value in rollout_mse.items():
             self.log(f"val/rollout_mse_{key}" if key != "mean" else "val/rollout_mse", value, prog_bar=key == "mean")
         self.log("val/rollout_failures", float(len(self.rollout_failures)), sync_dist=True, reduce_fx="sum")
+        out_of_box = self.all_gather(torch.tensor(float(self.rollouts_out_of_box), device=self.device)).sum()
+        self.log("val/rollout_out_of_box", out_of_box)
+        self.log("val/checkpoint_score", checkpoint_score(out_of_box, rollout_mse["mean"]))
+        self.rollouts_out_of_box = 0
         for key, value in self.val_energy.compute().items():
             self.log(f"val/energy_error_{key}", value)
         self.val_energy.reset()
