@@ -75,3 +75,19 @@ def test_the_card_names_the_validation_rule_s_pick_and_carries_the_bar_s_numbers
     assert candidates[0]["step"] == card["source"]["step"] or card["selection"]["not_the_pick"]
     assert {"valid", "test", "shapes"} <= set(card["metrics"])
     assert card["source"]["samples"] == 8 * card["source"]["step"]
+
+
+def test_the_shipped_model_was_trained_on_the_dataset_the_default_config_plans_today():
+    """The card's dataset plan is the one `python generate.py` (data=pretrain, scale=cpu) makes now: a change to
+    the preset or the solver that would give users other training data than the shipped model's fails here."""
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
+
+    from matgns.workflows.generation import plan_dataset, plan_hash, solver_config
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose("generate")
+    data, mpm = OmegaConf.to_container(cfg.data, resolve=True), OmegaConf.to_container(cfg.mpm, resolve=True)
+    radius = float(data.get("connectivity_radius", mpm.get("connectivity_radius", 0.025)))
+    digest = plan_hash(plan_dataset(data, mpm), solver_config(mpm), radius)
+    assert digest == shipped()["matgns_card"]["dataset"]["plan_sha256"]
