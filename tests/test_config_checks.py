@@ -628,3 +628,12 @@ def test_the_compute_time_study_runs_the_three_stages_of_the_papers_table(tmp_pa
     assert seen["pretrain"].model.max_steps == 11000 and seen["pretrain"].model.epochs is None
     assert seen["pretrain"].model.pretrained is None  # from scratch, not a warm start
     assert seen["finetune"].model.epochs == seen["film"].model.epochs == 25
+
+
+def test_fine_tuning_with_wall_nodes_from_a_model_trained_without_them_is_refused(tmp_path):
+    """model.net.wall_nodes changes what the network sees (walls as neighbours), not its parameters: a checkpoint
+    trained without them would load and silently see other inputs, so the check names it."""
+    ckpt = fake_checkpoint(tmp_path / "plain.ckpt")
+    cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1", f"model.pretrained={ckpt}",
+                      "model.net.wall_nodes=true")  # fmt: skip
+    assert "model.net.wall_nodes = True here, False in the checkpoint" in message(cfg, "train")

@@ -23,6 +23,7 @@ net:
   noise_std: ${scale.model.noise_std}   # random-walk velocity noise (reference 6.7e-4; see scale/cpu.yaml)
   max_neighbors: 128
   boundary_range: ${scale.model.boundary_range}   # wall features' range (null: the connectivity radius, as the reference)
+  wall_nodes: false   # true: walls also as kinematic nodes at each near particle's closest wall point (issue 24 lever)
   # connectivity_radius and material_dim are taken from the dataset and material_keys
 # Push-forward training (Brandstetter, Worrall and Welling 2022): on this share of the steps the model is first
 # rolled `steps` frames forward without gradient from the ground truth `steps` frames earlier, and learns the target

@@ -176,3 +176,49 @@ def test_config_and_metadata_errors_name_the_key():
         model = GNS(GNSConfig(material_dim=2, num_message_passing=1, latent_dim=8, hidden_dim=8), META)
         seq = torch.rand(4, 6, 2)
         model.node_features(seq, torch.full((4,), SAND_TYPE), torch.zeros(4, dtype=torch.long), None)
+
+
+def test_wall_nodes_sit_at_the_closest_wall_point_of_each_particle_near_or_past_a_wall():
+    """R = 0.05: a particle 0.02 above the floor gets one node at (x, 0); one in the lower-left corner two; one
+    0.01 below the floor a node on the floor inside the box; one in the middle none, nor does a kinematic one near
+    the floor. Nodes are at rest over the window, kinematic, of their particle's graph; graphs stay contiguous."""
+    model = GNS(GNSConfig(connectivity_radius=0.05, wall_nodes=True), META)
+    last = torch.tensor([[0.5, 0.02], [0.01, 0.03], [0.3, -0.01], [0.5, 0.5], [0.7, 0.01]])
+    seq = last[:, None].repeat(1, 6, 1)
+    types = torch.tensor([SAND_TYPE] * 4 + [KINEMATIC_TYPE])
+    batch = torch.tensor([0, 0, 1, 1, 1])
+    out_seq, out_types, out_batch, rows = model.with_wall_nodes(seq, types, batch)
+    torch.testing.assert_close(out_seq[rows], seq)
+    assert torch.equal(out_types[rows], types) and torch.equal(out_batch[rows], batch)
+    assert torch.all(out_batch[1:] >= out_batch[:-1])
+    walls = torch.ones(len(out_seq), dtype=torch.bool)
+    walls[rows] = False
+    points, graphs = out_seq[walls, -1], out_batch[walls]
+    nodes = {(round(float(p[0]), 3), round(float(p[1]), 3), int(g)) for p, g in zip(points, graphs)}
+    assert nodes == {(0.5, 0.0, 0), (0.0, 0.03, 0), (0.01, 0.0, 0), (0.3, 0.0, 1)}
+    assert torch.all(out_types[walls] == KINEMATIC_TYPE)
+    assert torch.equal(out_seq[walls], out_seq[walls][:, -1:].expand(-1, 6, -1))  # at rest
+
+
+def test_wall_nodes_change_only_what_particles_near_a_wall_see_and_never_cross_graphs():
+    """The same weights with and without wall nodes: identical accelerations for a cloud far from every wall,
+    different ones for the same cloud near the floor; and a graph's accelerations do not depend on the graph
+    batched with it."""
+    torch.manual_seed(0)
+    plain = GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.05), META)
+    walled = GNS(GNSConfig(latent_dim=16, hidden_dim=16, num_message_passing=2, connectivity_radius=0.05,
+                           wall_nodes=True), META)  # fmt: skip
+    walled.load_state_dict(plain.state_dict())
+    cloud = torch.tensor([0.5, 0.5]) + 0.03 * torch.rand(12, 2)
+    seq = cloud[:, None] + 1e-4 * torch.arange(6.0)[None, :, None]
+    types = torch.full((12,), SAND_TYPE)
+    one = torch.zeros(12, dtype=torch.long)
+    with torch.no_grad():
+        torch.testing.assert_close(walled(seq, types, one), plain(seq, types, one))
+        low = seq - torch.tensor([0.0, 0.49])
+        assert not torch.allclose(walled(low, types, one), plain(low, types, one))
+        both = walled(torch.cat([low, seq]), torch.cat([types, types]), torch.cat([one, one + 1]))
+        torch.testing.assert_close(both[:12], walled(low, types, one), rtol=1e-5, atol=1e-6)
+        torch.testing.assert_close(both[12:], walled(seq, types, one), rtol=1e-5, atol=1e-6)
+    with pytest.raises(ValueError, match="wall_nodes"):
+        walled(seq, types, one, edge_index=torch.zeros(2, 1, dtype=torch.long))

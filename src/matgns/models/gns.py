@@ -48,6 +48,10 @@ class GNSConfig:
     # The MPM's walls act about one grid cell early on arriving material, so with R below the cell size the
     # model would not see a wall until a particle is past where the MPM stops it (README "A usable cpu-scale GNS").
     boundary_range: float | None = None
+    # Walls as nodes too (boundary nodes, as BGNN): every particle within R of a wall, or past it, gets a kinematic
+    # node at rest at its closest wall point, so walls enter message passing with edge features, and a particle
+    # that has crossed a wall still has a neighbour inside pulling it back. False: the reference's features only.
+    wall_nodes: bool = False
     noise_std: float = 6.7e-4
     max_neighbors: int = 128
     input_sequence_length: int = INPUT_SEQUENCE_LENGTH
@@ -216,12 +220,52 @@ class GNS(nn.Module):
         displacement = (positions[senders] - positions[receivers]) / self.config.connectivity_radius
         return torch.cat([displacement, displacement.norm(dim=-1, keepdim=True)], dim=-1)
 
+    def with_wall_nodes(
+        self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:  # fmt: skip
+        """The particles plus one wall node per (non-kinematic particle, wall) pair closer than R or crossed: at the
+        particle's latest position moved onto the wall (clamped into the box), the same over the input window (a
+        wall at rest), of the kinematic type. Graphs stay contiguous (the neighbour search needs a sorted batch);
+        returns the new ``position_seq``, ``particle_type``, ``batch`` and the rows of the particles in them."""
+        last = position_seq[:, -1]
+        lower, upper = self.bounds[:, 0], self.bounds[:, 1]
+        moving = particle_type != KINEMATIC_TYPE
+        points, graphs = [], []
+        for axis in range(last.shape[1]):
+            sides = ((lower[axis], last[:, axis] - lower[axis]), (upper[axis], upper[axis] - last[:, axis]))
+            for wall, distance in sides:
+                near = moving & (distance < self.config.connectivity_radius)
+                point = last[near].clone()
+                point[:, axis] = wall
+                points.append(torch.minimum(torch.maximum(point, lower), upper))
+                graphs.append(batch[near])
+        walls = torch.cat(points)
+        seq = torch.cat([position_seq, walls[:, None].expand(-1, position_seq.shape[1], -1)])
+        types = torch.cat([particle_type, torch.full_like(walls[:, 0], KINEMATIC_TYPE, dtype=particle_type.dtype)])
+        graph = torch.cat([batch, *graphs])
+        order = torch.argsort(graph, stable=True)
+        rows = torch.empty_like(order)
+        rows[order] = torch.arange(order.numel(), device=order.device)
+        return seq[order], types[order], graph[order], rows[: position_seq.shape[0]]
+
     # ------------------------------------------------------------------ network
     def forward(
         self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
         material: torch.Tensor | None = None, edge_index: torch.Tensor | None = None,
     ) -> torch.Tensor:  # fmt: skip
         """Normalised acceleration [N, D] of every particle."""
+        if self.config.wall_nodes:
+            if edge_index is not None:
+                raise ValueError("edge_index given with model.wall_nodes=true: the graph must include the wall nodes, "
+                                 "which forward builds")  # fmt: skip
+            position_seq, particle_type, batch, rows = self.with_wall_nodes(position_seq, particle_type, batch)
+            return self._network(position_seq, particle_type, batch, material, None)[rows]
+        return self._network(position_seq, particle_type, batch, material, edge_index)
+
+    def _network(
+        self, position_seq: torch.Tensor, particle_type: torch.Tensor, batch: torch.Tensor,
+        material: torch.Tensor | None, edge_index: torch.Tensor | None,
+    ) -> torch.Tensor:  # fmt: skip
         last = position_seq[:, -1]
         if edge_index is None:
             edge_index = self.build_graph(last, batch)

@@ -514,7 +514,7 @@ def _net_pairs(net, hparams: Mapping, facts: Mapping) -> list[tuple[str, Any, An
     ours = asdict(net)
     names = {"dim": f"dim ({facts['where']})", "material_dim": "material_dim (len(material_keys) for model=baseline)",
              "connectivity_radius": f"connectivity radius ({facts['where']})"}  # fmt: skip
-    keys = (*SHAPE_KEYS, "connectivity_radius", "boundary_range")
+    keys = (*SHAPE_KEYS, "connectivity_radius", "boundary_range", "wall_nodes")
     return [(names.get(k, f"model.net.{k}"), ours[k], theirs[k]) for k in keys]
 
 
