@@ -122,3 +122,13 @@ def test_baseline_stage_2_says_when_it_starts_from_stage_1s_last_checkpoint(tmp_
     assert not stage1["best_checkpoint"] and result["initialized_from"] == stage1["last_checkpoint"]
     assert result["initialized_from_kind"] == "last"
     assert any(r.levelno == logging.WARNING and "LAST checkpoint" in r.getMessage() for r in caplog.records)
+
+
+def test_the_run_description_names_the_training_options_beyond_the_reference():
+    from matgns.tasks.train import training_options
+
+    assert training_options({"pushforward": {"probability": 0.0}, "mirror": 0.0, "net": {"wall_nodes": False}}) == ""
+    text = training_options({"pushforward": {"probability": 0.25, "steps": 2}, "mirror": 0.5,
+                             "net": {"wall_nodes": True}})  # fmt: skip
+    assert text == ("push-forward on 25% of the steps (2 frame(s), model.pushforward); mirror augmentation of 50% of "
+                    "the samples (model.mirror); walls as nodes (model.net.wall_nodes)")  # fmt: skip

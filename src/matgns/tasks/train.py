@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import lightning as L
 from hydra.core.hydra_config import HydraConfig
@@ -113,7 +115,24 @@ def describe_run(cfg: DictConfig) -> str:
     ablation = OmegaConf.to_container(cfg.ablation, resolve=True) if "ablation" in cfg else {}
     summary = cls.run_summary(OmegaConf.to_container(cfg.model, resolve=True), ablation)
     study = "the layer ablation (ablation=layers): " if _group_choice("ablation") == "layers" else ""
-    return f"{cls.method}: {study}{cls.title} {start} {data}" + (f", {summary}" if summary else "")
+    options = training_options(OmegaConf.to_container(cfg.model, resolve=True))
+    return (f"{cls.method}: {study}{cls.title} {start} {data}" + (f", {summary}" if summary else "")
+            + (f"; beyond the reference one-step training: {options}" if options else ""))  # fmt: skip
+
+
+def training_options(model: Mapping[str, Any]) -> str:
+    """The training options beyond the reference GNS's one-step training that a run uses ("" for none), so the
+    first line of its log says how it differs from the reference."""
+    parts = []
+    push = model.get("pushforward") or {}
+    if float(push.get("probability") or 0.0) > 0.0:
+        parts.append(f"push-forward on {float(push['probability']):.0%} of the steps ({int(push.get('steps', 1))} "
+                     "frame(s), model.pushforward)")  # fmt: skip
+    if float(model.get("mirror") or 0.0) > 0.0:
+        parts.append(f"mirror augmentation of {float(model['mirror']):.0%} of the samples (model.mirror)")
+    if (model.get("net") or {}).get("wall_nodes"):
+        parts.append("walls as nodes (model.net.wall_nodes)")
+    return "; ".join(parts)
 
 
 def baseline_plan(cfg: DictConfig) -> training.BaselinePlan:
