@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -81,6 +82,12 @@ def reference_batch() -> tuple[dict[str, Any], list[dict[str, Any]]]:
     return solver, [{"split": split, "name": name, "scene": fields, "material": material}]
 
 
+def _number(value: Any, scale: float = 1.0, spec: str = ".3g", unit: str = "") -> str:
+    """A card's number, or a dash where the split has none (NaN: a rollout stopped outside the box)."""
+    v = float("nan") if value is None else float(value)
+    return "-" if math.isnan(v) else f"{scale * v:{spec}}{unit}"
+
+
 def card_text(card: dict[str, Any], rows: list[dict[str, Any]], parameters: int) -> str:
     t, s = card["metrics"]["test"], card["metrics"]["shapes"]
     ref = card["reference_trajectory"]
@@ -108,10 +115,12 @@ def card_text(card: dict[str, Any], rows: list[dict[str, Any]], parameters: int)
     for name, r in (("test (12 columns)", t), ("held-out shapes (5)", s)):
         m = r["summary"]
         lines.append(f"| {name} | {_inside(r)} of {len(r['trajectories'])} | "
-                     f"{100 * m['deposit_length_error_median']:.1f} % / {100 * m['deposit_length_error_worst']:.1f} % "
-                     f"| {100 * m['deposit_height_error_median']:.1f} % | {m['rollout_mse']:.3g} | "
-                     f"{m['frozen_mse_over_gns']:.3g} | {m['constant_velocity_mse_over_gns']:.3g} |")  # fmt: skip
-    lines += ["", "A deposit error of NaN: a rollout left the box, so the split has no deposit to compare; "
+                     f"{_number(m['deposit_length_error_median'], 100, '.1f', ' %')} / "
+                     f"{_number(m['deposit_length_error_worst'], 100, '.1f', ' %')} | "
+                     f"{_number(m['deposit_height_error_median'], 100, '.1f', ' %')} | "
+                     f"{_number(m['rollout_mse'])} | {_number(m['frozen_mse_over_gns'])} | "
+                     f"{_number(m['constant_velocity_mse_over_gns'])} |")  # fmt: skip
+    lines += ["", "A dash: a rollout stopped after leaving the box, so the split has no deposit to compare; "
               f"over the test rollouts that reached the end: {_reached_deposit(t)}. The bar: every rollout "
               "inside, 5 % / 10 % / 5 %, and 10x below both baselines.", "",
               "## The candidates (`python benchmarks/ship_long_run.py choose`)", "", table(rows),
