@@ -22,7 +22,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from pretrain_curve import OUT, SHIPPED_SAMPLES, _inside, _reached_deposit, points  # noqa: E402
+from pretrain_curve import OUT, SHIPPED_SAMPLES, _inside, _reached_deposit, checkpoint_step, points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "pretrain_cpu"
@@ -46,7 +46,12 @@ def candidates(out: Path = OUT) -> list[dict[str, Any]]:
         row |= {"valid_out_of_box": n - _inside(valid), "valid_n": n,
                 "valid_rollout_mse": float(valid["summary"]["rollout_mse"])}  # fmt: skip
         rows.append(row)
-    return sorted(rows, key=lambda r: (r["valid_out_of_box"], r["valid_rollout_mse"]))
+    import torch
+
+    from matgns.lit.module import checkpoint_score  # the training's own rule, not a copy of it
+
+    return sorted(rows, key=lambda r: float(checkpoint_score(torch.tensor(float(r["valid_out_of_box"])),
+                                                             torch.tensor(r["valid_rollout_mse"]))))  # fmt: skip
 
 
 def table(rows: list[dict[str, Any]]) -> str:
@@ -135,7 +140,7 @@ def ship(ckpt: Path, rows: list[dict[str, Any]], not_the_pick: str | None) -> Pa
     from matgns.workflows.evaluation import one_step_errors
 
     sha = file_sha256(ckpt)
-    step = int(torch.load(ckpt, map_location="cpu", weights_only=True)["global_step"])
+    step = checkpoint_step(ckpt)
     chosen = next((r for r in rows if r["step"] == step), None)
     if chosen is None:
         raise SystemExit(f"{ckpt}: step {step} is not evaluated on valid, test and shapes (pretrain_curve.py "
