@@ -53,4 +53,4 @@ final_check_steps: 100
 final_check_required: true
 # The metric train.py returns to a sweeper (hparams_search=...): the checkpoint monitor by default. Required only
 # when a sweeper reads it (Optuna); otherwise a metric that was not logged is a warning.
-optimized_metric: val/rollout_mse
+optimized_metric: val/checkpoint_score

@@ -76,7 +76,8 @@ def test_a_run_shorter_than_one_validation_interval_validates_at_its_end(shared)
     assert result["global_step"] == 4 and result["validation_split"] == "valid"
     assert "val/rollout_mse" in result["metrics"] and result["best_score"] is not None
     assert Path(result["best_checkpoint"]).name == "best-4.ckpt" and Path(result["best_checkpoint"]).is_file()
-    assert optimized_metric(result, "val/rollout_mse", required=True) == pytest.approx(result["best_score"])
+    assert optimized_metric(result, "val/checkpoint_score", required=True) == pytest.approx(result["best_score"])
+    assert result["monitor"] == "val/checkpoint_score"
 
 
 def test_a_metric_never_logged_is_required_only_by_a_sweeper(caplog):

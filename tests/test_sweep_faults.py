@@ -93,7 +93,7 @@ def test_optuna_sweep_killed_mid_trial_resumes_without_repeating_finished_trials
     assert f"resuming from {last}" in (sweep / "1" / "train.log").read_text()
     assert set(logged(sweep / "1", 0, "train/loss")) == set(range(KILL_STEP))
     assert set(logged(sweep / "1", 1, "train/loss")) == {4, 5}
-    before, after = logged(sweep / "1", 0, "val/rollout_mse"), logged(sweep / "1", 1, "val/rollout_mse")
+    before, after = logged(sweep / "1", 0, "val/checkpoint_score"), logged(sweep / "1", 1, "val/checkpoint_score")
     assert len(before) == len(after) == 1  # one validation on each side of the kill
     assert retry.value == pytest.approx(min(*before.values(), *after.values()), rel=1e-6)
 

@@ -9,7 +9,7 @@
 defaults:
   - override /hydra/sweeper: matgns_optuna
 
-optimized_metric: val/rollout_mse
+optimized_metric: val/checkpoint_score
 
 hydra:
   sweep:

@@ -1,11 +1,12 @@
 # @package _global_
 # `python train.py -m hparams_search=film_optuna`: Optuna (TPE) over FiLM's learning rate and conditioner widths,
-# minimising the best validation rollout MSE; sqlite storage under outputs/optuna/, so rerunning resumes.
+# minimising the chosen checkpoint's val/checkpoint_score (rollouts leaving the box first, then rollout MSE);
+# sqlite storage under outputs/optuna/, so rerunning resumes.
 defaults:
   - override /hydra/sweeper: matgns_optuna
   - override /model: film
 
-optimized_metric: val/rollout_mse
+optimized_metric: val/checkpoint_score
 
 hydra:
   sweeper:
