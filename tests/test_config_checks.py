@@ -256,6 +256,10 @@ def test_the_layer_finding_study_fine_tunes_the_shipped_model_at_every_depth(tmp
     named = {p.format(prefix="phi", m=40, seed=k) for p in analysis.study_methods.values() for k in analysis.seeds}
     assert named <= set(points) and len(named) == 7 * 3
     assert len(analysis.study_methods) == 7
+    # its continued-training control is findings_friction's (issue 25: every table has one)
+    friction = compose_cfg("train", tmp_path, "experiment=findings_friction", hydra_config=True).hydra.sweeper.points
+    continued = {n for n in expand_points(OmegaConf.to_container(friction, resolve=True)) if n.startswith("continued")}
+    assert {Path(p).name for p in analysis.methods["continued training"]} == continued and len(continued) == 3
 
 
 @pytest.mark.parametrize(("study", "data", "methods"), [

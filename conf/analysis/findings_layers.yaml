@@ -4,6 +4,12 @@
 name: materials
 methods:
   pretrained: shipped
+  # the continued-training control (issue 25): the shipped model trained as long again on its own 30 deg data, every
+  # weight trainable (conf/experiment/findings_friction.yaml, points continued_s{seed})
+  continued training:
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s42
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s43
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s44
 study_dir: ${paths.log_dir}/studies/findings_layers_${scale.name}
 # label -> point of the study ({prefix}: the preset's point_prefix, {m}: the material)
 seeds: [42, 43, 44]   # the study's training seeds (conf/experiment/findings_layers.yaml)

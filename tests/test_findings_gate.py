@@ -1,0 +1,35 @@
+"""benchmarks/findings_gate.py: the gate's trainings are points of the findings studies, with the grid's overrides,
+in the folders the full studies use, whole seeds first."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location("findings_gate", ROOT / "benchmarks" / "findings_gate.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_gate_trains_full_fine_tuning_at_three_angles_and_the_continued_control_three_seeds_each(tmp_path):
+    gate = _script()
+    runs = gate.plan([f"paths.log_dir={tmp_path}"])
+    names = [folder.name for folder, _ in runs]
+    assert len(runs) == 12 and len(set(names)) == 12
+    assert names[:4] == ["finetune_l10_phi20_s42", "finetune_l10_phi35_s42", "finetune_l10_phi40_s42",
+                         "continued_s42"]  # fmt: skip
+    layers_dir, layers = gate.study_points("findings_layers", [f"paths.log_dir={tmp_path}"])
+    friction_dir, friction = gate.study_points("findings_friction", [f"paths.log_dir={tmp_path}"])
+    for folder, overrides in runs:
+        study_dir, points = (layers_dir, layers) if folder.parent == layers_dir else (friction_dir, friction)
+        assert folder.parent == study_dir and overrides == points[folder.name]
+    fine = dict((f.name, o) for f, o in runs)["finetune_l10_phi40_s44"]
+    assert {"model=finetune", "data=friction", "material=40", "ablation.layers=10", "seed=44"} <= set(fine)
+    continued = dict((f.name, o) for f, o in runs)["continued_s43"]
+    assert {"data=pretrain", "ablation.encoder=true", "ablation.decoder=true", "seed=43"} <= set(continued)
+    assert all(f.parent.parent == tmp_path / "studies" for f, _ in runs)
