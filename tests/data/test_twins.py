@@ -92,3 +92,27 @@ def test_twins_are_whole_cell_translations_only():
     assert index.twin_of(ColumnScene(width=0.2, height=0.2, x0=0.1125), material) is None  # half a cell over
     assert index.twin_of(ColumnScene(width=0.2125, height=0.2, x0=0.1), material) is None
     assert index.twin_of(ColumnScene(width=0.2, height=0.2, x0=0.1), material | {"cohesion": 200.0}) is None
+
+
+def test_a_stratified_split_puts_one_column_in_each_equal_part_of_the_range():
+    """``data.splits.valid.stratify=[x0]``: the k-th of n validation columns starts in the k-th n-th of the x0 range
+    (cut to whole point spacings), so 8 columns cover the left-wall impacts that 2 of 8 random ones did (issue 24);
+    the other splits, and the same split without it, are the plan they were."""
+    _, _, plain = plan("data=pretrain", "scale=cpu")
+    _, _, strat = plan("data=pretrain", "scale=cpu", "+data.splits.valid.stratify=[x0]")
+    lo, hi = 0.0, 0.3  # conf/data/pretrain.yaml geometry.x0
+    valid = [s.scene for s in strat if s.split == "valid"]
+    spacing = valid[0].cell_size / valid[0].particles_per_cell
+    n = len(valid)
+    for k, scene in enumerate(valid):
+        assert lo + k * (hi - lo) / n - spacing / 2 <= scene.x0 <= lo + (k + 1) * (hi - lo) / n + spacing / 2
+    assert sum(s.x0 <= 0.14 for s in valid) >= 3
+    assert [s for s in plain if s.split != "valid"] == [s for s in strat if s.split != "valid"]
+    assert brute_force_twins([s for s in strat if s.split == "valid"], [s for s in strat if s.split == "train"]) == []
+
+
+def test_stratifying_a_fixed_or_unknown_key_is_refused():
+    with pytest.raises(ValueError, match=r"stratify=\['depth'\].*allowed \['width', 'height', 'x0'\]"):
+        plan("data=pretrain", "+data.splits.valid.stratify=[depth]")
+    with pytest.raises(ValueError, match=r"stratify names 'x0', but data.geometry.x0=0.1 is fixed"):
+        plan("data=pretrain", "+data.splits.valid.stratify=x0", "data.geometry.x0=0.1")

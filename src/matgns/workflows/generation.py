@@ -120,6 +120,33 @@ def _split_geometries(geometry: Mapping[str, Any], shapes: Sequence[Any] | None,
     return out
 
 
+def _stratify_keys(stratify: Any, split: str) -> tuple[str, ...]:
+    if stratify is None:
+        return ()
+    keys = (stratify,) if isinstance(stratify, str) else tuple(stratify)
+    bad = [k for k in keys if k not in SHAPE_KEYS]
+    if bad:
+        raise ValueError(f"data.splits.{split}.stratify={list(keys)}: {bad} not a geometry key; "
+                         f"allowed {list(SHAPE_KEYS)}")  # fmt: skip
+    return keys
+
+
+def _stratum(geometry: Mapping[str, Any], keys: Sequence[str], k: int, n: int, split: str) -> Mapping[str, Any]:
+    """The k-th of n columns of a stratified split draws each key in ``keys`` from the k-th of n equal parts of its
+    range, so that a small split covers the whole range (8 validation columns drawn at random put only 2 of them
+    where flow reaches the left wall: issue 24's diagnosis)."""
+    if not keys:
+        return geometry
+    out = dict(geometry)
+    for key in keys:
+        bounds = geometry[key]
+        if isinstance(bounds, int | float):
+            raise ValueError(f"data.splits.{split}.stratify names {key!r}, but data.geometry.{key}={bounds} is fixed")
+        lo, hi = (float(b) for b in bounds)
+        out[key] = [lo + k * (hi - lo) / n, lo + (k + 1) * (hi - lo) / n]
+    return out
+
+
 def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[TrajectorySpec]:
     """All trajectories of a preset, in split order; every value is validated here, before any simulation."""
     vary = data.get("vary")
@@ -147,6 +174,7 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
         per_value = int(entry["per_value"])
         if per_value < 0:
             raise ValueError(f"data.splits.{split}.per_value={per_value} must be >= 0")
+        stratify = _stratify_keys(entry.get("stratify"), split)
         if vary is None and values != [None]:
             raise ValueError(f"data.splits.{split}.values={values} given but data.vary is null")
         index = 0
@@ -160,13 +188,14 @@ def plan_dataset(data: Mapping[str, Any], mpm: Mapping[str, Any]) -> list[Trajec
             except ValueError as err:
                 raise ValueError(f"data preset {data.get('name')!r}, split {split}: {err}") from err
             for geometry in _split_geometries(data["geometry"], entry.get("shapes"), split):
-                for _ in range(per_value):
+                for k in range(per_value):
+                    geometry_k = _stratum(geometry, stratify, k, per_value, split)
                     name = f"traj_{index:05d}"
                     if split == "train":
-                        scene = sample_scene(geometry, mpm, _trajectory_seed(seed, split_id, index, 0))
+                        scene = sample_scene(geometry_k, mpm, _trajectory_seed(seed, split_id, index, 0))
                         training.add(name, scene, material.as_dict())
                     else:
-                        scene = _held_out_scene(geometry, mpm, training, material, (seed, split_id, index), split)
+                        scene = _held_out_scene(geometry_k, mpm, training, material, (seed, split_id, index), split)
                     specs.append(TrajectorySpec(split, name, scene, material))
                     index += 1
     return specs
