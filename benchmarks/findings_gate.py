@@ -47,7 +47,8 @@ def study_points(experiment: str, overrides: list[str] | None = None) -> tuple[P
 
 
 def plan(overrides: list[str] | None = None) -> list[tuple[Path, list[str]]]:
-    """The gate's trainings: (run folder, the point's overrides), in order."""
+    """The gate's trainings: (run folder, ``experiment=<study>`` and the point's overrides), in order: the study
+    preset's own settings (``final_check_required=false``, ``optimized_metric``) apply as in the study."""
     studies = {name: study_points(name, overrides) for name, _ in GATE_POINTS}
     out = []
     for seed in SEEDS:
@@ -56,7 +57,7 @@ def plan(overrides: list[str] | None = None) -> list[tuple[Path, list[str]]]:
             chosen = [p for p in points if fnmatch.fnmatchcase(p, pattern.format(seed=seed))]
             if not chosen:
                 raise ValueError(f"experiment={name} has no point matching {pattern.format(seed=seed)!r}")
-            out += [(folder / p, points[p]) for p in chosen]
+            out += [(folder / p, [f"experiment={name}", *points[p]]) for p in chosen]
     return out
 
 

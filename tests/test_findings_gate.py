@@ -27,7 +27,7 @@ def test_the_gate_trains_full_fine_tuning_at_three_angles_and_the_continued_cont
     friction_dir, friction = gate.study_points("findings_friction", [f"paths.log_dir={tmp_path}"])
     for folder, overrides in runs:
         study_dir, points = (layers_dir, layers) if folder.parent == layers_dir else (friction_dir, friction)
-        assert folder.parent == study_dir and overrides == points[folder.name]
+        assert folder.parent == study_dir and overrides == [f"experiment={study_dir.name[:-4]}", *points[folder.name]]
     fine = dict((f.name, o) for f, o in runs)["finetune_l10_phi40_s44"]
     assert {"model=finetune", "data=friction", "material=40", "ablation.layers=10", "seed=44"} <= set(fine)
     continued = dict((f.name, o) for f, o in runs)["continued_s43"]

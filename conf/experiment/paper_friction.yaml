@@ -10,6 +10,9 @@ defaults:
   - override /hydra/sweeper: matgns_optuna
 
 optimized_metric: val/checkpoint_score
+# A point whose final check rollout leaves the box is a result, not a failed trial: the study's analysis rolls every
+# model out on the test columns; the check is recorded in its train_summary.json (final_rollout) and warned.
+final_check_required: false
 
 hydra:
   sweep:
