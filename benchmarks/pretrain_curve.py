@@ -117,6 +117,76 @@ def table(found: dict[str, list[dict[str, Any]]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def power_law(samples: list[float], values: list[float], draws: int = 2000, seed: int = 0) -> dict[str, Any]:
+    """Least-squares fit of log10 value = a + b log10 samples, with a bootstrap over the points (resampled with
+    replacement; draws with fewer than 2 distinct sample counts are redrawn) for the spread of b."""
+    import numpy as np
+
+    x, y = np.log10(np.asarray(samples, float)), np.log10(np.asarray(values, float))
+    if len(x) < 3 or len(set(x.tolist())) < 2:
+        raise ValueError(f"a power law needs >= 3 points at 2 or more sample counts, got {len(x)}")
+    b, a = np.polyfit(x, y, 1)
+    rng = np.random.default_rng(seed)
+    fits = []
+    while len(fits) < draws:
+        i = rng.integers(0, len(x), len(x))
+        if len(set(x[i].tolist())) >= 2:
+            fits.append(np.polyfit(x[i], y[i], 1))
+    fits = np.asarray(fits)
+    return {"a": float(a), "b": float(b), "b_lo": float(np.percentile(fits[:, 0], 5)),
+            "b_hi": float(np.percentile(fits[:, 0], 95)), "fits": fits}  # fmt: skip
+
+
+def samples_for(fit: dict[str, Any], target: float) -> tuple[float, float, float]:
+    """Samples at which the fitted law reaches ``target`` (inf where it does not fall), and the 5th-95th percentile
+    of that over the bootstrap fits."""
+
+    def reach(b: float, a: float) -> float:
+        return float(10 ** ((math.log10(target) - a) / b)) if b < 0 else math.inf
+
+    spread = sorted(reach(b, a) for b, a in fit["fits"])  # may hold inf: order statistics, not interpolation
+    last = len(spread) - 1
+    return reach(fit["b"], fit["a"]), spread[int(0.05 * last)], spread[math.ceil(0.95 * last)]
+
+
+def _reached(record: dict[str, Any]) -> list[float]:
+    return [float(t["deposit_length_error"]) for t in record["trajectories"] or []
+            if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+
+
+def needed(found: dict[str, list[dict[str, Any]]]) -> str:
+    """What the curve says the bar would need: a power law in samples fitted to the rollout MSE (target: 10x below
+    the better naive baseline on the same columns) and to the median deposit-length error of the rollouts that
+    reached the end (target 5 %), extrapolated to the target. The in-box count flips between checkpoints and is
+    not extrapolated. An extrapolation of a few noisy points: an order of magnitude, not a prediction."""
+    head = ["split", "measure", "points", "exponent b (value ~ samples^b) [90 %]", "last point", "target",
+            "samples needed [90 %]", "x 88K"]  # fmt: skip
+    lines = ["| " + " | ".join(head) + " |", "|---|---|---:|---|---:|---:|---:|---:|"]
+    for split, records in found.items():
+        n = [float(r["samples"]) for r in records]
+        mse = [_value(r["summary"], "rollout_mse") for r in records]
+        summaries = [r["summary"] for r in records]
+        naive = [min(_value(x, "frozen_mse"), _value(x, "constant_velocity_mse")) for x in summaries]
+        baseline = statistics.median(naive)
+        reached = [(x, statistics.median(v)) for x, r in zip(n, records, strict=True) if (v := _reached(r))]
+        measures = [("rollout MSE (m^2)", n, mse, baseline / 10, "{:.2g}"),
+                    ("deposit-length error, median (reached the end)", [x for x, _ in reached],
+                     [v for _, v in reached], 0.05, "{:.1%}")]  # fmt: skip
+        for label, xs, ys, target, fmt in measures:
+            if len(xs) < 3:
+                continue
+            fit = power_law(xs, ys)
+            best, lo, hi = samples_for(fit, target)
+
+            def big(v: float) -> str:
+                return "never" if math.isinf(v) else f"{v:.2g}"
+
+            slope = f"{fit['b']:+.2f} [{fit['b_lo']:+.2f}, {fit['b_hi']:+.2f}]"
+            lines.append(f"| {split} | {label} | {len(xs)} | {slope} | {fmt.format(ys[-1])} | {fmt.format(target)} | "
+                         f"{big(best)} [{big(lo)}, {big(hi)}] | {big(best / SHIPPED_SAMPLES)} |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
 def plot(found: dict[str, list[dict[str, Any]]], path: Path) -> Path:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -324,6 +394,8 @@ def main() -> int:
         print(f"no points under {args.out}: run `evaluate` first", file=sys.stderr)
         return 1
     text = table(found)
+    text += ("\n## What the curve says the bar would need (power laws in samples; `needed` in the script)\n\n"
+             + needed(found))  # fmt: skip
     (args.out / "curve.md").write_text("# Accuracy against training samples (`python benchmarks/pretrain_curve.py "
                                        "plot`)\n\n" + text)  # fmt: skip
     print(text)

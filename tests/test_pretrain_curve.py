@@ -89,3 +89,32 @@ def test_the_committed_validations_gain_a_run_s_new_steps_and_keep_those_of_lost
     lines = record.read_text().splitlines()
     assert lines[0] == "step,val_rollout_mse,val_one_step_acc_mse,val_rollout_failures,val_rollout_out_of_box"
     assert lines[1:] == ["999,0.003,0.3,0.0,", "1999,0.002,0.2,1.0,", "2999,0.001,0.1,0.0,2.0"]
+
+
+def test_the_power_law_recovers_an_exact_exponent_and_the_samples_a_target_needs():
+    """MSE = 1e-3 (samples / 1e4)^-0.5 at 4 sample counts: b = -0.5 exactly (every bootstrap draw too), and
+    a target of 1e-4 is reached at 1e6 samples; a curve that does not fall never reaches it."""
+    curve = _script()
+    n = [1e4, 4e4, 1.6e5, 6.4e5]
+    fit = curve.power_law(n, [1e-3 * (x / 1e4) ** -0.5 for x in n], draws=200)
+    assert abs(fit["b"] + 0.5) < 1e-9 and abs(fit["b_lo"] + 0.5) < 1e-9 and abs(fit["b_hi"] + 0.5) < 1e-9
+    best, lo, hi = curve.samples_for(fit, 1e-4)
+    assert abs(best / 1e6 - 1) < 1e-6 and abs(lo / 1e6 - 1) < 1e-6 and abs(hi / 1e6 - 1) < 1e-6
+    flat = curve.power_law(n, [1e-3, 1.1e-3, 1.2e-3, 1.3e-3], draws=50)
+    assert flat["b"] > 0 and curve.samples_for(flat, 1e-4)[0] == float("inf")
+
+
+def test_the_needed_table_aims_the_mse_at_a_tenth_of_the_better_naive_baseline():
+    """rollout MSE = 0.1 / step = 0.8 / samples; the better baseline 2e-3, so the target 2e-4 is reached at 4,000
+    samples; a deposit error that grows with samples is never extrapolated to 5 %."""
+    curve = _script()
+    records = []
+    for k, step in enumerate((1000, 2000, 4000, 8000)):
+        r = _record(step, [0.10 + 0.01 * k, 0.12 + 0.01 * k], [1, 1])
+        r["summary"] |= {"frozen_mse": 4e-3, "constant_velocity_mse": 2e-3}
+        records.append(r)
+    text = curve.needed({"valid": records})
+    (mse,) = [line for line in text.splitlines() if "rollout MSE" in line]
+    assert "| -1.00 [-1.00, -1.00] |" in mse and "| 0.0002 |" in mse and "| 4e+03 [4e+03, 4e+03] |" in mse
+    (deposit,) = [line for line in text.splitlines() if "deposit" in line]
+    assert "| 14.0% | 5.0% | never [" in deposit and deposit.endswith("| never |")
