@@ -209,6 +209,7 @@ def _ratio(a: float | None, b: float | None) -> float | None:
 # the finding rests on. Shut, the finding is "untestable at this scale" and its rule's result is shown beside.
 PRIMARY = "one_step_acc_mse"
 UNTESTABLE = "untestable at this scale"
+NOT_RUN = "not run yet"
 # finding -> (adapted model, category of the materials; None: all)
 GATES = {"C1": ("first 10", None), "C3": ("full window", None), "C4": ("first block", "source"),
          "C5": ("FiLM", "extrapolated"), "C7": ("FiLM 4 per material", "source")}
@@ -331,6 +332,8 @@ def finding_c1() -> Finding | None:
     missing = [m for m in C1_POINTS if m not in s.methods]
     if missing:
         ours += "; not run yet: " + ", ".join(missing)
+    if "first 1" not in s.methods:  # the gate can be measured before the comparison it guards: no rule result yet
+        verdict = NOT_RUN
     ours, verdict = _gated("C1", s, ours, verdict)
     details = _c1_table(s, runs, ("",))
     rows = _load("C1", "materials_summary.json", "float32")

@@ -116,6 +116,19 @@ def test_the_layer_verdict_needs_the_first_block_close_to_all_blocks_at_every_an
     assert findings.finding_c1()[1] == "not reproduced"
 
 
+def test_the_layer_gate_can_be_measured_before_the_first_block_is_trained(findings):
+    """benchmarks/findings_gate.py trains full fine-tuning first: with the gate open and no first-block model the
+    verdict is "not run yet", never a rule applied to a missing ratio; with the gate shut it is untestable."""
+    rows = [_row(m, a, v) for a in (20, 40) for m, v in (("pretrained", 4e-3), ("first 10", 1e-3))]
+    _write(findings, "C1", rows)
+    _open_gate(findings, "C1", "first 10", (20, 40))
+    ours, verdict, _ = findings.finding_c1()
+    assert verdict == findings.NOT_RUN and "not run yet: first 1, first 2" in ours and "gate open" in ours
+    _materials_csv(findings, "C1", _gate_cells("first 10", (20, 40), "source", 1.0))
+    ours, verdict, _ = findings.finding_c1()
+    assert verdict == findings.UNTESTABLE and "by the rule alone: not run yet" in ours
+
+
 def test_the_cohesion_verdict_is_the_pretrained_to_film_ratio_on_the_extrapolated_values(findings):
     rows = [_row("pretrained", v, 1e-2, "extrapolated") for v in (375, 1375)]
     _write(findings, "C5", rows + [_row("FiLM", 375, 1e-3, "extrapolated"), _row("FiLM", 1375, 4e-3, "extrapolated")])
