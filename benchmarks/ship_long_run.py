@@ -22,7 +22,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from pretrain_curve import OUT, SHIPPED_SAMPLES, _inside, _reached_deposit, checkpoint_step, points  # noqa: E402
+from pretrain_curve import OUT, SHIPPED_SAMPLES, _inside, _reached_deposit, checkpoint_step, needed, points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "pretrain_cpu"
@@ -130,6 +130,11 @@ def card_text(card: dict[str, Any], rows: list[dict[str, Any]], parameters: int)
               "inside, 5 % / 10 % / 5 %, and 10x below both baselines.", "",
               "## The candidates (`python benchmarks/ship_long_run.py choose`)", "", table(rows),
               "The accuracy against training samples: docs/gns.md, `python benchmarks/pretrain_curve.py plot`."]
+    curve = points(OUT)
+    if curve:
+        lines += ["", "## What the curve says the bar would need (`pretrain_curve.py plot`)", "",
+                  "Power laws in samples fitted to the long run's evaluated points (bootstrap over the points), "
+                  "extrapolated to the bar: an order of magnitude, not a prediction.", "", needed(curve).rstrip()]
     return "\n".join(lines) + "\n"
 
 
