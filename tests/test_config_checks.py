@@ -641,3 +641,12 @@ def test_fine_tuning_with_wall_nodes_from_a_model_trained_without_them_is_refuse
     cfg = compose_cfg("train", tmp_path, *TINY, "model=finetune", "ablation.layers=1", f"model.pretrained={ckpt}",
                       "model.net.wall_nodes=true")  # fmt: skip
     assert "model.net.wall_nodes = True here, False in the checkpoint" in message(cfg, "train")
+
+
+@pytest.mark.parametrize("study", sorted(p.stem for p in (ROOT / "conf" / "experiment").glob("*.yaml")
+                                         if p.stem.startswith(("findings_", "paper_"))))  # fmt: skip
+def test_a_study_point_whose_check_rollout_leaves_the_box_is_a_result_not_a_failed_trial(tmp_path, study):
+    """Every study preset records a failed final check instead of failing the trial (its analysis rolls every model
+    out on the test columns), and tells its sweeper the checkpoint monitor's score."""
+    cfg = compose_cfg("train", tmp_path, f"experiment={study}")
+    assert cfg.final_check_required is False and cfg.optimized_metric == "val/checkpoint_score"
