@@ -260,8 +260,30 @@ def gate(finding: str, s: Summary, rows: list[dict] | None = None) -> tuple[bool
     return True, f"gate open ({head})"
 
 
+CONTROL = "continued training"
+
+
+def control(finding: str, s: Summary, rows: list[dict] | None = None) -> str:
+    """The gate's adapted model against the continued-training control (the pretrained model trained as long on
+    its own data), paired per column and seed, where the finding's results have it: a gain over the pretrained
+    model that the control matches is more training, not adaptation. Empty when the control was not run."""
+    from matgns.stats import paired_ratio
+
+    method, category = GATES[finding]
+    rows = _rows(finding) if rows is None else rows
+    materials = [v for v in s.materials if category is None or s.category[v] == category]
+    found = {v: paired(rows, method, CONTROL, v) for v in materials}
+    if not rows or any(pair is None for pair in found.values()) or not found:
+        return ""
+    ratios = ", ".join(f"{_m(v)}: {paired_ratio(*pair).text()}" for v, pair in found.items())
+    return f"{method} / {CONTROL}, {PRIMARY}: {ratios}"
+
+
 def _gated(finding: str, s: Summary, ours: str, verdict: str) -> tuple[str, str]:
     open_, why = gate(finding, s)
+    against = control(finding, s)
+    if against:
+        why += f"; {against}"
     if open_:
         return f"{ours}; {why}", verdict
     return f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE

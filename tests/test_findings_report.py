@@ -129,6 +129,20 @@ def test_the_layer_gate_can_be_measured_before_the_first_block_is_trained(findin
     assert verdict == findings.UNTESTABLE and "by the rule alone: not run yet" in ours
 
 
+def test_the_gate_reports_the_adapted_model_against_the_continued_training_control(findings):
+    """With a continued-training control in the results (3 seeds, as good as fine-tuning here), the row says so
+    beside the gate: fine-tuning's gain over the pretrained model is then more training."""
+    rows = [_row(m, a, v) for a in (20, 40) for m, v in (("pretrained", 4e-3), ("first 10", 1e-3))]
+    _write(findings, "C1", rows)
+    cells = _gate_cells("first 10", (20, 40), "source", 0.5)
+    control = [c | {"method": "continued training"} for c in cells if c["method"] == "first 10"]
+    _materials_csv(findings, "C1", cells + control)
+    ours, verdict, _ = findings.finding_c1()
+    assert "gate open" in ours and "first 10 / continued training, one_step_acc_mse: 20: 1x" in ours
+    _materials_csv(findings, "C1", cells)  # no control run: nothing said of it
+    assert "continued training" not in findings.finding_c1()[0]
+
+
 def test_the_cohesion_verdict_is_the_pretrained_to_film_ratio_on_the_extrapolated_values(findings):
     rows = [_row("pretrained", v, 1e-2, "extrapolated") for v in (375, 1375)]
     _write(findings, "C5", rows + [_row("FiLM", 375, 1e-3, "extrapolated"), _row("FiLM", 1375, 4e-3, "extrapolated")])
