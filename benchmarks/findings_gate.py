@@ -15,6 +15,7 @@ Then ``python analyze.py analysis=findings_layers "material=[20,35,40]"
 "analysis.study_methods={first 10: 'finetune_l10_{prefix}{m}_s{seed}'}"``.
 
     python benchmarks/findings_gate.py            # --dry-run: print the commands; extra train.py overrides after --
+    python benchmarks/findings_gate.py --point 'findings_layers:finetune_l1_phi*_s{seed}'   # C1's first block next
 """
 
 from __future__ import annotations
@@ -46,13 +47,14 @@ def study_points(experiment: str, overrides: list[str] | None = None) -> tuple[P
     return Path(cfg.hydra.sweep.dir), expand_points(points)
 
 
-def plan(overrides: list[str] | None = None) -> list[tuple[Path, list[str]]]:
+def plan(overrides: list[str] | None = None, selection: tuple[tuple[str, str], ...] = GATE_POINTS,
+         ) -> list[tuple[Path, list[str]]]:  # fmt: skip
     """The gate's trainings: (run folder, ``experiment=<study>`` and the point's overrides), in order: the study
     preset's own settings (``final_check_required=false``, ``optimized_metric``) apply as in the study."""
-    studies = {name: study_points(name, overrides) for name, _ in GATE_POINTS}
+    studies = {name: study_points(name, overrides) for name, _ in selection}
     out = []
     for seed in SEEDS:
-        for name, pattern in GATE_POINTS:
+        for name, pattern in selection:
             folder, points = studies[name]
             chosen = [p for p in points if fnmatch.fnmatchcase(p, pattern.format(seed=seed))]
             if not chosen:
@@ -64,9 +66,18 @@ def plan(overrides: list[str] | None = None) -> list[tuple[Path, list[str]]]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--dry-run", action="store_true", help="print the commands only")
+    parser.add_argument("--point", action="append", default=[], metavar="STUDY:PATTERN",
+                        help="other points instead of the gate's, e.g. 'findings_layers:finetune_l1_phi*_s{seed}' "
+                             "(the first block, once the gate is open); {seed} runs over 42, 43, 44")  # fmt: skip
     parser.add_argument("overrides", nargs="*", help="extra train.py overrides, applied to every point")
     args = parser.parse_args()
-    runs = plan(args.overrides)
+    selection = []
+    for item in args.point:
+        study, sep, pattern = item.partition(":")
+        if not sep or not study or "{seed}" not in pattern:
+            parser.error(f"--point {item!r}: want STUDY:PATTERN with {{seed}} in the pattern")
+        selection.append((study, pattern))
+    runs = plan(args.overrides, tuple(selection) or GATE_POINTS)
     for i, (folder, point) in enumerate(runs, 1):
         cmd = [sys.executable, "train.py", *point, "progress=false", f"hydra.run.dir={folder}", *args.overrides]
         if (folder / "train_summary.json").is_file():

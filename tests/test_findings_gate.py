@@ -33,3 +33,11 @@ def test_the_gate_trains_full_fine_tuning_at_three_angles_and_the_continued_cont
     continued = dict((f.name, o) for f, o in runs)["continued_s43"]
     assert {"data=pretrain", "ablation.encoder=true", "ablation.decoder=true", "seed=43"} <= set(continued)
     assert all(f.parent.parent == tmp_path / "studies" for f, _ in runs)
+
+
+def test_other_points_of_a_study_can_follow_the_gate(tmp_path):
+    """Once the gate is open, C1's first-block points (3 angles x 3 seeds) run the same way."""
+    gate = _script()
+    runs = gate.plan([f"paths.log_dir={tmp_path}"], (("findings_layers", "finetune_l1_phi*_s{seed}"),))
+    assert [f.name for f, _ in runs][:3] == ["finetune_l1_phi20_s42", "finetune_l1_phi35_s42", "finetune_l1_phi40_s42"]
+    assert len(runs) == 9 and all("ablation.layers=1" in o for _, o in runs)
