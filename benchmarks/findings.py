@@ -323,8 +323,9 @@ def _c1_table(s: Summary, runs: dict[str, dict], prefixes: tuple[str, ...]) -> s
     for method in s.methods:
         own = []
         for prefix in prefixes:
-            point = prefix + C1_POINTS.get(method, "-") + "_"
-            own = own or [r for name, r in runs.items() if method in C1_POINTS and name.startswith(point)]
+            points = C1_POINTS | {CONTROL: "continued"}  # the control's points: continued_s<seed>
+            point = prefix + points.get(method, "-") + "_"
+            own = own or [r for name, r in runs.items() if method in points and name.startswith(point)]
         params = str(own[0]["trainable_parameters"]) if own else "0"
         precision = ", ".join(sorted({r.get("precision", UNRECORDED_PRECISION) for r in own})) or "-"
         wall = f"{statistics.median(_minutes(r) for r in own):.1f}" if own else "-"
@@ -352,10 +353,12 @@ def finding_c1() -> Finding | None:
         f"{_m(a)} deg {_g(ratios[a])}x" for a in angles) + " (pretrained beaten by the first block at " + \
         f"{sum(beats.values())} of {len(angles)} angles)"  # fmt: skip
     missing = [m for m in C1_POINTS if m not in s.methods]
-    if missing:
-        ours += "; not run yet: " + ", ".join(missing)
     if "first 1" not in s.methods:  # the gate can be measured before the comparison it guards: no rule result yet
         verdict = NOT_RUN
+        ours = "all 10 blocks / pretrained, test rollout MSE: " + ", ".join(
+            f"{_m(a)} deg {_g(_ratio(s.get('first 10', a), s.get('pretrained', a)))}x" for a in angles)  # fmt: skip
+    if missing:
+        ours += "; not run yet: " + ", ".join(missing)
     ours, verdict = _gated("C1", s, ours, verdict)
     details = _c1_table(s, runs, ("",))
     rows = _load("C1", "materials_summary.json", "float32")
