@@ -142,7 +142,8 @@ def samples_for(fit: dict[str, Any], target: float) -> tuple[float, float, float
     of that over the bootstrap fits."""
 
     def reach(b: float, a: float) -> float:
-        return float(10 ** ((math.log10(target) - a) / b)) if b < 0 else math.inf
+        decades = (math.log10(target) - a) / b if b < 0 else math.inf
+        return 10.0**decades if decades < 300 else math.inf  # beyond float range: as good as never
 
     spread = sorted(reach(b, a) for b, a in fit["fits"])  # may hold inf: order statistics, not interpolation
     last = len(spread) - 1
