@@ -31,7 +31,13 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "results" / "pretrain_study" / "curve"
 RUNS = ROOT / "outputs" / "pretrain_curve"  # the evaluate.py run folders (git-ignored)
 SHIPPED_SAMPLES = 88_000  # the shipped model: 11,000 steps of 8
-SPLITS = {"test": ("pretrain", "test"), "shapes": ("pretrain_shapes", "test"), "valid": ("pretrain", "valid")}
+# name -> (data preset, split, extra overrides). valid_strat: 8 validation columns with x0 stratified (4 of 8 within
+# 0.14 m of the left wall, where the shipped model's test failures are), in their own dataset folder so the
+# training's dataset plan stays as it is (`python generate.py data=pretrain data.name=pretrain_strat
+# "+data.splits.valid.stratify=[x0]"`)
+SPLITS = {"test": ("pretrain", "test", []), "shapes": ("pretrain_shapes", "test", []),
+          "valid": ("pretrain", "valid", []),
+          "valid_strat": ("pretrain", "valid", ["data.name=pretrain_strat", "+data.splits.valid.stratify=[x0]"])}
 # The bar (issue 24 "Done when"), read from evaluate.py's summary: (key, label, target, lower is better)
 BAR = [("deposit_length_error_median", "deposit-length error, median", 0.05),
        ("deposit_length_error_worst", "deposit-length error, worst", 0.10),
@@ -54,11 +60,11 @@ def evaluate(ckpt: Path, split: str, out: Path, batch_size: int, label: str | No
     if target.is_file():
         print(f"{target} exists: skipped")
         return target
-    preset, which = SPLITS[split]
+    preset, which, extra = SPLITS[split]
     run_dir = RUNS / name.removesuffix(".json")  # rollouts and GIFs stay out of the committed results
     command = [sys.executable, "evaluate.py", f"ckpt_path='{ckpt}'",  # quoted: snapshot names hold '='
                f"data={preset}", f"split={which}",
-               "render_count=0", "wall_projection=false", f"hydra.run.dir={run_dir}", "wandb.enabled=false"]
+               *extra, "render_count=0", "wall_projection=false", f"hydra.run.dir={run_dir}", "wandb.enabled=false"]
     print("$", " ".join(command), flush=True)
     subprocess.run(command, cwd=ROOT, check=True)
     report = json.loads((run_dir / "metrics.json").read_text())

@@ -29,14 +29,23 @@ DATA = ROOT / "data" / "pretrain_cpu"
 REFERENCE = ("test", "traj_00000", 32)  # split, trajectory, one-step frames of the card's reference metrics
 
 
-def candidates(out: Path = OUT) -> list[dict[str, Any]]:
+def candidates(out: Path = OUT, validation: Path | None = None) -> list[dict[str, Any]]:
     """Every step of the long run evaluated on validation, test and shapes, with its rule key. By step, not by
-    file: a snapshot and its kept weights (``pretrain_curve.py keep``) are one candidate."""
+    file: a snapshot and its kept weights (``pretrain_curve.py keep``) are one candidate. ``validation``: a folder
+    of other validation points (e.g. ``valid_strat``) ranked instead of the training's validation split."""
     by_step: dict[int, dict[str, Any]] = {}
     for label in ("step", "best"):
         for split, records in points(out, label).items():
             for r in records:
                 by_step.setdefault(int(r["step"]), {"step": int(r["step"])})[split] = r
+    if validation is not None:
+        for row in by_step.values():
+            row.pop("valid", None)
+        for label in ("step", "best"):
+            for records in points(validation, label).values():
+                for r in records:
+                    if int(r["step"]) in by_step:
+                        by_step[int(r["step"])]["valid"] = r
     rows = []
     for row in by_step.values():
         if not {"valid", "test", "shapes"} <= set(row):
@@ -191,12 +200,15 @@ def ship(ckpt: Path, rows: list[dict[str, Any]], not_the_pick: str | None) -> Pa
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    sub.add_parser("choose", help="the candidates' table, the rule's pick first")
+    c = sub.add_parser("choose", help="the candidates' table, the rule's pick first")
+    c.add_argument("--validation", type=Path, default=None, metavar="DIR",
+                   help="rank by other validation points (pretrain_curve.py evaluate --split valid_strat --out DIR): "
+                        "what that split would pick; shipping keeps the training's validation split")  # fmt: skip
     s = sub.add_parser("ship", help="write the shipped model and its card from CKPT")
     s.add_argument("checkpoint", type=Path)
     s.add_argument("--not-the-pick", metavar="WHY", help="ship a checkpoint that is not the rule's pick, saying why")
     args = parser.parse_args()
-    rows = candidates()
+    rows = candidates(validation=getattr(args, "validation", None))
     if not rows:
         print(f"no checkpoint evaluated on valid, test and shapes under {OUT}", file=sys.stderr)
         return 1

@@ -44,6 +44,22 @@ def test_the_pick_keeps_most_validation_rollouts_inside_then_the_lowest_mse_what
     assert "| 20,000 (pick) | 160,000 | 0 | 0.0002 | 0 |" in table and "27,500" not in table
 
 
+def test_another_validation_split_ranks_the_same_candidates_in_its_own_order(tmp_path):
+    """choose --validation DIR (e.g. the stratified valid_strat points): its records replace the training's
+    validation split, step by step; a step it has no record of drops out."""
+    ship = _script()
+    _write(tmp_path, "step", 16500, "a", ([1, 1, 0], 1e-4), ([1, 1, 1], 1e-4))
+    _write(tmp_path, "step", 22000, "b", ([1, 1, 1], 4e-4), ([1, 0, 0], 5e-4))
+    _write(tmp_path, "step", 27500, "c", ([1, 1, 1], 3e-4), ([1, 0, 0], 5e-4))
+    other = tmp_path / "strat"
+    other.mkdir()
+    (other / "step_016500_valid_strat.json").write_text(json.dumps(_record(16500, "valid_strat", "a", [1, 1], 9e-4)))
+    (other / "step_022000_valid_strat.json").write_text(json.dumps(_record(22000, "valid_strat", "b", [1, 0], 1e-4)))
+    assert [r["step"] for r in ship.candidates(tmp_path)] == [27500, 22000, 16500]
+    rows = ship.candidates(tmp_path, validation=other)
+    assert [(r["step"], r["valid_out_of_box"]) for r in rows] == [(16500, 0), (22000, 1)]
+
+
 def test_shipping_a_checkpoint_that_is_not_the_pick_is_refused_without_a_reason(tmp_path, monkeypatch):
     import torch
 
