@@ -294,15 +294,21 @@ def _gated(finding: str, s: Summary, ours: str, verdict: str) -> tuple[str, str]
 Finding = tuple[str, str, str]
 
 
+C1_PARTS = ("first_block", "single_blocks")  # analyses of C1's later points, in their own subfolders
+
+
 def _c1_summary() -> Summary | None:
-    """C1's depth grid and, where committed, its single-block grid (``C1/single_blocks``, analysed in a later
-    session: its pretrained rows are a rerun of the same rollouts, and only its own methods are added)."""
+    """C1's main analysis and, where committed, the analyses of its later points (``C1/first_block``,
+    ``C1/single_blocks``: the same test columns, analysed in a later run; their pretrained rows are a rerun of the
+    same rollouts, and only their own methods are added)."""
     depth = _load("C1", "materials_summary.json")
     if not depth:
         return None
-    single = _load("C1", "materials_summary.json", "single_blocks") or []
-    ours = {r["method"] for r in depth}
-    return Summary(depth + [r for r in single if r["method"] not in ours])
+    rows = list(depth)
+    for part in C1_PARTS:
+        ours = {r["method"] for r in rows}
+        rows += [r for r in _load("C1", "materials_summary.json", part) or [] if r["method"] not in ours]
+    return Summary(rows)
 
 
 C1_POINTS = {"first 1": "finetune_l1", "first 2": "finetune_l2", "first 3": "finetune_l3", "first 5": "finetune_l5",

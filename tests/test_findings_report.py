@@ -129,6 +129,20 @@ def test_the_layer_gate_can_be_measured_before_the_first_block_is_trained(findin
     assert verdict == findings.UNTESTABLE and "by the rule alone: not run yet" in ours
 
 
+def test_the_first_block_analysed_later_in_its_own_subfolder_joins_the_layer_finding(findings):
+    """C1/first_block (the first-block models analysed after the gate, same columns): its methods join the main
+    analysis's, its pretrained rows do not replace the main ones, and the rule gives a verdict again."""
+    rows = [_row(m, a, v) for a in (20, 40) for m, v in (("pretrained", 4e-3), ("first 10", 1e-3))]
+    _write(findings, "C1", rows)
+    _open_gate(findings, "C1", "first 10", (20, 40))
+    later = [_row(m, a, v) for a in (20, 40) for m, v in (("pretrained", 9e-3), ("first 1", 1.1e-3))]
+    (findings.RESULTS / "C1" / "first_block").mkdir()
+    (findings.RESULTS / "C1" / "first_block" / "materials_summary.json").write_text(json.dumps(later))
+    ours, verdict, _ = findings.finding_c1()
+    assert verdict == "reproduced" and "20 deg 1.1x, 40 deg 1.1x" in ours
+    assert findings._c1_summary().get("pretrained", 20) == 4e-3
+
+
 def test_the_gate_reports_the_adapted_model_against_the_continued_training_control(findings):
     """With a continued-training control in the results (3 seeds, as good as fine-tuning here), the row says so
     beside the gate: fine-tuning's gain over the pretrained model is then more training."""
