@@ -11,8 +11,13 @@ last step and only validates.
   trainable (``experiment=findings_friction``, points ``continued_s{seed}``).
 
 A point whose ``train_summary.json`` exists is skipped, so rerunning after an interruption runs only the rest.
-Then ``python analyze.py analysis=findings_layers "material=[20,35,40]"
-"analysis.study_methods={first 10: 'finetune_l10_{prefix}{m}_s{seed}'}"``.
+Then ``python analyze.py analysis=findings_layers "material=[20,35,40]"`` analyses every point trained so far (a
+point not trained yet is left out), and ``python benchmarks/findings.py collect C1 --from <that run> --study
+outputs/studies/findings_layers_cpu --study outputs/studies/findings_friction_cpu``. Points trained after that
+analysis can be analysed alone into a subfolder (the same test columns), e.g. the first block:
+``python analyze.py analysis=findings_layers "material=[20,35,40]" "~analysis.methods"
+"+analysis.methods={pretrained: shipped}" "~analysis.study_methods"
+"+analysis.study_methods={first 1: 'finetune_l1_{prefix}{m}_s{seed}'}"``, collected with ``--from <run>=first_block``.
 
     python benchmarks/findings_gate.py            # --dry-run: print the commands; extra train.py overrides after --
     python benchmarks/findings_gate.py --point 'findings_layers:finetune_l1_phi*_s{seed}'   # C1's first block next
