@@ -1,6 +1,8 @@
 # Finding C1 (conf/experiment/findings_layers.yaml): every fine-tuning depth of the study against the pretrained
 # model (the shipped one), on test trajectories of the materials the study fine-tuned on (box plots, table, energy
 # curves). python analyze.py analysis=findings_layers material=[20,35,40]
+# Its continued-training control is trained by experiment=findings_friction (points continued_s*) or
+# benchmarks/findings_gate.py, which trains both the gate's points and the control.
 name: materials
 methods:
   pretrained: shipped
