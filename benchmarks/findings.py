@@ -326,10 +326,10 @@ def _c1_table(s: Summary, runs: dict[str, dict], prefixes: tuple[str, ...]) -> s
     head = "| configuration | trainable parameters | trained in | train min (median) | " + " | ".join(
         f"{_m(a)} deg: rollout MSE (m^2) | runout error at 1 s" for a in angles) + " |"  # fmt: skip
     lines = [head, "|---|---:|---|---:|" + "---:|---:|" * len(angles)]
+    points = C1_POINTS | {CONTROL: "continued"}  # the control's points: continued_s<seed>
     for method in s.methods:
         own = []
         for prefix in prefixes:
-            points = C1_POINTS | {CONTROL: "continued"}  # the control's points: continued_s<seed>
             point = prefix + points.get(method, "-") + "_"
             own = own or [r for name, r in runs.items() if method in points and name.startswith(point)]
         params = str(own[0]["trainable_parameters"]) if own else "0"

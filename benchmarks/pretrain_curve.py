@@ -98,10 +98,15 @@ def _inside(record: dict[str, Any]) -> int:
     return int(sum(float(t.get("in_box", 0.0)) * float(t.get("full_length", 0.0)) for t in rollouts))
 
 
+def _reached(record: dict[str, Any]) -> list[float]:
+    """The deposit-length errors of the point's rollouts that reached the end (a stopped rollout has none)."""
+    return [float(t["deposit_length_error"]) for t in record["trajectories"] or []
+            if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+
+
 def _reached_deposit(record: dict[str, Any]) -> str:
     """The median deposit-length error over the point's rollouts that reached the end, and how many did."""
-    reached = [float(t["deposit_length_error"]) for t in record["trajectories"] or []
-               if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+    reached = _reached(record)
     return f"{100 * statistics.median(reached):.1f} % ({len(reached)})" if reached else "- (0)"
 
 
@@ -156,9 +161,8 @@ def samples_for(fit: dict[str, Any], target: float) -> tuple[float, float, float
     return reach(fit["b"], fit["a"]), spread[int(0.05 * last)], spread[math.ceil(0.95 * last)]
 
 
-def _reached(record: dict[str, Any]) -> list[float]:
-    return [float(t["deposit_length_error"]) for t in record["trajectories"] or []
-            if t.get("deposit_length_error") is not None and math.isfinite(float(t["deposit_length_error"]))]
+def _samples_text(value: float) -> str:
+    return "never" if math.isinf(value) else f"{value:.2g}"
 
 
 def needed(found: dict[str, list[dict[str, Any]]]) -> str:
@@ -184,13 +188,10 @@ def needed(found: dict[str, list[dict[str, Any]]]) -> str:
                 continue
             fit = power_law(xs, ys)
             best, lo, hi = samples_for(fit, target)
-
-            def big(v: float) -> str:
-                return "never" if math.isinf(v) else f"{v:.2g}"
-
             slope = f"{fit['b']:+.2f} [{fit['b_lo']:+.2f}, {fit['b_hi']:+.2f}]"
             lines.append(f"| {split} | {label} | {len(xs)} | {slope} | {fmt.format(ys[-1])} | {fmt.format(target)} | "
-                         f"{big(best)} [{big(lo)}, {big(hi)}] | {big(best / SHIPPED_SAMPLES)} |")  # fmt: skip
+                         f"{_samples_text(best)} [{_samples_text(lo)}, {_samples_text(hi)}] | "
+                         f"{_samples_text(best / SHIPPED_SAMPLES)} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

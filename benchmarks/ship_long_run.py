@@ -29,23 +29,25 @@ DATA = ROOT / "data" / "pretrain_cpu"
 REFERENCE = ("test", "traj_00000", 32)  # split, trajectory, one-step frames of the card's reference metrics
 
 
+def _records(folder: Path) -> list[tuple[str, dict[str, Any]]]:
+    """(split, record) of every evaluated point in ``folder``: snapshots (``step_*``) and best checkpoints."""
+    return [(split, r) for label in ("step", "best") for split, records in points(folder, label).items()
+            for r in records]  # fmt: skip
+
+
 def candidates(out: Path = OUT, validation: Path | None = None) -> list[dict[str, Any]]:
     """Every step of the long run evaluated on validation, test and shapes, with its rule key. By step, not by
     file: a snapshot and its kept weights (``pretrain_curve.py keep``) are one candidate. ``validation``: a folder
     of other validation points (e.g. ``valid_strat``) ranked instead of the training's validation split."""
     by_step: dict[int, dict[str, Any]] = {}
-    for label in ("step", "best"):
-        for split, records in points(out, label).items():
-            for r in records:
-                by_step.setdefault(int(r["step"]), {"step": int(r["step"])})[split] = r
+    for split, r in _records(out):
+        by_step.setdefault(int(r["step"]), {"step": int(r["step"])})[split] = r
     if validation is not None:
         for row in by_step.values():
             row.pop("valid", None)
-        for label in ("step", "best"):
-            for records in points(validation, label).values():
-                for r in records:
-                    if int(r["step"]) in by_step:
-                        by_step[int(r["step"])]["valid"] = r
+        for _, r in _records(validation):
+            if int(r["step"]) in by_step:
+                by_step[int(r["step"])]["valid"] = r
     rows = []
     for row in by_step.values():
         if not {"valid", "test", "shapes"} <= set(row):

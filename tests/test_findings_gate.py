@@ -3,17 +3,11 @@ in the folders the full studies use, whole seeds first."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
-ROOT = Path(__file__).resolve().parents[1]
+from benchmark_scripts import load
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("findings_gate", ROOT / "benchmarks" / "findings_gate.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load("findings_gate")
 
 
 def test_the_gate_trains_full_fine_tuning_at_three_angles_and_the_continued_control_three_seeds_each(tmp_path):

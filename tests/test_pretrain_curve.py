@@ -2,18 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from benchmark_scripts import load
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("pretrain_curve", ROOT / "benchmarks" / "pretrain_curve.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load("pretrain_curve")
 
 
 def _record(step, errors, in_box):
