@@ -19,6 +19,7 @@ The verdict of each finding follows a rule stated beside it (``VERDICTS``), appl
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import re
 import shutil
@@ -48,8 +49,9 @@ VERDICTS = {
           "at every angle; partly if at some angle, or if it beats the pretrained model at every angle",
     "C2": "reproduced if at most 2 x 6.28 % of the parameters carry 85 % of the update; partly if at most half of "
           "what a Gaussian update would need",
-    "C3": "reproduced if the early window comes within 1.25x of the full window (test rollout MSE); partly if it "
-          "beats the pretrained model",
+    "C3": "reproduced if the early window comes within 1.25x of the full window (median test rollout MSE) at equal "
+          "gradient steps and at equal epochs; partly if at one of the two, or if it beats the pretrained model at "
+          "both",
     "C4": "reproduced if FiLM is within 1.5x of the first-block fine-tunings on the sources (median ratio) and "
           "beats the pretrained model at every interpolated and extrapolated angle; partly if one of the two",
     "C5": "reproduced if the pretrained model's median rollout error is >= 5x FiLM's on both extrapolated values; "
@@ -401,33 +403,54 @@ def finding_c2() -> Finding | None:
     return ours, verdict, "\n".join(lines)
 
 
-EQUAL_SAMPLES = "full window 2 columns"  # C3's label of the full-window model trained on 2 columns per material
+EQUAL_EPOCHS = "early window, equal epochs"  # C3's early window at the full window's passes over its data
+# C3's budgets (the issue-25 design): the early window at the full window's gradient steps, and at its epochs
+C3_BUDGETS = {"equal gradient steps": "early window", "equal epochs": EQUAL_EPOCHS}
+# method -> its training records' names (conf/experiment/findings_window.yaml; the full window is C1's first block)
+C3_POINTS = {"early window": "early_s*", EQUAL_EPOCHS: "early_epochs_s*", "full window": "finetune_l1_phi40_s*",
+             CONTROL: "continued_s*"}  # fmt: skip
 
 
 def finding_c3() -> Finding | None:
+    from matgns.stats import paired_ratio
+
     s = _summary("C3")
-    if s is None:
+    if s is None or "full window" not in s.methods:
         return None
     (angle,) = s.materials
-    early, full, pre = (s.get(m, angle) for m in ("early window", "full window", "pretrained"))
-    r = _ratio(early, full)
-    verdict = ("reproduced" if r is not None and r <= 1.25 else
-               "partly" if (early or 1e9) < (pre or 0.0) else "not reproduced")  # fmt: skip
-    runs = _trainings("C3")
-    ours = (f"equal gradient steps, {_m(angle)} deg: early / full window test rollout MSE {_g(r)}x "
-            f"({_g(early)} vs {_g(full)}; pretrained {_g(pre)})")  # fmt: skip
-    few = s.get(EQUAL_SAMPLES, angle)
-    if few is not None:  # about as many one-step samples: 144 early (12 columns) against 190 (2 full columns)
-        ours += f"; about equal samples (144 early vs 190 full from 2 columns): {_g(_ratio(early, few))}x ({_g(few)})"
+    full, pre = s.get("full window", angle), s.get("pretrained", angle)
+    ran = {budget: method for budget, method in C3_BUDGETS.items() if method in s.methods}
+    ratios = {budget: _ratio(s.get(method, angle), full) for budget, method in ran.items()}
+    close = [b for b, r in ratios.items() if r is not None and r <= 1.25]
+    beats = [b for b, m in ran.items() if (s.get(m, angle) or 1e9) < (pre or 0.0)]
+    verdict = ("reproduced" if len(close) == len(C3_BUDGETS) else
+               "partly" if close or len(beats) == len(C3_BUDGETS) else "not reproduced")  # fmt: skip
+    rows = _rows("C3")
+    parts = []
+    for budget, method in ran.items():
+        part = (f"{budget}: early / full window test rollout MSE {_g(ratios[budget])}x "
+                f"({_g(s.get(method, angle))} vs {_g(full)})")  # fmt: skip
+        pair = paired(rows, method, "full window", angle) if rows else None
+        if pair is not None:
+            part += f", {PRIMARY} (paired) {paired_ratio(*pair).text()}"
+        parts.append(part)
+    ours = f"{_m(angle)} deg, " + "; ".join(parts) + f"; pretrained {_g(pre)}"
+    missing = [b for b in C3_BUDGETS if b not in ran]
+    if missing:
+        verdict = NOT_RUN
+        ours += "; not run yet: " + ", ".join(missing)
     ours, verdict = _gated("C3", s, ours, verdict)
-    lines = ["| model | train min | rollout MSE (m^2) | runout error at 1 s | one-step error |",
-             "|---|---:|---:|---:|---:|"]
-    names = {"early window": "early", "full window": "full", EQUAL_SAMPLES: "full_n2"}
+    runs = _trainings("C3")
+    lines = ["| model | trained in | steps | train min (median) | rollout MSE (m^2) | runout error at 1 s | "
+             "one-step acc MSE |", "|---|---|---:|---:|---:|---:|---:|"]  # fmt: skip
     for method in s.methods:
-        own = [r for n, r in runs.items() if method in names and n.endswith("_" + names[method])]
-        wall = f"{_minutes(own[0]):.1f}" if own else "-"
-        lines.append(f"| {method} | {wall} | {s.cell(method, angle)} | {_g(s.get(method, angle, 'final_runout_error'))}"
-                     f" | {_g(s.get(method, angle, 'one_step_acc_mse'))} |")  # fmt: skip
+        own = [r for n, r in runs.items() if method in C3_POINTS and fnmatch.fnmatchcase(n, C3_POINTS[method])]
+        precision = ", ".join(sorted({r.get("precision", UNRECORDED_PRECISION) for r in own})) or "-"
+        steps = f"{statistics.median(int(r['global_step']) for r in own):g}" if own else "-"
+        wall = f"{statistics.median(_minutes(r) for r in own):.1f}" if own else "-"
+        runout = _g(s.get(method, angle, "final_runout_error"))
+        lines.append(f"| {method} | {precision} | {steps} | {wall} | {s.cell(method, angle)} | {runout} | "
+                     f"{s.cell(method, angle, PRIMARY)} |")  # fmt: skip
     return ours, verdict, "\n".join(lines)
 
 
@@ -677,11 +700,9 @@ COMMANDS = {
     "C2": ["python train.py model=finetune data=friction material=40 ablation.layers=10 ablation.encoder=true "
            "ablation.decoder=true model.pretrained=shipped",
            "python analyze.py analysis=sensitivity analysis.pretrained=shipped analysis.finetuned=<that run>"],
-    "C3": ["python train.py model=finetune data=friction material=40 ablation.layers=1 model.pretrained=shipped "
-           "window=early (and window=full, and window=full data.n_per_material=2)",
-           'python analyze.py analysis=materials data=friction material=40 "analysis.methods={pretrained: shipped, '
-           'early window: <early run>, full window: <full run>, full window 2 columns: <that run>}" '
-           "analysis.per_material=3 analysis.wall_projection=true"],
+    "C3": ["python train.py -m experiment=findings_window",
+           "python benchmarks/findings_gate.py --point 'findings_layers:finetune_l1_phi40_s{seed}' (the full window)",
+           "python analyze.py analysis=findings_window data=friction material=40"],
     "C4": ["python train.py -m experiment=findings_friction (after C1)",
            "python analyze.py analysis=findings_friction"],
     "C5": ["python train.py -m experiment=findings_cohesion",

@@ -303,6 +303,35 @@ def test_the_film_finding_studies_adapt_the_shipped_model_and_their_analyses_nam
         assert named == set(expand_points(OmegaConf.to_container(c5, resolve=True)))
 
 
+def test_the_early_window_study_compares_equal_steps_and_equal_epochs_against_c1s_full_window(tmp_path):
+    """experiment=findings_window (finding C3, issue 25): the first block at 40 deg on the early window, 3 seeds at
+    C1's 1,500 steps and 3 at the full window's 2.63 passes over the data; its analysis reads those, C1's
+    first-block fine-tunings at 40 deg (the full window) and the continued-training control."""
+    base = compose_cfg("train", tmp_path, "experiment=findings_window", hydra_config=True)
+    points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
+    assert sorted(points) == sorted(f"{kind}_s{k}" for kind in ("early", "early_epochs") for k in (42, 43, 44))
+    for name, overrides in points.items():
+        cfg = compose_cfg("train", tmp_path, "experiment=findings_window", *overrides)
+        validate_config(cfg, "train")
+        assert (cfg.window.kind, cfg.material, cfg.ablation.layers, cfg.model.pretrained) == ("early", 40, 1, "shipped")
+        # equal epochs: the full window's 1,500 steps of 2 over its 1,140 samples
+        assert cfg.model.epochs == (pytest.approx(1500 * 2 / 1140, rel=1e-4) if "epochs" in name else None)
+    analysis = compose_cfg("analyze", tmp_path, "analysis=findings_window", "data=friction").analysis
+    named = {label: {Path(p).name for p in spec} for label, spec in analysis.methods.items() if label != "pretrained"}
+    assert named["early window"] | named["early window, equal epochs"] == set(points)
+    assert named["full window"] == {f"finetune_l1_phi40_s{k}" for k in (42, 43, 44)}
+    assert named["continued training"] == {f"continued_s{k}" for k in (42, 43, 44)}
+
+
+def test_the_cohesion_analysis_has_the_continued_training_control(tmp_path):
+    """Issue 25: every table has the continued-training control; for C5 it is findings_friction's (the same
+    shipped model trained as long on its own data: FiLM's budget, whatever the target material)."""
+    analysis = compose_cfg("analyze", tmp_path, "analysis=findings_cohesion", "data=cohesion").analysis
+    friction = compose_cfg("train", tmp_path, "experiment=findings_friction", hydra_config=True).hydra.sweeper.points
+    continued = {n for n in expand_points(OmegaConf.to_container(friction, resolve=True)) if n.startswith("continued")}
+    assert {Path(p).name for p in analysis.methods["continued training"]} == continued and len(continued) == 3
+
+
 # ----------------------------------------------------------------------------------------- checkpoint mismatches
 
 

@@ -75,13 +75,16 @@ def _open_gate(findings, fid, method, materials, category="source"):
     _materials_csv(findings, fid, _gate_cells(method, materials, category, 0.5))
 
 
+C3_MODELS = ("pretrained", "early window", "early window, equal epochs", "full window")
+
+
 @pytest.mark.parametrize(("factor", "seeds", "why"), [(0.5, 3, "gate open"), (1.0, 3, "no help beyond the seed"),
                                                       (0.5, 1, "1 seed(s), >= 3 needed")])  # fmt: skip
 def test_the_gate_opens_only_when_adaptation_helps_beyond_the_seed_spread(findings, factor, seeds, why):
     """Issue 25: a comparison of methods means something only once the methods help. Full fine-tuning at 0.5x
     the pretrained one-step error with 3 seeds opens it; equal to it (the 20 deg case), or 1 seed, keeps it shut
     and the verdict reads untestable, with the rule's result beside."""
-    rows = [_row(m, 40, v) for m, v in (("pretrained", 3e-3), ("early window", 1.1e-3), ("full window", 1e-3))]
+    rows = [_row(m, 40, v) for m, v in zip(C3_MODELS, (3e-3, 1.1e-3, 1.2e-3, 1e-3), strict=True)]
     _write(findings, "C3", rows)
     _materials_csv(findings, "C3", _gate_cells("full window", [40], "source", factor, seeds))
     ours, verdict, _ = findings.finding_c3()
@@ -91,15 +94,27 @@ def test_the_gate_opens_only_when_adaptation_helps_beyond_the_seed_spread(findin
         assert "by the rule alone: reproduced" in ours
 
 
-@pytest.mark.parametrize(("early", "verdict"), [(1.2e-3, "reproduced"), (2.0e-3, "partly"), (5e-3, "not reproduced")])
-def test_the_early_window_verdict_follows_its_rule(findings, early, verdict):
-    """within 1.25x of the full window: reproduced; worse, but better than the pretrained model: partly."""
-    _write(findings, "C3", [_row("pretrained", 40, 3e-3), _row("early window", 40, early),
-                            _row("full window", 40, 1e-3)])  # fmt: skip
+@pytest.mark.parametrize(("steps", "epochs", "verdict"), [(1.2e-3, 1.1e-3, "reproduced"), (1.2e-3, 5e-3, "partly"),
+                                                         (2.0e-3, 2.5e-3, "partly"), (5e-3, 1.1e-3, "partly"),
+                                                         (5e-3, 4e-3, "not reproduced")])  # fmt: skip
+def test_the_early_window_verdict_follows_its_rule_at_both_budgets(findings, steps, epochs, verdict):
+    """Within 1.25x of the full window at equal steps and at equal epochs: reproduced; at one of them, or worse at
+    both but better than the pretrained model (3e-3) at both: partly."""
+    _write(findings, "C3", [_row(m, 40, v) for m, v in zip(C3_MODELS, (3e-3, steps, epochs, 1e-3), strict=True)])
     ours, got, table = findings.finding_c3()
     # no per-trajectory results: the gate cannot open, the rule's result is shown beside
     assert got == findings.UNTESTABLE and f"by the rule alone: {verdict}" in ours
-    assert f"{early / 1e-3:.3g}x" in ours and "| early window |" in table
+    assert f"equal gradient steps: early / full window test rollout MSE {steps / 1e-3:.3g}x" in ours
+    assert f"equal epochs: early / full window test rollout MSE {epochs / 1e-3:.3g}x" in ours
+    assert "| early window |" in table and "| early window, equal epochs |" in table
+
+
+def test_the_early_window_reads_not_run_yet_without_its_equal_epochs_model(findings):
+    _write(findings, "C3", [_row(m, 40, v) for m, v in zip(C3_MODELS[:2] + C3_MODELS[3:], (3e-3, 1.1e-3, 1e-3),
+                                                           strict=True)])  # fmt: skip
+    _open_gate(findings, "C3", "full window", [40])
+    ours, verdict, _ = findings.finding_c3()
+    assert verdict == findings.NOT_RUN and "not run yet: equal epochs" in ours and "gate open" in ours
 
 
 def test_the_layer_verdict_needs_the_first_block_close_to_all_blocks_at_every_angle(findings):

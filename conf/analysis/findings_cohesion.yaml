@@ -12,6 +12,12 @@ methods:
     - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s42
     - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s43
     - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/baseline_s44
+  # the continued-training control (issue 25): the shipped model trained as long again on its own 30 deg, 0.1 kPa
+  # data, every weight trainable (conf/experiment/findings_friction.yaml, points continued_s{seed}; FiLM's budget)
+  continued training:
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s42
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s43
+    - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s44
 study_dir: null
 study_methods: {}
 split: test
