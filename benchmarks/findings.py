@@ -195,9 +195,27 @@ def _m(value: float) -> str:
     return f"{value:g}"
 
 
+# finding -> analyses in subfolders of its results, merged into its main one per (method, material): later points
+# (C1's first block and single blocks) or materials analysed in a run of their own (the same test columns; a
+# (method, material) the main analysis has is taken from it, so a part's rerun of the pretrained model is not added)
+PARTS = {"C1": ("first_block", "single_blocks"), "C4": ("unseen",), "C5": ("others",)}
+
+
+def _with_parts(finding: str, sub: str, rows: list[dict], read: Callable[[str], list[dict]]) -> list[dict]:
+    if sub:
+        return rows
+    rows = list(rows)
+    for part in PARTS.get(finding, ()):
+        have = {(r["method"], _num(r["material"])) for r in rows}
+        rows += [r for r in read(part) if (r["method"], _num(r["material"])) not in have]
+    return rows
+
+
 def _summary(finding: str, sub: str = "") -> Summary | None:
     rows = _load(finding, "materials_summary.json", sub)
-    return Summary(rows) if rows else None
+    if not rows:
+        return None
+    return Summary(_with_parts(finding, sub, rows, lambda part: _load(finding, "materials_summary.json", part) or []))
 
 
 def _ratio(a: float | None, b: float | None) -> float | None:
@@ -218,8 +236,13 @@ GATES = {"C1": ("first 10", None), "C3": ("full window", None), "C4": ("first bl
 
 
 def _rows(finding: str, sub: str = "") -> list[dict]:
-    path = RESULTS / finding / sub / "materials.csv"
-    return _read_materials(path) if path.is_file() else []
+    """The per-trajectory results (materials.csv) of ``finding``'s analysis ``sub``, its parts merged (``PARTS``)."""
+
+    def read(folder: str) -> list[dict]:
+        path = RESULTS / finding / folder / "materials.csv"
+        return _read_materials(path) if path.is_file() else []
+
+    return _with_parts(finding, sub, read(sub), read)
 
 
 def paired(rows: list[dict], method: str, reference: str, material: float, metric: str = PRIMARY):
@@ -296,23 +319,6 @@ def _gated(finding: str, s: Summary, ours: str, verdict: str) -> tuple[str, str]
 Finding = tuple[str, str, str]
 
 
-C1_PARTS = ("first_block", "single_blocks")  # analyses of C1's later points, in their own subfolders
-
-
-def _c1_summary() -> Summary | None:
-    """C1's main analysis and, where committed, the analyses of its later points (``C1/first_block``,
-    ``C1/single_blocks``: the same test columns, analysed in a later run; their pretrained rows are a rerun of the
-    same rollouts, and only their own methods are added)."""
-    depth = _load("C1", "materials_summary.json")
-    if not depth:
-        return None
-    rows = list(depth)
-    for part in C1_PARTS:
-        ours = {r["method"] for r in rows}
-        rows += [r for r in _load("C1", "materials_summary.json", part) or [] if r["method"] not in ours]
-    return Summary(rows)
-
-
 C1_POINTS = {"first 1": "finetune_l1", "first 2": "finetune_l2", "first 3": "finetune_l3", "first 5": "finetune_l5",
              "first 10": "finetune_l10", "block 5 alone": "finetune_b4", "block 10 alone": "finetune_b9"}  # fmt: skip
 # Training records without a "precision" key predate it: they trained in the scale=cpu default of then, bf16
@@ -347,7 +353,7 @@ def _first_over_all(s: Summary) -> dict[float, float | None]:
 
 
 def finding_c1() -> Finding | None:
-    s = _c1_summary()
+    s = _summary("C1")
     if s is None or "first 10" not in s.methods:
         return None
     runs = _trainings("C1")

@@ -155,7 +155,26 @@ def test_the_first_block_analysed_later_in_its_own_subfolder_joins_the_layer_fin
     (findings.RESULTS / "C1" / "first_block" / "materials_summary.json").write_text(json.dumps(later))
     ours, verdict, _ = findings.finding_c1()
     assert verdict == "reproduced" and "20 deg 1.1x, 40 deg 1.1x" in ours
-    assert findings._c1_summary().get("pretrained", 20) == 4e-3
+    assert findings._summary("C1").get("pretrained", 20) == 4e-3
+
+
+def test_materials_analysed_in_a_run_of_their_own_join_their_finding_per_method_and_material(findings):
+    """C4/unseen (the unseen angles analysed apart from the sources): its rows join the main analysis's in the
+    summary and in the per-trajectory rows, and a (method, material) of both is taken from the main one."""
+    _write(findings, "C4", [_row(m, 20, v) for m, v in (("pretrained", 4e-3), ("FiLM", 1e-3))])
+    _materials_csv(findings, "C4", _gate_cells("FiLM", [20], "source", 0.5))
+    part = findings.RESULTS / "C4" / "unseen"
+    part.mkdir()
+    (part / "materials_summary.json").write_text(json.dumps([_row(m, a, v) for a in (20, 42.5) for m, v in
+                                                             (("pretrained", 9e-3), ("FiLM", 2e-3))]))  # fmt: skip
+    s = findings._summary("C4")
+    assert s.materials == [20, 42.5] and s.get("pretrained", 20) == 4e-3 and s.get("FiLM", 42.5) == 2e-3
+    assert findings._summary("C4", "unseen").get("pretrained", 20) == 9e-3  # a part alone is itself
+    import shutil
+
+    shutil.copy(findings.RESULTS / "C4" / "materials.csv", part / "materials.csv")
+    rows = findings._rows("C4")
+    assert len(rows) == len(findings._rows("C4", "unseen"))  # the part's (method, material) pairs are all the main's
 
 
 def test_the_gate_reports_the_adapted_model_against_the_continued_training_control(findings):
