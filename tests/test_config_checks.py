@@ -633,6 +633,20 @@ def test_a_seeded_study_pattern_gives_one_checkpoint_per_seed_found(tmp_path):
                                  "analysis.seeds=[]"))  # fmt: skip
 
 
+def test_analysis_only_keeps_the_named_methods_and_refuses_an_unknown_label(tmp_path):
+    """analysis.only (a finding's analysis run in parts, benchmarks/findings.py PARTS): just those labels, in the
+    preset's order; a label the analysis does not have is refused, naming the ones it has."""
+    from matgns.tasks.analyze import method_specs
+
+    base = ("analysis=findings_friction", "data=friction")
+    specs = method_specs(compose_cfg("analyze", tmp_path, *base, "analysis.only=[FiLM,'continued training']"))
+    assert list(specs) == ["FiLM", "continued training"] and len(specs["FiLM"]) == 3
+    with pytest.raises(ValueError, match=r"analysis.only=\['Film'\]: \['Film'\]; allowed: .*'FiLM'"):
+        method_specs(compose_cfg("analyze", tmp_path, *base, "analysis.only=[Film]"))
+    with pytest.raises(ValueError, match="empty"):
+        method_specs(compose_cfg("analyze", tmp_path, *base, "analysis.only=[]"))
+
+
 def test_the_learning_rate_search_gives_every_method_the_same_grid(tmp_path):
     """experiment=findings_lr (issue 25's equal budgets): fine-tuning, FiLM and the baseline each over 1e-4, 3e-4
     and 1e-3 from the shipped model, the single-stage methods for 25 epochs; every point a valid run."""

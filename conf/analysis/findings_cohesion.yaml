@@ -20,6 +20,8 @@ methods:
     - ${paths.log_dir}/studies/findings_friction_${scale.name}/continued_s44
 study_dir: null
 study_methods: {}
+# analyse only these labels of the methods (null: all): a part of a long analysis, run on its own
+only: null
 split: test
 per_material: null   # every test column of a material (15; issue 25: 3 of 15 made the quartiles an interpolation)
 max_frames: null

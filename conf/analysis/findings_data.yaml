@@ -22,6 +22,8 @@ methods:
     - ${paths.log_dir}/studies/findings_cohesion_${scale.name}/film_s44
 study_dir: null
 study_methods: {}
+# analyse only these labels of the methods (null: all): a part of a long analysis, run on its own
+only: null
 split: test
 per_material: null   # every test column of a material (15)
 max_frames: null

@@ -23,6 +23,8 @@ study_methods:
   first 10: finetune_l10_{prefix}{m}_s{seed}
   block 5 alone: finetune_b4_{prefix}{m}_s{seed}
   block 10 alone: finetune_b9_{prefix}{m}_s{seed}
+# analyse only these labels of the methods (null: all): a part of a long analysis, run on its own
+only: null
 split: test
 per_material: null   # every test column of a material (15; issue 25: 3 of 15 made the quartiles an interpolation)
 max_frames: null

@@ -15,6 +15,8 @@ study_methods:
   baseline: baseline
 # The seeds of a replicated study: a study_methods pattern with {seed} gives one checkpoint per seed (a list)
 seeds: []
+# analyse only these labels of the methods (null: all): a part of a long analysis, run on its own
+only: null
 split: test
 per_material: 3          # test trajectories per material (null: all 15; 3 keeps a cpu-scale run to minutes)
 max_frames: null         # truncate rollouts (null: whole trajectories)

@@ -96,7 +96,8 @@ def resolve_checkpoint(spec: str, cfg: DictConfig) -> str:
 def method_specs(cfg: DictConfig) -> dict[str, Any]:
     """label -> checkpoint spec, a list of them (one per seed), or {material value: either}; from
     ``analysis.methods`` and ``analysis.study_dir`` (each ``analysis.study_methods`` pattern whose folders exist
-    there; a pattern with ``{seed}`` gives the list of its folders over ``analysis.seeds``)."""
+    there; a pattern with ``{seed}`` gives the list of its folders over ``analysis.seeds``); ``analysis.only``
+    (a list of labels) keeps just those, so that a long analysis can run in parts."""
     specs: dict[str, Any] = OmegaConf.to_container(cfg.analysis.methods, resolve=True) if cfg.analysis.methods else {}
     study = cfg.analysis.get("study_dir")
     if study:
@@ -130,6 +131,14 @@ def method_specs(cfg: DictConfig) -> dict[str, Any]:
                 specs.setdefault(label, per)
     if not specs:
         raise ValueError("analysis=materials needs analysis.methods (label: checkpoint) or analysis.study_dir")
+    only = cfg.analysis.get("only")
+    if only is not None:  # a part of a finding's analysis, run on its own (benchmarks/findings.py PARTS)
+        wanted = [str(label) for label in only]
+        unknown = [label for label in wanted if label not in specs]
+        if unknown or not wanted:
+            raise ValueError(f"analysis.only={wanted}: {unknown or 'empty'}; allowed: labels of this analysis' "
+                             f"methods, {sorted(specs)}")  # fmt: skip
+        specs = {label: spec for label, spec in specs.items() if label in wanted}
     return specs
 
 
