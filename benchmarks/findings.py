@@ -25,7 +25,7 @@ import re
 import shutil
 import statistics
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
 
@@ -63,10 +63,11 @@ VERDICTS = {
           "cohesion; partly if at more than half of them",
     "C8": "reproduced if fine-tuning and FiLM at 25 epochs each take under 10 % of the pretraining's wall time, "
           "measured on one machine; partly if one of them does",
-    "PCA": "reproduced if PC1 orders the material (absolute Spearman correlation >= 0.9) in every FiLM-modulated part; "
-           "partly if in some",
-    "C6": "reproduced if Bayesian optimisation through FiLM with the paper's objective (MPED) comes within 5 % of the "
-          "true cohesion; partly within 15 %",
+    "PCA": "reproduced if PC1 orders the material (absolute Spearman correlation >= 0.9) in every FiLM-modulated part, "
+           "for each of >= 3 FiLM seeds; partly if in some",
+    "C6": "reproduced if Bayesian optimisation through FiLM with MPED as the paper must have computed it (the largest "
+          "distance between a particle and its own target particle) recovers every target within 5 % (the median "
+          "of 5 seeds' estimates); partly if every target within 15 %, or some within 5 %",
 }  # fmt: skip
 
 
@@ -436,9 +437,10 @@ def finding_c3() -> Finding | None:
     for budget, method in ran.items():
         part = (f"{budget}: early / full window test rollout MSE {_g(ratios[budget])}x "
                 f"({_g(s.get(method, angle))} vs {_g(full)})")  # fmt: skip
-        pair = paired(rows, method, "full window", angle) if rows else None
-        if pair is not None:
-            part += f", {PRIMARY} (paired) {paired_ratio(*pair).text()}"
+        for reference in ("full window", "pretrained"):  # the early window's share of the full window's gain
+            pair = paired(rows, method, reference, angle) if rows else None
+            if pair is not None:
+                part += f", {PRIMARY} (paired) / {reference} {paired_ratio(*pair).text()}"
         parts.append(part)
     ours = f"{_m(angle)} deg, " + "; ".join(parts) + f"; pretrained {_g(pre)}"
     missing = [b for b in C3_BUDGETS if b not in ran]
@@ -582,40 +584,80 @@ def finding_c8() -> Finding | None:
     return ours, verdict, "\n".join(lines)
 
 
-# gns: the C5 FiLM model (bf16, AMX Xeon); gns_float32*: the same preset retrained in float32 on another CPU.
-C6_RUNS = {"gns": ("FiLM surrogate", "mped"), "mpm": ("our MPM", "mped"),
-           "gns_float32": ("FiLM surrogate, retrained in float32", "mped"),
-           "gns_float32_mean_distance": ("FiLM surrogate, retrained in float32", "mean_distance"),
-           "mpm_mean_distance": ("our MPM", "mean_distance")}  # fmt: skip
+# C6's grid (benchmarks/findings_inversion.py): one run folder per <forward>_<objective>_<target>
+C6_RUN = re.compile(r"(?P<forward>gns_s\d+|mpm)_(?P<objective>max_paired_distance|mean_distance|mped)_(?P<target>c.+)")
+C6_PRIMARY = "max_paired_distance"  # MPED as the paper must have computed it (0 at agreement)
+C6_TARGETS = {"c1125": "1125 Pa (interpolated)", "c375": "375 Pa (extrapolated)", "c1375": "1375 Pa (extrapolated)",
+              "c1125_noise2mm": "1125 Pa, 2 mm noise", "c1125_courant0.25": "1125 Pa, other MPM time step"}  # fmt: skip
+C6_MAIN_FILM = "gns_s42"  # the grid's FiLM model; s43 and s44 repeat the primary run at 1125 Pa
+C6_FIGURE_RUN = f"{C6_MAIN_FILM}_{C6_PRIMARY}_c1125"
+
+
+def uniform_hit(true_value: float, prior: Sequence[float], tolerance: float) -> float:
+    """The chance that a uniform guess on ``prior`` lands within ``tolerance`` (relative) of ``true_value``: the
+    naive baseline of an inversion (issue 25: within 15 % on the paper's prior, 0.39)."""
+    low, high = float(prior[0]), float(prior[1])
+    hit = min(high, true_value * (1 + tolerance)) - max(low, true_value * (1 - tolerance))
+    return max(hit, 0.0) / (high - low)
+
+
+def _c6_runs() -> dict[str, dict]:
+    folder = RESULTS / "C6"
+    runs = {}
+    for path in sorted(folder.glob("*/inverse.json")) if folder.is_dir() else []:
+        found = C6_RUN.fullmatch(path.parent.name)
+        if found:
+            runs[path.parent.name] = found.groupdict() | {"report": json.loads(path.read_text())}
+    return runs
 
 
 def finding_c6() -> Finding | None:
-    reports = {sub: _load("C6", "inverse.json", sub) for sub in C6_RUNS}
-    gns = reports["gns"]
-    if gns is None:
+    """Bayesian optimisation (5 seeds, the median of the points the GPs chose) through FiLM and through our MPM,
+    over targets interpolated, extrapolated, noisy and from another MPM time step, with three objectives."""
+    runs = _c6_runs()
+    primary = {r["target"]: r for r in runs.values() if r["forward"] == C6_MAIN_FILM and r["objective"] == C6_PRIMARY}
+    if not primary:
         return None
-    lines = ["| forward model | objective | method | estimate (Pa) | error | evaluations | wall time (s) |",
-             "|---|---|---|---:|---:|---:|---:|"]  # fmt: skip
-    for sub, report in reports.items():
-        forward, objective = C6_RUNS[sub]
-        for method in ("bo", "gradient"):
-            r = (report or {}).get(method)
-            if r:
-                rel = 100 * float(r.get("rel_error", float("nan")))
-                lines.append(f"| {forward} | {objective} | {method} | {r['estimate']:.1f} | {rel:.1f} % | "
-                             f"{r['evaluations']} | {float(r.get('wall_time_s', 0.0)):.0f} |")  # fmt: skip
-    bo = gns.get("bo") or {}
-    rel = 100 * float(bo.get("rel_error", float("nan")))
-    verdict = "reproduced" if rel <= 5 else "partly" if rel <= 15 else "not reproduced"
-    truth = gns["target"]["true_value"]
-    ours = f"BO through FiLM, the paper's MPED: {bo.get('estimate', float('nan')):.0f} Pa for a true {truth:.0f} Pa " \
-        f"({rel:.1f} %)"  # fmt: skip
-    for sub, label in (("mpm", "through our MPM, MPED"), ("gns_float32", "through FiLM retrained in float32, MPED"),
-                       ("gns_float32_mean_distance", "the same FiLM, mean distance"),
-                       ("mpm_mean_distance", "through our MPM, mean distance")):  # fmt: skip
-        r = (reports[sub] or {}).get("bo")
-        if r:
-            ours += f"; {label}: {r['estimate']:.0f} Pa ({100 * float(r['rel_error']):.1f} %)"
+    lines = ["| target | forward model | objective | BO estimate (Pa) [seeds' range] | error | initial designs' best "
+             "(median error) | a uniform guess as close | evaluations | wall time (s) |",
+             "|---|---|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    order = list(C6_TARGETS)
+
+    def rank(name: str) -> tuple:  # by target, then objective, then forward model
+        r = runs[name]
+        return (order.index(r["target"]) if r["target"] in order else len(order)), r["objective"], name
+
+    for r in (runs[name] for name in sorted(runs, key=rank)):
+        report, bo = r["report"], r["report"].get("bo") or {}
+        if not bo:
+            continue
+        truth, prior = float(report["target"]["true_value"]), report["parameter"]["prior"]
+        rel = float(bo["rel_error"])
+        first = [abs(float(k["initial_best"]["value"]) - truth) / truth for k in bo.get("per_seed", [])
+                 if k.get("initial_best")]  # fmt: skip
+        low, high = bo.get("estimate_range") or [bo["estimate"]] * 2
+        forward = "our MPM" if r["forward"] == "mpm" else f"FiLM ({r['forward'].removeprefix('gns_')})"
+        initial = f"{100 * statistics.median(first):.1f} %" if first else "-"
+        lines.append(f"| {C6_TARGETS.get(r['target'], r['target'])} | {forward} | {r['objective']} | "
+                     f"{bo['estimate']:.0f} [{low:.0f}, {high:.0f}] | {100 * rel:.1f} % | {initial} | "
+                     f"{uniform_hit(truth, prior, rel):.2f} | {bo['evaluations']} x {len(bo.get('seeds') or [0])} | "
+                     f"{float(bo.get('wall_time_s', 0)):.0f} |")  # fmt: skip
+    errors = {t: float(r["report"]["bo"]["rel_error"]) for t, r in primary.items()}
+    missing = [t for t in C6_TARGETS if t not in errors]
+    within5 = [t for t, e in errors.items() if e <= 0.05]
+    within15 = [t for t, e in errors.items() if e <= 0.15]
+    verdict = ("reproduced" if len(within5) == len(C6_TARGETS) else
+               "partly" if within5 or len(within15) == len(C6_TARGETS) else "not reproduced")  # fmt: skip
+    ours = (f"BO through FiLM (5 seeds, {C6_PRIMARY}): " + ", ".join(
+        f"{C6_TARGETS.get(t, t)} {100 * e:.1f} %" for t, e in errors.items()) +
+        f"; within 5 % at {len(within5)} of {len(errors)} targets, within 15 % at {len(within15)}")  # fmt: skip
+    mpm = {t: float(r["report"]["bo"]["rel_error"]) for r in runs.values() if r["forward"] == "mpm"
+           and r["objective"] == C6_PRIMARY for t in [r["target"]]}  # fmt: skip
+    if mpm:
+        ours += "; through our MPM: " + ", ".join(f"{C6_TARGETS.get(t, t)} {100 * e:.1f} %" for t, e in mpm.items())
+    if missing:
+        verdict = NOT_RUN
+        ours += "; not run yet: " + ", ".join(C6_TARGETS[t] for t in missing)
     return ours, verdict, "\n".join(lines)
 
 
@@ -659,24 +701,40 @@ def finding_energy() -> Finding | None:
 PCA_CORRELATION = 0.9  # |Spearman correlation| of PC1 with the material: the material ordered along PC1
 
 
+PCA_SEEDS = {"pca": "s42", "pca_s43": "s43", "pca_s44": "s44"}  # subfolder -> the FiLM training seed analysed
+
+
 def finding_pca() -> Finding | None:
-    """FiLM's (gamma, beta) PCA over a material sweep (C4 and C5's ``pca``): is the material a smooth axis?"""
-    blocks = {}
+    """FiLM's (gamma, beta) PCA over a material sweep (C4 and C5's ``pca*``, one per FiLM seed): is the material
+    a smooth axis? A part counts as ordered when PC1 orders the material for every seed analysed."""
+    blocks: dict[str, dict[str, dict]] = {}  # part -> seed -> its PCA
     for fid in ("C4", "C5"):
-        pca = _load(fid, "film_pca.json", "pca") or {}
-        blocks |= {f"{fid} {_part(k)}": v for k, v in pca.items() if isinstance(v, dict)}
+        for sub, seed in PCA_SEEDS.items():
+            pca = _load(fid, "film_pca.json", sub) or {}
+            for k, v in pca.items():
+                if isinstance(v, dict):
+                    blocks.setdefault(f"{fid} {_part(k)}", {})[seed] = v
     if not blocks:
         return None
-    rho = {k: abs(float(v["pc1_material_rank_correlation"])) for k, v in blocks.items()}
-    ordered = [k for k, r in rho.items() if r >= PCA_CORRELATION]
-    verdict = ("reproduced" if len(ordered) == len(rho) else "partly" if ordered else "not reproduced")
-    ours = (f"abs. rank correlation of PC1 with the material >= {PCA_CORRELATION} in {len(ordered)} of {len(rho)} "
-            f"FiLM-modulated parts (largest {max(rho.values()):.2f}, {max(rho, key=rho.get)})")  # fmt: skip
-    lines = ["| part | PC1 share of the variance | PC2 share | abs rank correlation of PC1 with the material |",
-             "|---|---:|---:|---:|"]  # fmt: skip
-    for k, v in blocks.items():
-        ev = v["explained_variance"]
-        lines.append(f"| {k} | {100 * ev[0]:.0f} % | {100 * ev[1]:.0f} % | {rho[k]:.2f} |")
+    rho = {k: {seed: abs(float(v["pc1_material_rank_correlation"])) for seed, v in by.items()} for k, by in
+           blocks.items()}  # fmt: skip
+    weakest = {k: min(r.values()) for k, r in rho.items()}
+    seeds = min(len(r) for r in rho.values())
+    ordered = [k for k, r in weakest.items() if r >= PCA_CORRELATION]
+    verdict = "reproduced" if len(ordered) == len(rho) else "partly" if ordered else "not reproduced"
+    best = max(weakest, key=weakest.get)
+    ours = (f"abs. rank correlation of PC1 with the material >= {PCA_CORRELATION} for every one of {seeds} FiLM "
+            f"seed(s) in {len(ordered)} of {len(rho)} FiLM-modulated parts (the best part's weakest seed: "
+            f"{weakest[best]:.2f}, {best})")  # fmt: skip
+    if seeds < 3:
+        ours += f"; {seeds} FiLM seed(s), >= 3 needed; by the rule alone: {verdict}"
+        verdict = UNTESTABLE
+    lines = ["| part | seed | PC1 share of the variance | PC2 share | abs rank correlation of PC1 with the material |",
+             "|---|---|---:|---:|---:|"]  # fmt: skip
+    for k, by in blocks.items():
+        for seed, v in by.items():
+            ev = v["explained_variance"]
+            lines.append(f"| {k} | {seed} | {100 * ev[0]:.0f} % | {100 * ev[1]:.0f} % | {rho[k][seed]:.2f} |")
     return ours, verdict, "\n".join(lines)
 
 
@@ -719,20 +777,21 @@ COMMANDS = {
            "python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu"],
     "Energy": ["python analyze.py analysis=findings_friction",
                "python analyze.py analysis=findings_cohesion data=cohesion"],
-    "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=<the C4 / C5 FiLM run>"],
-    "C6": ["python invert.py ckpt_path=outputs/studies/findings_cohesion_cpu/film_s42 data=cohesion material=1125",
-           "python invert.py forward=mpm data=cohesion material=1125 methods=[bo]",
-           "(both again with methods=[bo] objective=mean_distance)"],
+    "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=outputs/studies/findings_cohesion_cpu/film_s42 "
+            "data=cohesion (each FiLM seed of C4 and C5, collected into pca, pca_s43, pca_s44)"],
+    "C6": ["python benchmarks/findings_inversion.py (the grid: 24 runs of invert.py, resumable)",
+           "python benchmarks/findings_inversion.py --collect (the collect command)"],
 }  # fmt: skip
 FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C1": finding_c1, "C2": finding_c2, "C3": finding_c3, "C4": finding_c4, "C5": finding_c5, "C6": finding_c6,
     "C7": finding_c7, "C8": finding_c8, "Energy": finding_energy, "PCA": finding_pca}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
-DERIVED = {"Energy": ["C4", "C5"], "PCA": ["C4/pca", "C5/pca"]}  # findings read from other findings' results
+# findings read from other findings' results
+DERIVED = {"Energy": ["C4", "C5"], "PCA": [f"{fid}/{sub}" for fid in ("C4", "C5") for sub in PCA_SEEDS]}
 FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],
            "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
            "C4": FILM_FIGURES, "C5": FILM_FIGURES,
-           "C6": ["gns/landscape.png", "mpm/landscape.png", "mpm_mean_distance/landscape.png"]}  # fmt: skip
+           "C6": [f"{C6_FIGURE_RUN}/overlay.png", f"{C6_FIGURE_RUN}/traces.png"]}  # fmt: skip
 
 
 def _wall(finding: str) -> str:

@@ -22,6 +22,7 @@ from omegaconf import OmegaConf
 from tiny import tiny
 
 from matgns.lit import GNSModule, UnsafeCheckpointError, load_checkpoint, load_module
+from matgns.tasks import builders
 from matgns.tasks.config_checks import ConfigError, validate_config
 from matgns.workflows.sweeps import expand_points
 
@@ -519,24 +520,34 @@ def test_our_real_checkpoints_load_weights_only_and_validate_for_resume_and_eval
 
 def test_a_resume_with_other_numerics_is_refused_unless_set_explicitly(trained, tmp_path):
     """The checkpoint records precision, compile and machine; a resume where ``auto`` would choose others (a run
-    started on a CPU with native bf16, resumed on one without) is refused naming both; explicit settings pass."""
+    started on a CPU with native bf16, resumed on one without, or the other way round) is refused naming both;
+    explicit settings pass. Both directions depend on this CPU, so the test writes the other one's numerics."""
     _, ckpt = trained
     raw = torch.load(ckpt, map_location="cpu", weights_only=True)
     numerics = raw["hyper_parameters"]["numerics"]
     assert set(numerics) == {"precision", "compile", "machine"} and numerics["precision"] == "32-true"
-    raw["hyper_parameters"]["numerics"] = {"precision": "bf16-mixed", "compile": True, "machine": "a Xeon with AMX"}
-    other = tmp_path / "other.ckpt"
-    torch.save(raw, other)
+    fast = builders.native_bf16_cpu()  # what auto picks here: bf16 + compiled blocks, else float32 eager
+    here = {"precision": "bf16-mixed", "compile": True} if fast else {"precision": "32-true", "compile": False}
+    elsewhere = ({"precision": "32-true", "compile": False, "machine": "an EPYC with AVX2 only"} if fast else
+                 {"precision": "bf16-mixed", "compile": True, "machine": "a Xeon with AMX"})  # fmt: skip
+    written = {}
+    for name, recorded in (("other", elsewhere), ("same", here | {"machine": "this one"})):
+        raw["hyper_parameters"]["numerics"] = recorded
+        written[name] = tmp_path / f"{name}.ckpt"
+        torch.save(raw, written[name])
     tmp = tmp_path / "resume"
     auto = [*TINY, "scale.precision=auto", "scale.compile=auto"]
-    text = message(compose_cfg("train", tmp, *auto, f"ckpt_path={other}"), "train")
-    assert "trained with precision=bf16-mixed, compile=True on a Xeon with AMX" in text
-    assert "scale.precision=bf16-mixed scale.compile=true" in text  # how to continue as it started
+    text = message(compose_cfg("train", tmp, *auto, f"ckpt_path={written['other']}"), "train")
+    compile_flag = str(elsewhere["compile"])
+    assert f"trained with precision={elsewhere['precision']}, compile={compile_flag} on {elsewhere['machine']}" in text
+    # how to continue as it started
+    assert f"scale.precision={elsewhere['precision']} scale.compile={compile_flag.lower()}" in text
     # Set explicitly, the change is the user's: allowed (logged).
-    validate_config(compose_cfg("train", tmp, *TINY, "scale.precision=32-true", "scale.compile=false",
-                                f"ckpt_path={other}"), "train")  # fmt: skip
-    # The unchanged checkpoint resumes under auto on this machine.
-    validate_config(compose_cfg("train", tmp, *auto, f"ckpt_path={ckpt}"), "train")
+    validate_config(compose_cfg("train", tmp, *TINY, f"scale.precision={here['precision']}",
+                                f"scale.compile={str(here['compile']).lower()}", f"ckpt_path={written['other']}"),
+                    "train")  # fmt: skip
+    # A checkpoint trained as auto chooses on this machine resumes under auto.
+    validate_config(compose_cfg("train", tmp, *auto, f"ckpt_path={written['same']}"), "train")
 
 
 # ------------------------------------------------------------------------------------- the real entry point

@@ -233,17 +233,49 @@ def test_the_film_friction_verdict_weighs_the_sources_against_fine_tuning_and_th
     assert findings.finding_c4()[1] == "partly"
 
 
-def test_the_inversion_verdict_is_the_surrogate_bo_error_with_the_papers_objective(findings):
-    def report(estimate):
-        return {"target": {"true_value": 1125.0}, "bo": {"estimate": estimate, "rel_error": abs(estimate - 1125) / 1125,
-                                                         "evaluations": 9, "wall_time_s": 30.0}}  # fmt: skip
+def _inversion(findings, name, truth, estimate, prior=(250.0, 1500.0)):
+    """One run of C6's grid (benchmarks/findings_inversion.py): BO over 5 seeds whose initial designs' best are
+    all 10 % off."""
+    per_seed = [{"seed": k, "estimate": estimate, "initial_best": {"value": 1.1 * truth}} for k in range(5)]
+    report = {"target": {"true_value": truth}, "parameter": {"prior": list(prior)},
+              "bo": {"estimate": estimate, "rel_error": abs(estimate - truth) / truth, "evaluations": 9,
+                     "seeds": list(range(5)), "per_seed": per_seed, "estimate_range": [estimate, estimate],
+                     "wall_time_s": 30.0}}  # fmt: skip
+    (findings.RESULTS / "C6" / name).mkdir(parents=True)
+    (findings.RESULTS / "C6" / name / "inverse.json").write_text(json.dumps(report))
 
-    for sub, estimate in (("gns", 1375.0), ("mpm_mean_distance", 1130.0)):
-        (findings.RESULTS / "C6" / sub).mkdir(parents=True)
-        (findings.RESULTS / "C6" / sub / "inverse.json").write_text(json.dumps(report(estimate)))
-    ours, verdict, table = findings.finding_c6()
-    assert verdict == "not reproduced" and "1375 Pa for a true 1125 Pa (22.2 %)" in ours
-    assert "through our MPM, mean distance: 1130 Pa (0.4 %)" in ours and "| our MPM | mean_distance | bo |" in table
+
+C6_TRUTH = {"c1125": 1125.0, "c375": 375.0, "c1375": 1375.0, "c1125_noise2mm": 1125.0, "c1125_courant0.25": 1125.0}
+
+
+@pytest.mark.parametrize(("errors", "verdict"), [((0.01, 0.02, 0.04, 0.03, 0.05), "reproduced"),
+                                                 ((0.01, 0.3, 0.3, 0.3, 0.3), "partly"),
+                                                 ((0.1, 0.12, 0.14, 0.06, 0.15), "partly"),
+                                                 ((0.1, 0.3, 0.3, 0.3, 0.3), "not reproduced")])  # fmt: skip
+def test_the_inversion_verdict_needs_every_target_through_film_with_the_per_particle_mped(findings, errors, verdict):
+    """C6 (issue 25): several targets, 5 BO seeds; the rule reads the FiLM model's runs with MPED as the paper must
+    have computed it; other objectives and our MPM are in the table, not in the rule."""
+    for (target, truth), e in zip(C6_TRUTH.items(), errors, strict=True):
+        _inversion(findings, f"gns_s42_max_paired_distance_{target}", truth, truth * (1 + e))
+    _inversion(findings, "gns_s42_mean_distance_c1125", 1125.0, 1125.0)  # perfect, but not the paper's objective
+    _inversion(findings, "mpm_max_paired_distance_c1125", 1125.0, 1130.0)
+    ours, got, table = findings.finding_c6()
+    assert got == verdict and "through our MPM: 1125 Pa (interpolated) 0.4 %" in ours
+    assert "| 1125 Pa (interpolated) | FiLM (s42) | mean_distance | 1125 [1125, 1125] | 0.0 % | 10.0 % |" in table
+
+
+def test_the_inversion_reads_not_run_yet_until_every_target_is_inverted(findings):
+    _inversion(findings, "gns_s42_max_paired_distance_c1125", 1125.0, 1125.0)
+    ours, verdict, _ = findings.finding_c6()
+    assert verdict == findings.NOT_RUN and "not run yet: 375 Pa (extrapolated)" in ours
+
+
+def test_a_uniform_guess_hits_as_the_issue_measured_on_the_papers_prior(findings):
+    """Issue 25: on the paper's prior [500, 1375] Pa a uniform guess lands within 15 % of 1,125 Pa with
+    probability 0.39; at a bound of the prior only the inner half of the band counts."""
+    assert findings.uniform_hit(1125.0, (500.0, 1375.0), 0.15) == pytest.approx(2 * 0.15 * 1125 / 875, abs=1e-9)
+    assert round(findings.uniform_hit(1125.0, (500.0, 1375.0), 0.15), 2) == 0.39
+    assert findings.uniform_hit(1375.0, (500.0, 1375.0), 0.1) == pytest.approx(137.5 / 875)
 
 
 def test_a_changed_per_trajectory_value_or_summary_fails_the_rebuild_check(findings, tmp_path):
@@ -294,18 +326,28 @@ def test_the_energy_verdict_counts_the_materials_where_film_is_closer_to_energy_
     assert verdict == findings.UNTESTABLE and "by the rule alone: not reproduced" in ours
 
 
-def test_the_pca_verdict_asks_that_pc1_orders_the_material_in_every_modulated_part(findings):
+def test_the_pca_verdict_asks_that_pc1_orders_the_material_in_every_modulated_part_for_every_seed(findings):
+    """Each FiLM seed's PCA (pca, pca_s43, pca_s44); a part is ordered when its weakest seed is; fewer than 3
+    seeds: untestable, the rule's result beside."""
     def pca(*rhos):
         return {f"block0.{k}": {"explained_variance": [0.6, 0.2], "pc1_material_rank_correlation": r}
                 for k, r in zip(("edge", "node"), rhos)}  # fmt: skip
 
+    def write(fid, sub, rhos):
+        (findings.RESULTS / fid / sub).mkdir(parents=True, exist_ok=True)
+        (findings.RESULTS / fid / sub / "film_pca.json").write_text(json.dumps(pca(*rhos)))
+
     for fid, rhos in (("C4", (0.95, -0.93)), ("C5", (0.91, 0.99))):
-        (findings.RESULTS / fid / "pca").mkdir(parents=True)
-        (findings.RESULTS / fid / "pca" / "film_pca.json").write_text(json.dumps(pca(*rhos)))
+        write(fid, "pca", rhos)
+    ours, verdict, _ = findings.finding_pca()
+    assert verdict == findings.UNTESTABLE and "1 FiLM seed(s), >= 3 needed; by the rule alone: reproduced" in ours
+    for fid, rhos in (("C4", (0.95, -0.93)), ("C5", (0.91, 0.99))):
+        write(fid, "pca_s43", rhos)
+        write(fid, "pca_s44", rhos)
     assert findings.finding_pca()[1] == "reproduced"
-    (findings.RESULTS / "C5" / "pca" / "film_pca.json").write_text(json.dumps(pca(0.5, 0.2)))
+    write("C5", "pca_s44", (0.91, 0.2))  # one seed's node part does not order the material
     ours, verdict, table = findings.finding_pca()
-    assert verdict == "partly" and "in 2 of 4" in ours and "| C5 block 1 node | 60 % | 20 % | 0.20 |" in table
+    assert verdict == "partly" and "in 3 of 4" in ours and "| C5 block 1 node | s44 | 60 % | 20 % | 0.20 |" in table
 
 
 def test_a_note_written_for_other_results_or_without_a_stamp_fails_the_check(findings):
