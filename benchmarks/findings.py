@@ -473,6 +473,8 @@ def _per_material_table(s: Summary, unit: str) -> str:
 
 
 def finding_c4() -> Finding | None:
+    from matgns.stats import paired_ratio
+
     s = _summary("C4")
     if s is None or "FiLM" not in s.methods:
         return None
@@ -485,8 +487,13 @@ def finding_c4() -> Finding | None:
     ok = [tuned is not None and tuned <= 1.5, len(beats) == len(unseen) and bool(unseen)]
     verdict = "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced"
     ours = (f"FiLM / first-block fine-tuning on the sources: {_g(tuned)}x (median); FiLM beats the pretrained model "
-            f"at {len(beats)} of {len(unseen)} unseen angles; FiLM / baseline {_g(statistics.median(vs_base))}x "
-            f"(median over all angles)") if vs_base else "incomplete"  # fmt: skip
+            f"at {len(beats)} of {len(unseen)} unseen angles; " +
+            (f"FiLM / baseline {_g(statistics.median(vs_base))}x (median over all angles)" if vs_base else
+             "the baseline not analysed"))  # fmt: skip
+    pairs = [paired(_rows("C4"), "FiLM", "first block", v) for v in sources]
+    if pairs and all(pair is not None for pair in pairs):  # the paper's metric beside the rule's
+        ours += f"; FiLM / first block, {PRIMARY} (paired): " + ", ".join(
+            f"{_m(v)}: {paired_ratio(*pair).text()}" for v, pair in zip(sources, pairs, strict=True))  # fmt: skip
     ours, verdict = _gated("C4", s, ours, verdict)
     return ours, verdict, _per_material_table(s, "deg")
 
