@@ -630,9 +630,11 @@ def finding_c6() -> Finding | None:
              "|---|---|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     order = list(C6_TARGETS)
 
+    def position(target: str) -> int:
+        return order.index(target) if target in order else len(order)
+
     def rank(name: str) -> tuple:  # by target, then objective, then forward model
-        r = runs[name]
-        return (order.index(r["target"]) if r["target"] in order else len(order)), r["objective"], name
+        return position(runs[name]["target"]), runs[name]["objective"], name
 
     for r in (runs[name] for name in sorted(runs, key=rank)):
         report, bo = r["report"], r["report"].get("bo") or {}
@@ -649,17 +651,18 @@ def finding_c6() -> Finding | None:
                      f"{bo['estimate']:.0f} [{low:.0f}, {high:.0f}] | {100 * rel:.1f} % | {initial} | "
                      f"{uniform_hit(truth, prior, rel):.2f} | {bo['evaluations']} x {len(bo.get('seeds') or [0])} | "
                      f"{float(bo.get('wall_time_s', 0)):.0f} |")  # fmt: skip
-    errors = {t: float(r["report"]["bo"]["rel_error"]) for t, r in primary.items()}
+    errors = {t: float(primary[t]["report"]["bo"]["rel_error"]) for t in sorted(primary, key=position)}
+    seeds = {len(r["report"]["bo"].get("seeds") or [0]) for r in primary.values()}
     missing = [t for t in C6_TARGETS if t not in errors]
     within5 = [t for t, e in errors.items() if e <= 0.05]
     within15 = [t for t, e in errors.items() if e <= 0.15]
     verdict = ("reproduced" if len(within5) == len(C6_TARGETS) else
                "partly" if within5 or len(within15) == len(C6_TARGETS) else "not reproduced")  # fmt: skip
-    ours = (f"BO through FiLM (5 seeds, {C6_PRIMARY}): " + ", ".join(
+    ours = (f"BO through FiLM ({'/'.join(map(str, sorted(seeds)))} seeds, {C6_PRIMARY}): " + ", ".join(
         f"{C6_TARGETS.get(t, t)} {100 * e:.1f} %" for t, e in errors.items()) +
         f"; within 5 % at {len(within5)} of {len(errors)} targets, within 15 % at {len(within15)}")  # fmt: skip
-    mpm = {t: float(r["report"]["bo"]["rel_error"]) for r in runs.values() if r["forward"] == "mpm"
-           and r["objective"] == C6_PRIMARY for t in [r["target"]]}  # fmt: skip
+    mpm = {r["target"]: float(r["report"]["bo"]["rel_error"]) for name in sorted(runs, key=rank)
+           if (r := runs[name])["forward"] == "mpm" and r["objective"] == C6_PRIMARY}  # fmt: skip
     if mpm:
         ours += "; through our MPM: " + ", ".join(f"{C6_TARGETS.get(t, t)} {100 * e:.1f} %" for t, e in mpm.items())
     if missing:
