@@ -305,9 +305,10 @@ def control(finding: str, s: Summary, rows: list[dict] | None = None) -> str:
     return f"{method} / {CONTROL}, {PRIMARY}: {ratios}"
 
 
-def _gated(finding: str, s: Summary, ours: str, verdict: str) -> tuple[str, str]:
-    open_, why = gate(finding, s)
-    against = control(finding, s)
+def _gated(finding: str, s: Summary, ours: str, verdict: str, rows: list[dict] | None = None) -> tuple[str, str]:
+    rows = _rows(finding) if rows is None else rows  # read once for the gate and the control
+    open_, why = gate(finding, s, rows)
+    against = control(finding, s, rows)
     if against:
         why += f"; {against}"
     if open_:
@@ -447,7 +448,7 @@ def finding_c3() -> Finding | None:
     if missing:
         verdict = NOT_RUN
         ours += "; not run yet: " + ", ".join(missing)
-    ours, verdict = _gated("C3", s, ours, verdict)
+    ours, verdict = _gated("C3", s, ours, verdict, rows)
     runs = _trainings("C3")
     lines = ["| model | trained in | steps | train min (median) | rollout MSE (m^2) | runout error at 1 s | "
              "one-step acc MSE |", "|---|---|---:|---:|---:|---:|---:|"]  # fmt: skip
@@ -490,11 +491,12 @@ def finding_c4() -> Finding | None:
             f"at {len(beats)} of {len(unseen)} unseen angles; " +
             (f"FiLM / baseline {_g(statistics.median(vs_base))}x (median over all angles)" if vs_base else
              "the baseline not analysed"))  # fmt: skip
-    pairs = [paired(_rows("C4"), "FiLM", "first block", v) for v in sources]
+    rows = _rows("C4")
+    pairs = [paired(rows, "FiLM", "first block", v) for v in sources]
     if pairs and all(pair is not None for pair in pairs):  # the paper's metric beside the rule's
         ours += f"; FiLM / first block, {PRIMARY} (paired): " + ", ".join(
             f"{_m(v)}: {paired_ratio(*pair).text()}" for v, pair in zip(sources, pairs, strict=True))  # fmt: skip
-    ours, verdict = _gated("C4", s, ours, verdict)
+    ours, verdict = _gated("C4", s, ours, verdict, rows)
     return ours, verdict, _per_material_table(s, "deg")
 
 
@@ -542,7 +544,7 @@ def finding_c7() -> Finding | None:
     ratios = [c.ratio for c in compared.values()]
     ours = (f"FiLM from 4 columns per material / baseline from 12, {PRIMARY}: within {C7_LIMIT}x at {len(within)} of "
             f"{len(s.materials)} cohesions (median ratio {_g(statistics.median(ratios)) if ratios else '-'})")
-    ours, verdict = _gated("C7", s, ours, verdict)
+    ours, verdict = _gated("C7", s, ours, verdict, rows)
     return ours, verdict, "\n".join(lines)
 
 

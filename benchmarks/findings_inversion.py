@@ -27,6 +27,7 @@ prints those commands) and ``python benchmarks/findings.py readme``.
 from __future__ import annotations
 
 import argparse
+import functools
 import subprocess
 import sys
 import time
@@ -51,6 +52,7 @@ TARGETS: dict[str, tuple[float, bool, list[str]]] = {
 }
 
 
+@functools.cache
 def courant_target_index(material: float) -> int:
     """The index in the courant dataset's test split of its first trajectory at ``material`` (invert.py's
     ``target_index`` counts every trajectory of a ``target_file``; the dataset keeps the plan's order)."""
