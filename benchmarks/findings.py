@@ -212,11 +212,33 @@ def _with_parts(finding: str, sub: str, rows: list[dict], read: Callable[[str], 
     return rows
 
 
+# finding -> (the finding whose models it shares, that finding's method label -> this one's): C7's pretrained model,
+# FiLM and baseline from all 12 columns are C5's models on the same test columns, read from C5's results (its parts
+# merged) rather than analysed twice; a (method, material) the finding has itself is kept
+BORROWED = {"C7": ("C5", {"pretrained": "pretrained", "FiLM": "FiLM 12 per material",
+                          "baseline": "baseline 12 per material"})}  # fmt: skip
+
+
+def _borrowed(finding: str, sub: str, rows: list[dict], read: Callable[[str], list[dict]]) -> list[dict]:
+    if sub or finding not in BORROWED:
+        return rows
+    source, labels = BORROWED[finding]
+    have = {(r["method"], _num(r["material"])) for r in rows}
+    shared = [r | {"method": labels[r["method"]]} for r in read(source) if r["method"] in labels]
+    return list(rows) + [r for r in shared if (r["method"], _num(r["material"])) not in have]
+
+
 def _summary(finding: str, sub: str = "") -> Summary | None:
     rows = _load(finding, "materials_summary.json", sub)
     if not rows:
         return None
-    return Summary(_with_parts(finding, sub, rows, lambda part: _load(finding, "materials_summary.json", part) or []))
+    rows = _with_parts(finding, sub, rows, lambda part: _load(finding, "materials_summary.json", part) or [])
+
+    def summary_rows(source: str) -> list[dict]:
+        s = _summary(source)
+        return [] if s is None else list(s.rows.values())
+
+    return Summary(_borrowed(finding, sub, rows, summary_rows))
 
 
 def _ratio(a: float | None, b: float | None) -> float | None:
@@ -243,7 +265,7 @@ def _rows(finding: str, sub: str = "") -> list[dict]:
         path = RESULTS / finding / folder / "materials.csv"
         return _read_materials(path) if path.is_file() else []
 
-    return _with_parts(finding, sub, read(sub), read)
+    return _borrowed(finding, sub, _with_parts(finding, sub, read(sub), read), _rows)
 
 
 def paired(rows: list[dict], method: str, reference: str, material: float, metric: str = PRIMARY):

@@ -408,6 +408,31 @@ def test_the_data_efficiency_verdict_pairs_film_from_a_third_of_the_columns_with
     assert findings.finding_c7()[1] == findings.UNTESTABLE
 
 
+def test_the_data_efficiency_finding_reads_the_models_it_shares_with_the_cohesion_finding_from_there(findings):
+    """C7's pretrained model, FiLM and baseline from 12 columns are C5's models: analysed once, in C5 (its parts
+    merged), and read into C7 under C7's labels; a (method, material) C7 analysed itself is kept."""
+    materials = {500.0: "source", 1375.0: "extrapolated"}
+    shared = _cells({"FiLM": 0.5, "baseline": 0.5}, materials)
+    own = [c | {"method": {"FiLM": "FiLM 4 per material", "baseline": "baseline 4 per material"}[c["method"]]}
+           for c in shared if c["method"] != "pretrained"]  # the same numbers: C7's models as good as C5's
+    _materials_csv(findings, "C5", [c for c in shared if c["material"] == 1375.0])
+    (findings.RESULTS / "C5" / "others").mkdir()
+    _materials_csv(findings, "C5/others", [c for c in shared if c["material"] == 500.0])
+    _write(findings, "C5", [_row(m, 1375, 1e-3, "extrapolated") for m in ("pretrained", "FiLM", "baseline")])
+    _write(findings, "C5/others", [_row(m, 500, 2e-3) for m in ("pretrained", "FiLM", "baseline")])
+    _materials_csv(findings, "C7", own)
+    _write(findings, "C7", [_row(m, v, 1e-3, k) for v, k in materials.items() for m in ("FiLM 4 per material",
+                                                                                       "baseline 4 per material")])
+    s = findings._summary("C7")
+    assert set(s.methods) == {"FiLM 4 per material", "baseline 4 per material", "pretrained",
+                              "baseline 12 per material", "FiLM 12 per material"}
+    assert s.materials == [500.0, 1375.0] and s.get("baseline 12 per material", 500.0) == 2e-3
+    assert {r["method"] for r in findings._rows("C7")} == set(s.methods)
+    ours, verdict, table = findings.finding_c7()
+    assert verdict == "reproduced" and "gate open" in ours and "within 1.25x at 2 of 2 cohesions" in ours
+    assert findings._summary("C7", "others") is None  # a subfolder is itself, nothing borrowed into it
+
+
 def test_the_compute_time_verdict_is_each_adaptations_share_of_the_pretraining_on_one_machine(findings):
     """C8: fine-tuning and FiLM under 10 % of the pretraining's wall time: reproduced; one of them: partly; runs
     timed on several machines give no verdict; no pretraining run: incomplete."""
