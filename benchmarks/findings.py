@@ -47,8 +47,8 @@ TRAIN_KEYS = ("method", "material", "n_per_material", "window", "parameters", "t
 VERDICTS = {
     "C1": "reproduced if the first block alone comes within 1.25x of fine-tuning all 10 blocks (test rollout MSE) "
           "at every angle; partly if at some angle, or if it beats the pretrained model at every angle",
-    "C2": "reproduced if at most 2 x 6.28 % of the parameters carry 85 % of the update; partly if at most half of "
-          "what a Gaussian update would need",
+    "C2": "reproduced if at most 2 x 6.28 % of the parameters carry 85 % of the update for every training seed (>= 3); "
+          "partly if at most half of what a Gaussian update would need",
     "C3": "reproduced if the early window comes within 1.25x of the full window (median test rollout MSE) at equal "
           "gradient steps and at equal epochs; partly if at one of the two, or if it beats the pretrained model at "
           "both",
@@ -254,8 +254,8 @@ PRIMARY = "one_step_acc_mse"
 UNTESTABLE = "untestable at this scale"
 NOT_RUN = "not run yet"
 # finding -> (adapted model, category of the materials; None: all)
-GATES = {"C1": ("first 10", None), "C3": ("full window", None), "C4": ("first block", "source"),
-         "C5": ("FiLM", "extrapolated"), "C7": ("FiLM 4 per material", "source")}
+GATES = {"C1": ("first 10", None), "C2": ("all weights", None), "C3": ("full window", None),
+         "C4": ("first block", "source"), "C5": ("FiLM", "extrapolated"), "C7": ("FiLM 4 per material", "source")}
 
 
 def _rows(finding: str, sub: str = "") -> list[dict]:
@@ -413,24 +413,74 @@ def finding_c1() -> Finding | None:
     return ours, verdict, details
 
 
+C2_LIMIT = 2 * 0.0628  # twice the paper's 6.28 %
+C2_GAUSSIAN = 0.569  # the top fraction of |N(0, s)| draws carrying 85 % of their sum (README C2)
+
+
+def _sensitivities(prefix: str) -> dict[str, dict]:
+    """Seed subfolder name -> its sensitivity.json, for C2's subfolders named ``<prefix><seed>`` (``s42``: the
+    fine-tuning at 40 deg; ``control_s42``: the continued-training control's update, same analysis)."""
+    root = RESULTS / "C2"
+    found = sorted(root.glob(f"{prefix}[0-9]*/sensitivity.json")) if root.is_dir() else []
+    return {p.parent.name: json.loads(p.read_text()) for p in found}
+
+
 def finding_c2() -> Finding | None:
-    sens = _load("C2", "sensitivity.json")
-    if sens is None:
+    """Update sensitivity: the fraction of the parameters that carries 85 % of a full fine-tuning's update, per
+    training seed (the verdict takes the least concentrated seed), beside the continued-training control's update
+    and a Gaussian update; behind the gate (the fine-tuning beats the pretrained model)."""
+    from matgns.stats import MIN_SEEDS
+
+    seeds, controls = _sensitivities("s"), _sensitivities("control_s")
+    if not seeds:
         return None
-    fraction = float(sens["fraction_for_share"])
-    gaussian = 0.569  # the top fraction of |N(0, s)| draws carrying 85 % of their sum (README C2)
-    verdict = ("reproduced" if fraction <= 2 * 0.0628 else
-               "partly" if fraction <= gaussian / 2 else "not reproduced")  # fmt: skip
-    blocks = {k: v["update_share"] for k, v in sens["components"].items()}
-    top = sorted(blocks, key=blocks.get, reverse=True)[:3]
-    ours = (f"{100 * fraction:.1f} % of {sens['parameters']:,} parameters (a Gaussian update: {100 * gaussian:.1f} "
-            f"%); largest shares: " + ", ".join(f"{_part(k)} {100 * blocks[k]:.1f} %" for k in top))  # fmt: skip
-    lines = ["| part | parameters | share of the update | fraction of its parameters carrying 85 % of it |",
-             "|---|---:|---:|---:|"]  # fmt: skip
-    for name, c in sens["components"].items():
-        lines.append(f"| {_part(name)} | {c['parameters']} | {100 * c['update_share']:.1f} % | "
-                     f"{100 * c['fraction_for_share']:.0f} % |")  # fmt: skip
+    fractions = {k: float(v["fraction_for_share"]) for k, v in seeds.items()}
+    worst = max(fractions.values())
+    verdict = ("reproduced" if worst <= C2_LIMIT else "partly" if worst <= C2_GAUSSIAN / 2 else "not reproduced")
+    first = next(iter(seeds.values()))
+    parts = list(first["components"])
+
+    def share(runs: dict[str, dict], part: str) -> list[float]:
+        return [float(r["components"][part]["update_share"]) for r in runs.values() if part in r["components"]]
+
+    top = sorted(parts, key=lambda k: statistics.median(share(seeds, k)), reverse=True)[:3]
+    low = min(fractions.values())
+    ours = (f"{_pct(low)}-{_pct(worst)} % of {first['parameters']:,} parameters over {len(fractions)} seed(s) "
+            f"(a Gaussian update: {_pct(C2_GAUSSIAN)} %")
+    if controls:
+        control_median = statistics.median(float(v["fraction_for_share"]) for v in controls.values())
+        ours += f"; the control's update: {_pct(control_median)} %"
+    ours += "); largest shares (median of seeds): " + ", ".join(
+        f"{_part(k)} {_pct(statistics.median(share(seeds, k)))} %" for k in top)
+    s = _summary("C2")
+    if len(fractions) < MIN_SEEDS:
+        why = f"{len(fractions)} seed(s), >= {MIN_SEEDS} needed"
+        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+    elif s is None:
+        why = "gate shut: the fine-tunings' test errors not analysed"
+        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+    else:
+        ours, verdict = _gated("C2", s, ours, verdict)
+    lines = ["| part | parameters | share of the update (median of seeds [min, max]) | fraction of its parameters "
+             "carrying 85 % of it | the control's share |", "|---|---:|---:|---:|---:|"]  # fmt: skip
+    for part in parts:
+        own, ctl = share(seeds, part), share(controls, part)
+        frac = [float(r["components"][part]["fraction_for_share"]) for r in seeds.values()]
+        lines.append(f"| {_part(part)} | {first['components'][part]['parameters']} | "
+                     f"{_pct(statistics.median(own))} % [{_pct(min(own))}, {_pct(max(own))}] | "
+                     f"{_pct(statistics.median(frac), 0)} % | "
+                     f"{f'{_pct(statistics.median(ctl))} %' if ctl else '-'} |")  # fmt: skip
+    per_seed = ", ".join(f"{k}: {_pct(v)} %" for k, v in fractions.items())
+    lines += ["", f"Fraction of all parameters carrying 85 % of the update, per seed: {per_seed}"
+              + (", the control's: " + ", ".join(f"{k}: {_pct(float(v['fraction_for_share']))} %"
+                                                 for k, v in controls.items()) if controls else "") + "."]
+    if s is not None:
+        lines += ["", _per_material_table(s, "deg")]
     return ours, verdict, "\n".join(lines)
+
+
+def _pct(fraction: float, digits: int = 1) -> str:
+    return f"{100 * fraction:.{digits}f}"
 
 
 EQUAL_EPOCHS = "early window, equal epochs"  # C3's early window at the full window's passes over its data
@@ -795,9 +845,10 @@ PAPER = {
 COMMANDS = {
     "C1": ["python train.py -m experiment=findings_layers", "python train.py -m experiment=findings_single_blocks",
            'python analyze.py analysis=findings_layers "material=[20,35,40]"'],
-    "C2": ["python train.py model=finetune data=friction material=40 ablation.layers=10 ablation.encoder=true "
-           "ablation.decoder=true model.pretrained=shipped",
-           "python analyze.py analysis=sensitivity analysis.pretrained=shipped analysis.finetuned=<that run>"],
+    "C2": ["python train.py -m experiment=findings_sensitivity",
+           "python analyze.py analysis=sensitivity analysis.pretrained=shipped analysis.finetuned=<each point> "
+           "(and each continued_s<seed> of findings_friction, the control)",
+           "python analyze.py analysis=findings_sensitivity data=friction material=40 (the gate)"],
     "C3": ["python train.py -m experiment=findings_window",
            "python benchmarks/findings_gate.py --point 'findings_layers:finetune_l1_phi40_s{seed}' (the full window)",
            "python analyze.py analysis=findings_window data=friction material=40"],
@@ -823,7 +874,7 @@ FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_p
 # findings read from other findings' results
 DERIVED = {"Energy": ["C4", "C5"], "PCA": [f"{fid}/{sub}" for fid in ("C4", "C5") for sub in PCA_SEEDS]}
 FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],
-           "C2": ["sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
+           "C2": ["s42/sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
            "C4": FILM_FIGURES, "C5": FILM_FIGURES,
            "C6": [f"{C6_FIGURE_RUN}/overlay.png", f"{C6_FIGURE_RUN}/traces.png"]}  # fmt: skip
 

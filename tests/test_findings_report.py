@@ -408,6 +408,39 @@ def test_the_data_efficiency_verdict_pairs_film_from_a_third_of_the_columns_with
     assert findings.finding_c7()[1] == findings.UNTESTABLE
 
 
+def _sensitivity(findings, folder, fraction, parameters=1000):
+    path = findings.RESULTS / "C2" / folder
+    path.mkdir(parents=True, exist_ok=True)
+    components = {"block0.edge": {"parameters": 600, "update_share": 0.7, "fraction_for_share": fraction},
+                  "block9.node": {"parameters": 400, "update_share": 0.3, "fraction_for_share": 0.5}}  # fmt: skip
+    (path / "sensitivity.json").write_text(json.dumps({"share": 0.85, "parameters": parameters,
+                                                       "fraction_for_share": fraction, "components": components}))
+
+
+@pytest.mark.parametrize(("fractions", "verdict"), [((0.05, 0.08, 0.12), "reproduced"),
+                                                    ((0.05, 0.08, 0.2), "partly"),
+                                                    ((0.05, 0.08, 0.3), "not reproduced")])  # fmt: skip
+def test_the_sensitivity_verdict_takes_the_least_concentrated_of_three_seeds_behind_the_gate(findings, fractions,
+                                                                                           verdict):
+    """C2: every seed's update within 2 x 6.28 % (12.56 %): reproduced; within half a Gaussian update's 56.9 %
+    (28.45 %): partly. The continued-training control's update is reported beside; fewer than 3 seeds, or no test
+    errors for the gate, read untestable."""
+    for seed, fraction in zip((42, 43), fractions):
+        _sensitivity(findings, f"s{seed}", fraction)
+    _sensitivity(findings, "control_s42", 0.4)
+    assert findings.finding_c2()[1] == findings.UNTESTABLE and "2 seed(s), >= 3 needed" in findings.finding_c2()[0]
+    _sensitivity(findings, "s44", fractions[2])
+    ours, got, table = findings.finding_c2()
+    assert got == findings.UNTESTABLE and "not analysed" in ours
+    _write(findings, "C2", [_row(m, 40, 1e-3) for m in ("pretrained", "all weights")])
+    _open_gate(findings, "C2", "all weights", (40,))
+    ours, got, table = findings.finding_c2()
+    assert got == verdict and "gate open" in ours and "the control's update: 40.0 %" in ours
+    assert "block 1 edge 70.0 %" in ours and "| block 1 edge | 600 | 70.0 % [70.0, 70.0] |" in table
+    _open_gate(findings, "C2", "pretrained-like", (40,))  # the fine-tuning not in the per-trajectory rows
+    assert findings.finding_c2()[1] == findings.UNTESTABLE
+
+
 def test_the_data_efficiency_finding_reads_the_models_it_shares_with_the_cohesion_finding_from_there(findings):
     """C7's pretrained model, FiLM and baseline from 12 columns are C5's models: analysed once, in C5 (its parts
     merged), and read into C7 under C7's labels; a (method, material) C7 analysed itself is kept."""
