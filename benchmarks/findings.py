@@ -212,11 +212,14 @@ def _with_parts(finding: str, sub: str, rows: list[dict], read: Callable[[str], 
     return rows
 
 
-# finding -> (the finding whose models it shares, that finding's method label -> this one's): C7's pretrained model,
-# FiLM and baseline from all 12 columns are C5's models on the same test columns, read from C5's results (its parts
-# merged) rather than analysed twice; a (method, material) the finding has itself is kept
+CONTROL = "continued training"  # the continued-training control's label in every analysis
+# finding -> (the finding whose models it shares, that finding's method label -> this one's): models analysed once,
+# in the other finding, on the same test columns, and read from its results (its parts merged) at the materials this
+# finding analysed itself; a (method, material) the finding has itself is kept. C7's pretrained model, FiLM and
+# baseline from all 12 columns are C5's; C2's pretrained model and control at 40 deg are C1's.
 BORROWED = {"C7": ("C5", {"pretrained": "pretrained", "FiLM": "FiLM 12 per material",
-                          "baseline": "baseline 12 per material"})}  # fmt: skip
+                          "baseline": "baseline 12 per material"}),
+            "C2": ("C1", {"pretrained": "pretrained", CONTROL: CONTROL})}  # fmt: skip
 
 
 def _borrowed(finding: str, sub: str, rows: list[dict], read: Callable[[str], list[dict]]) -> list[dict]:
@@ -224,7 +227,9 @@ def _borrowed(finding: str, sub: str, rows: list[dict], read: Callable[[str], li
         return rows
     source, labels = BORROWED[finding]
     have = {(r["method"], _num(r["material"])) for r in rows}
-    shared = [r | {"method": labels[r["method"]]} for r in read(source) if r["method"] in labels]
+    materials = {material for _, material in have}
+    shared = [r | {"method": labels[r["method"]]} for r in read(source)
+              if r["method"] in labels and _num(r["material"]) in materials]  # fmt: skip
     return list(rows) + [r for r in shared if (r["method"], _num(r["material"])) not in have]
 
 
@@ -306,9 +311,6 @@ def gate(finding: str, s: Summary, rows: list[dict] | None = None) -> tuple[bool
     if worse:
         return False, f"gate shut: no help beyond the seed spread at {', '.join(worse)} ({head})"
     return True, f"gate open ({head})"
-
-
-CONTROL = "continued training"
 
 
 def control(finding: str, s: Summary, rows: list[dict] | None = None) -> str:
@@ -848,7 +850,8 @@ COMMANDS = {
     "C2": ["python train.py -m experiment=findings_sensitivity",
            "python analyze.py analysis=sensitivity analysis.pretrained=shipped analysis.finetuned=<each point> "
            "(and each continued_s<seed> of findings_friction, the control)",
-           "python analyze.py analysis=findings_sensitivity data=friction material=40 (the gate)"],
+           "python analyze.py analysis=findings_sensitivity data=friction material=40 \"analysis.only=[all weights]\" "
+           "(the gate; the pretrained model and the control are C1's)"],
     "C3": ["python train.py -m experiment=findings_window",
            "python benchmarks/findings_gate.py --point 'findings_layers:finetune_l1_phi40_s{seed}' (the full window)",
            "python analyze.py analysis=findings_window data=friction material=40"],

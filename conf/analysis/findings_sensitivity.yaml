@@ -1,6 +1,8 @@
 # Finding C2's gate (conf/experiment/findings_sensitivity.yaml): the fine-tuning of every weight at 40 deg against
 # the pretrained (shipped) model and the continued-training control, on every test column at 40 deg: an update
 # is worth reading only if it helps. python analyze.py analysis=findings_sensitivity data=friction material=40
+# With C1 collected, its pretrained and control rows at 40 deg are the same models on the same columns
+# (benchmarks/findings.py BORROWED): add "analysis.only=[all weights]" to analyse only the fine-tunings.
 name: materials
 methods:
   pretrained: shipped
