@@ -184,10 +184,39 @@ def test_timing_table_reads_the_runs_and_times_mpm_against_gns(runs, tmp_path):
         assert summary["samples_seen"] % 4 == 0 and summary["samples_seen"] >= 4  # 4 steps of whole batches
         assert r["epochs"] == pytest.approx(summary["samples_seen"] / summary["train_samples"])
         assert r["device"] == cpu_name() and r["epochs"] != int(r["epochs"])
+        assert summary["training_time_covers_resumes"] and r["wall_time_s"] == summary["training_time_s"] > 0
     t = result["trajectory"]
     assert t["frames"] == 15 and t["mpm_s"] > 0 and t["gns_s"] > 0
     text = (tmp_path / "timing.md").read_text()
     assert "Device:" in text and "| MPM (ground truth) | 15 |" in text
+
+
+def test_the_timing_table_counts_a_resumed_run_over_its_resumes_only_where_its_checkpoint_carried_the_time(
+        tmp_path, caplog):  # fmt: skip
+    """A run resumed from a checkpoint that carried its training time (``TrainingTime``) is timed over every
+    resume; one resumed from an older checkpoint, or a summary from before, by its last fit alone, with a warning;
+    a baseline's stage 1 adds to its stage 2."""
+    from matgns.workflows.analyses import run_timing
+
+    def run(name, **summary):
+        (tmp_path / name).mkdir()
+        record = {"global_step": 10, "trainable_parameters": 1, **summary}
+        (tmp_path / name / "train_summary.json").write_text(json.dumps(record))
+
+    run("whole", method="finetune", wall_time_s=5.0, training_time_s=30.0, training_time_covers_resumes=True,
+        resumed_from="last.ckpt")  # fmt: skip
+    run("partial", method="film", wall_time_s=5.0, training_time_s=6.0, training_time_covers_resumes=False,
+        resumed_from="last.ckpt")  # fmt: skip
+    run("baseline", method="baseline", wall_time_s=5.0, training_time_s=7.0, training_time_covers_resumes=True,
+        stage1={"wall_time_s": 2.0, "training_time_s": 3.0, "training_time_covers_resumes": True})  # fmt: skip
+    run("old", method="pretrain", wall_time_s=4.0, resumed_from="last.ckpt")
+    timing = {"checkpoint_name": "x", "frames": 10, "mpm_s": 1.0, "gns_s": 0.5}
+    with caplog.at_level("WARNING", logger="matgns"):
+        rows = {r["method"]: r for r in run_timing(tmp_path, timing, tmp_path / "out")["runs"]}
+    assert {m: r["wall_time_s"] for m, r in rows.items()} == {"finetune": 30.0, "film": 5.0, "baseline": 10.0,
+                                                              "pretrain": 4.0}  # fmt: skip
+    warned = [r.getMessage() for r in caplog.records if "covers only the last part" in r.getMessage()]
+    assert len(warned) == 2 and not any("whole" in w for w in warned)
 
 
 def test_materials_analysis_passes_the_wall_projection_to_every_rollout(runs, tmp_path, monkeypatch):

@@ -8,6 +8,7 @@ the uninterrupted run's (optimizer, scheduler, sample order and training noise a
 from __future__ import annotations
 
 import csv
+import json
 import os
 import signal
 import subprocess
@@ -76,6 +77,7 @@ def test_sigkill_mid_epoch_then_rerun_continues_the_same_loss_curve(dataset):
     last = tmp / "killed" / "checkpoints" / "last.ckpt"
     killed.wait(timeout=600)
     at_kill = checkpoint_step(last)
+    carried = torch.load(last, map_location="cpu", weights_only=False)["callbacks"]["TrainingTime"]["seconds"]
     print(f"killed after the checkpoint of step {at_kill}")
     assert killed.returncode == -signal.SIGKILL and at_kill == 2 * EVERY, (killed.returncode, at_kill)
     out, _ = whole.communicate(timeout=600)
@@ -86,6 +88,10 @@ def test_sigkill_mid_epoch_then_rerun_continues_the_same_loss_curve(dataset):
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-3000:]
     assert f"resuming from {last}" in proc.stdout + proc.stderr
     assert "not resumable" not in proc.stdout + proc.stderr  # Lightning sees our loader as resumable
+    # the training time behind the weights: the killed fit's up to its checkpoint, then the resumed fit's
+    summary = json.loads((tmp / "killed" / "train_summary.json").read_text())
+    assert summary["training_time_covers_resumes"] and summary["training_time_before_s"] == carried > 0
+    assert carried < summary["training_time_s"] <= carried + summary["wall_time_s"]
 
     reference, resumed = losses(tmp / "whole"), losses(tmp / "killed")
     assert sorted(reference) == list(range(STEPS))

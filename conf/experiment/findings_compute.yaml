@@ -6,8 +6,10 @@
 # adaptation at the paper's 25 epochs (model.epochs) from the shipped model. Run it on an otherwise idle machine:
 # `python train.py -m experiment=findings_compute`, then
 # `python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu` and
-# `python benchmarks/findings.py collect C8 --from <that analysis folder>`. A resumed point's wall time covers only
-# its last part (analysis=timing warns): rerun such a point from scratch for the table.
+# `python benchmarks/findings.py collect C8 --from <that analysis folder>`. A resumed point is timed over all its
+# fits (every checkpoint carries the training time up to it: train_summary.json training_time_s), on one machine
+# (a resume on other numerics is refused); one resumed from a checkpoint older than that covers only its last
+# fit (analysis=timing warns): rerun such a point from scratch for the table.
 defaults:
   - override /hydra/sweeper: matgns_optuna
 

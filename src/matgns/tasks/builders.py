@@ -16,7 +16,7 @@ from matgns.lit import method_class
 from matgns.lit.checkpoints import AtomicCheckpointIO
 from matgns.tasks.tracking import wandb_identity
 from matgns.workflows import generation
-from matgns.workflows.callbacks import ValidateAtEnd
+from matgns.workflows.callbacks import TrainingTime, ValidateAtEnd
 from matgns.workflows.training import Stages, dataset_lock, wandb_credentials, wandb_run_id
 
 log = logging.getLogger("matgns")
@@ -269,6 +269,7 @@ def make_trainer(cfg: DictConfig, output_dir: Path, max_steps: int | None, extra
     if not cfg.trainer.get("plugins"):  # checkpoints written atomically (matgns.lit.checkpoints)
         overrides["plugins"] = [AtomicCheckpointIO()]
     callbacks.append(ValidateAtEnd())  # every fit ends validated, so its metrics and best checkpoint exist
+    callbacks.append(TrainingTime())  # the training time over resumes, in every checkpoint and summary
     trainer = instantiate(cfg.trainer, logger=loggers or False, callbacks=callbacks + extra_callbacks, **overrides)
     return trainer, loggers
 

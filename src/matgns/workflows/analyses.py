@@ -191,13 +191,16 @@ def run_timing(root: Path, timing: Mapping[str, Any], out: Path) -> dict:
         s = json.loads(summary.read_text())
         if s.get("fast_dev_run"):
             continue
-        wall = float(s.get("wall_time_s") or 0.0) + float((s.get("stage1") or {}).get("wall_time_s") or 0.0)
+        stages = [s, s.get("stage1") or {}]
+        whole = all(st.get("training_time_covers_resumes") for st in stages if st)  # the training time over resumes
+        key = "training_time_s" if whole else "wall_time_s"
+        wall = sum(float(st.get(key) or 0.0) for st in stages)
         epochs = s.get("epochs")  # completed epochs; newer summaries give the fraction
         if s.get("train_samples") and s.get("samples_seen") is not None:
             epochs = float(s["samples_seen"]) / float(s["train_samples"])
-        if s.get("resumed_from"):
-            log.warning("run_timing: %s was resumed (from %s): its wall time covers only the last part",
-                        summary.parent, s["resumed_from"])  # fmt: skip
+        if s.get("resumed_from") and not whole:
+            log.warning("run_timing: %s was resumed (from %s) from a checkpoint without its training time: its "
+                        "wall time covers only the last part", summary.parent, s["resumed_from"])  # fmt: skip
         rows.append({"run": str(summary.parent.relative_to(root)), "method": s.get("method"),
                      "steps": s.get("global_step"), "epochs": epochs, "wall_time_s": wall,
                      "trainable_parameters": s.get("trainable_parameters"),

@@ -1,10 +1,12 @@
 """Lightning callbacks: validation rollouts as pictures (PNG snapshots, optional GIF), also sent to wandb;
 parameter-update magnitudes during training (where a fine-tuning moves the network); a validation at the end of
-every fit (``ValidateAtEnd``, always attached by ``matgns.workflows.training``)."""
+every fit (``ValidateAtEnd``) and the training time summed over resumes (``TrainingTime``), both always attached
+by ``matgns.tasks.builders.make_trainer``."""
 
 from __future__ import annotations
 
 import logging
+import time
 from pathlib import Path
 
 import lightning as L
@@ -40,6 +42,29 @@ class ValidateAtEnd(L.Callback):
                 log.info("step %d is the last (max_steps): validating now, off the val_check_interval=%s grid",
                          trainer.global_step, interval)  # fmt: skip
             trainer.should_stop = True
+
+
+class TrainingTime(L.Callback):
+    """The training wall time behind a run's weights, summed over resumes (the compute-time table, finding C8):
+    every checkpoint carries the seconds spent up to it, and a fit resumed from it counts on from there. The steps
+    a killed fit took after its last checkpoint are redone on resume, so they are counted once."""
+
+    def __init__(self) -> None:
+        self.before = 0.0  # seconds carried from the checkpoint this fit resumed from
+        self.restored = False
+        self._start: float | None = None
+
+    def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        self._start = time.perf_counter()
+
+    def seconds(self) -> float:
+        return self.before + (0.0 if self._start is None else time.perf_counter() - self._start)
+
+    def state_dict(self) -> dict:
+        return {"seconds": self.seconds()}
+
+    def load_state_dict(self, state_dict: dict) -> None:
+        self.before, self.restored = float(state_dict["seconds"]), True
 
 
 class RolloutMedia(L.Callback):

@@ -155,6 +155,7 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
     wall = time.perf_counter() - start
     finish_wandb(loggers)
     ckpt = trainer.checkpoint_callback
+    clock = next((c for c in trainer.callbacks if type(c).__name__ == "TrainingTime"), None)
     summary = {
         "method": stages.method,
         "stage": stage,
@@ -169,7 +170,12 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
         # passes over the training samples as a fraction (the compute-time table's epochs, finding C8)
         "train_samples": len(datamodule.train_dataset) if datamodule.train_dataset is not None else None,
         "samples_seen": int(trainer.global_step) * int(datamodule.batch_size) * int(trainer.world_size),
-        "wall_time_s": wall,
+        "wall_time_s": wall,  # this fit only
+        # the training behind these weights over every resume (None: a trainer without the TrainingTime callback);
+        # it covers the resumes only if the checkpoint resumed from carried the time (checkpoints before it did not)
+        "training_time_s": None if clock is None else clock.seconds(),
+        "training_time_before_s": None if clock is None else clock.before,
+        "training_time_covers_resumes": None if clock is None else (resume is None or clock.restored),
         "resumed_from": resume,
         "best_checkpoint": (getattr(ckpt, "best_model_path", "") or "") if ckpt else "",
         "last_checkpoint": (getattr(ckpt, "last_model_path", "") or "") if ckpt else "",
@@ -242,8 +248,9 @@ def train_baseline(stages: Stages, plan: BaselinePlan, run_dir: Path) -> dict:
         kind = "best" if stage1["best_checkpoint"] else "last"
     else:
         start = plan.stand_in
-        stage1 = {"pretrained": start, "global_step": 0, "wall_time_s": 0.0, "converged": None,
-                  "best_checkpoint": "", "last_checkpoint": ""}  # fmt: skip
+        stage1 = {"pretrained": start, "global_step": 0, "wall_time_s": 0.0, "training_time_s": 0.0,
+                  "training_time_covers_resumes": True, "converged": None, "best_checkpoint": "",
+                  "last_checkpoint": ""}  # fmt: skip
         kind = "model.stage1.pretrained"
         log.info("stage 1 not trained: model.stage1.pretrained=%s (%s) stands in for it, with zero weight on the "
                  "material input (model.stage1.max_steps and patience unused)", plan.stand_in_spec, start)  # fmt: skip
