@@ -39,7 +39,7 @@ RESULT_FILES = ("materials_summary.json", "materials_summary.csv", "materials.cs
                 "materials_rollout_mse.png", "materials_energy.png", "materials_one_step_acc_mse.png",
                 "sensitivity.json", "sensitivity.csv", "sensitivity_cdf.png", "film_pca.json", "film_pca.png",
                 "inverse.json", "inverse.md", "landscape.png", "traces.png", "overlay.png", "timing.json",
-                "timing.md")  # fmt: skip
+                "timing.md", "compute.json")  # fmt: skip
 TRAIN_KEYS = ("method", "material", "n_per_material", "window", "parameters", "trainable_parameters", "global_step",
               "wall_time_s", "best_score", "initialized_from_kind", "precision", "device")  # fmt: skip
 # Every rule below applies once its finding's gate is open (see GATES): otherwise the verdict is "untestable at
@@ -61,8 +61,8 @@ VERDICTS = {
     "C7": "reproduced if FiLM from a third of the columns (4 per source cohesion) comes within 1.25x of the baseline "
           "from all 12 (upper end of the paired interval of the one-step acceleration MSE ratio) at every test "
           "cohesion; partly if at more than half of them",
-    "C8": "reproduced if fine-tuning and FiLM at 25 epochs each take under 10 % of the pretraining's wall time, "
-          "measured on one machine; partly if one of them does",
+    "C8": "reproduced if fine-tuning and FiLM at 25 epochs each take under 10 % of the pretraining's wall time in "
+          "every round (>= 3, one machine); partly if one of them does",
     "PCA": "reproduced if PC1 orders the material (absolute Spearman correlation >= 0.9) in every FiLM-modulated part, "
            "for each of >= 3 FiLM seeds; partly if in some",
     "C6": "reproduced if Bayesian optimisation through FiLM with MPED as the paper must have computed it (the largest "
@@ -628,42 +628,42 @@ C8_SHARE = 0.10
 
 
 def finding_c8() -> Finding | None:
-    """The compute-time table at cpu scale (``analysis=timing`` over the C8 study, its pretraining run included)
-    beside the paper's, and each adaptation's wall time as a share of the pretraining's, on one machine."""
-    report = _load("C8", "timing.json")
+    """The compute-time table at cpu scale (benchmarks/findings_compute.py: each stage's cost of a step and of a
+    validation measured on one machine, multiplied out to the pretraining as shipped and to 25 epochs of each
+    adaptation), beside the paper's; each adaptation's time as a share of the pretraining's, per round."""
+    from matgns.stats import MIN_SEEDS
+
+    report = _load("C8", "compute.json")
     if not report:
         return None
-    newest = {}
-    for run in report["runs"]:
-        newest[run["method"]] = run  # newest last (run_timing's order)
-    if "pretrain" not in newest:
-        return "incomplete: no pretraining run in the timing study", "-", ""
-    pre = newest["pretrain"]["wall_time_s"] / 60
-    lines = ["| stage | paper: time | paper: epochs | paper: share of pretraining | ours: time | ours: epochs | "
-             "ours: steps | ours: share of pretraining |", "|---|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
-    shares = {}
+    rounds = report["rounds"]
+    shares = {m: [r[m]["share_of_pretraining"] for r in rounds] for m in ("finetune", "film")}
+    lines = ["| stage | paper: time | paper: epochs | paper: share of pretraining | ours: steps | ours: epochs | "
+             "ours: s per step | ours: s per validation | ours: time | ours: share of pretraining |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     for method, (minutes, epochs) in C8_PAPER.items():
-        run = newest.get(method)
-        ours = "-" if run is None else f"{run['wall_time_s'] / 60:.1f} min"
-        share = None if run is None else run["wall_time_s"] / 60 / pre
-        if method != "pretrain" and share is not None:
-            shares[method] = share
-        ep = "-" if run is None or run.get("epochs") is None else _g(float(run["epochs"]))
+        runs = [r[method] for r in rounds]
+        share = [r["share_of_pretraining"] for r in runs]
+        per_step, per_validation, seconds = (statistics.median(float(r[k]) for r in runs) for k in
+                                             ("seconds_per_step", "seconds_per_validation", "seconds"))  # fmt: skip
+        ours = (f"{runs[0]['steps']} | {_g(runs[0]['epochs'])} | {_g(per_step)} | {_g(per_validation)} | "
+                f"{seconds / 60:.0f} min | "
+                f"{_pct(statistics.median(share))} % [{_pct(min(share))}, {_pct(max(share))}]")  # fmt: skip
         lines.append(f"| {method} | {minutes:.0f} min | {epochs} | {100 * minutes / C8_PAPER['pretrain'][0]:.2g} % | "
-                     f"{ours} | {ep} | {'-' if run is None else run['steps']} | "
-                     f"{'-' if share is None else f'{100 * share:.2g} %'} |")  # fmt: skip
-    traj = report.get("trajectory") or {}
-    if traj:
-        lines += ["", f"One trajectory of the same scene on {report['device']}: MPM {traj['mpm_s']:.1f} s, GNS rollout "
-                  f"{traj['gns_s']:.1f} s ({traj['frames']} frames)."]  # fmt: skip
-    devices = {r.get("device") for r in newest.values()}
-    if len(devices) > 1:
-        return (f"the runs were timed on {len(devices)} machines ({', '.join(map(str, devices))}): one is needed",
-                "-", "\n".join(lines))  # fmt: skip
-    under = [m for m in ("finetune", "film") if m in shares and shares[m] < C8_SHARE]
+                     f"{ours} |")  # fmt: skip
+    lines += ["", f"Rates measured on {report['device']} ({report['threads']} torch thread, {len(rounds)} rounds; a "
+              f"step's cost from runs of {report['short']} and {report['long']} steps, validations apart); medians "
+              "of the rounds, [min, max]."]  # fmt: skip
+    under = [m for m, v in shares.items() if max(v) < C8_SHARE]
     verdict = ("reproduced" if len(under) == 2 else "partly" if under else "not reproduced")
-    ours = ("; ".join(f"{m} {100 * shares[m]:.2g} % of the pretraining's {pre:.0f} min" for m in shares) +
-            f" (pretraining: {_g(float(newest['pretrain'].get('epochs') or 0))} epochs here, 780 in the paper)")
+    pre = rounds[0]["pretrain"]
+    ours = ("; ".join(f"{m} {_pct(statistics.median(v))} % [{_pct(min(v))}, {_pct(max(v))}]" for m, v in shares.items())
+            + f" of the pretraining's {statistics.median(r['pretrain']['seconds'] for r in rounds) / 3600:.1f} h "
+            f"(the pretraining as shipped: {_g(pre['epochs'])} epochs here, 780 in the paper; rates measured, "
+            f"multiplied out)")  # fmt: skip
+    if len(rounds) < MIN_SEEDS:
+        why = f"{len(rounds)} round(s), >= {MIN_SEEDS} needed"
+        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
     return ours, verdict, "\n".join(lines)
 
 
@@ -861,8 +861,8 @@ COMMANDS = {
            "python analyze.py analysis=findings_cohesion data=cohesion"],
     "C7": ["python train.py -m experiment=findings_data (after C5)",
            "python analyze.py analysis=findings_data data=cohesion"],
-    "C8": ["python train.py -m experiment=findings_compute",
-           "python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu"],
+    "C8": ["python benchmarks/findings_compute.py (3 rounds on an otherwise idle machine)",
+           "python benchmarks/findings.py collect C8 --from outputs/compute"],
     "Energy": ["python analyze.py analysis=findings_friction",
                "python analyze.py analysis=findings_cohesion data=cohesion"],
     "PCA": ["python analyze.py analysis=film_pca analysis.checkpoint=outputs/studies/findings_cohesion_cpu/film_s42 "

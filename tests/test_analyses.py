@@ -185,6 +185,7 @@ def test_timing_table_reads_the_runs_and_times_mpm_against_gns(runs, tmp_path):
         assert r["epochs"] == pytest.approx(summary["samples_seen"] / summary["train_samples"])
         assert r["device"] == cpu_name() and r["epochs"] != int(r["epochs"])
         assert summary["training_time_covers_resumes"] and r["wall_time_s"] == summary["training_time_s"] > 0
+        assert summary["validations"] >= 1 and 0 < summary["validation_time_s"] < summary["training_time_s"]
     t = result["trajectory"]
     assert t["frames"] == 15 and t["mpm_s"] > 0 and t["gns_s"] > 0
     text = (tmp_path / "timing.md").read_text()

@@ -469,25 +469,28 @@ def test_the_data_efficiency_finding_reads_the_models_it_shares_with_the_cohesio
     assert findings._summary("C7", "others") is None  # a subfolder is itself, nothing borrowed into it
 
 
-def test_the_compute_time_verdict_is_each_adaptations_share_of_the_pretraining_on_one_machine(findings):
-    """C8: fine-tuning and FiLM under 10 % of the pretraining's wall time: reproduced; one of them: partly; runs
-    timed on several machines give no verdict; no pretraining run: incomplete."""
+def test_the_compute_time_verdict_is_each_adaptations_share_of_the_pretraining_in_every_round(findings):
+    """C8 (benchmarks/findings_compute.py): fine-tuning and FiLM under 10 % of the pretraining's time in every
+    round: reproduced; one of them: partly; fewer than 3 rounds: untestable."""
 
-    def run(method, seconds, epochs, device="AMD EPYC"):
-        return {"method": method, "wall_time_s": seconds, "epochs": epochs, "steps": 100, "device": device}
+    def stage(seconds, steps=1000, epochs=25.0, pre=6000.0):
+        return {"seconds": seconds, "steps": steps, "epochs": epochs, "seconds_per_step": seconds / steps,
+                "seconds_per_validation": 2.0, "share_of_pretraining": seconds / pre}  # fmt: skip
 
-    def write(runs):
+    def write(film_seconds, rounds=3):
+        report = {"device": "AMD EPYC", "threads": 1, "short": 200, "long": 600,
+                  "rounds": [{"pretrain": stage(6000.0, 27500, 23.2), "finetune": stage(200.0),
+                              "film": stage(s)} for s in film_seconds[:rounds]]}  # fmt: skip
         (findings.RESULTS / "C8").mkdir(parents=True, exist_ok=True)
-        (findings.RESULTS / "C8" / "timing.json").write_text(json.dumps({"device": "AMD EPYC", "runs": runs,
-            "trajectory": {"mpm_s": 30.0, "gns_s": 2.0, "frames": 94}}))  # fmt: skip
+        (findings.RESULTS / "C8" / "compute.json").write_text(json.dumps(report))
 
-    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25), run("film", 1200, 25)])
+    write([1200.0, 1100.0, 1300.0])
     ours, verdict, table = findings.finding_c8()
-    assert verdict == "partly" and "finetune 3.3 %" in ours and "film 20 %" in ours and "9.4 epochs here" in ours
-    assert "| pretrain | 11578 min | 780 | 1e+02 % |" in table and "MPM 30.0 s" in table
-    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25), run("film", 500, 25)])
+    assert verdict == "partly" and "finetune 3.3 % [3.3, 3.3]" in ours and "film 20.0 % [18.3, 21.7]" in ours
+    assert "23.2 epochs here" in ours and "| pretrain | 11578 min | 780 | 1e+02 % | 27500 | 23.2 |" in table
+    write([500.0, 500.0, 500.0])
     assert findings.finding_c8()[1] == "reproduced"
-    write([run("pretrain", 6000, 9.4), run("finetune", 200, 25, "Xeon"), run("film", 500, 25)])
-    assert "2 machines" in findings.finding_c8()[0] and findings.finding_c8()[1] == "-"
-    write([run("finetune", 200, 25)])
-    assert findings.finding_c8()[0].startswith("incomplete")
+    write([500.0, 500.0, 700.0])  # one round over 10 %: the rule asks for every round
+    assert findings.finding_c8()[1] == "partly"
+    write([500.0, 500.0, 500.0], rounds=2)
+    assert findings.finding_c8()[1] == findings.UNTESTABLE and "2 round(s), >= 3 needed" in findings.finding_c8()[0]

@@ -92,6 +92,9 @@ def test_sigkill_mid_epoch_then_rerun_continues_the_same_loss_curve(dataset):
     summary = json.loads((tmp / "killed" / "train_summary.json").read_text())
     assert summary["training_time_covers_resumes"] and summary["training_time_before_s"] == carried > 0
     assert carried < summary["training_time_s"] <= carried + summary["wall_time_s"]
+    whole_summary = json.loads((tmp / "whole" / "train_summary.json").read_text())
+    assert summary["validations"] == whole_summary["validations"] == 2  # steps 15 and 30, none counted twice
+    assert 0 < summary["validation_time_s"] < summary["training_time_s"]
 
     reference, resumed = losses(tmp / "whole"), losses(tmp / "killed")
     assert sorted(reference) == list(range(STEPS))

@@ -1,15 +1,17 @@
 # @package _global_
-# Finding C8 at cpu scale, the compute-time table (the paper's Table "Computational time comparison": pretraining
-# 192.96 h / 780 epochs, fine-tuning 10 min / 25 epochs, FiLM 2.65 h / 25 epochs, one A100). Timings compare only
-# within one machine, so the three stages run in one study here: the cpu-scale pretraining recipe as shipped
-# (11,000 steps of 8 on data=pretrain), fine-tuning the first block at 40 deg and FiLM on the friction sources, each
-# adaptation at the paper's 25 epochs (model.epochs) from the shipped model. Run it on an otherwise idle machine:
-# `python train.py -m experiment=findings_compute`, then
-# `python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu` and
-# `python benchmarks/findings.py collect C8 --from <that analysis folder>`. A resumed point is timed over all its
-# fits (every checkpoint carries the training time up to it: train_summary.json training_time_s), on one machine
-# (a resume on other numerics is refused); one resumed from a checkpoint older than that covers only its last
-# fit (analysis=timing warns): rerun such a point from scratch for the table.
+# Finding C8, the compute-time table (the paper's Table "Computational time comparison": pretraining 192.96 h / 780
+# epochs, fine-tuning 10 min / 25 epochs, FiLM 2.65 h / 25 epochs, one A100). Its three stages: the pretraining
+# recipe (model=gns on data=pretrain), fine-tuning the first block at 40 deg and FiLM on the friction sources, each
+# adaptation at the paper's 25 epochs (model.epochs) from the shipped model.
+# At cpu scale the whole stages take hours (FiLM's 25 epochs: 57,000 steps), so the finding's table times each
+# stage by its rate: `python benchmarks/findings_compute.py` trains these points' overrides for a short and a long
+# number of steps and multiplies the cost of a step and of a validation out to the whole stage (the pretraining as
+# shipped, 27,500 steps), then `python benchmarks/findings.py collect C8 --from outputs/compute`.
+# Whole stages (a GPU, or time to spare): `python train.py -m experiment=findings_compute`, then
+# `python analyze.py analysis=timing data=friction analysis.study_dir=outputs/studies/findings_compute_cpu`. A
+# resumed point is timed over all its fits (every checkpoint carries the training time up to it:
+# train_summary.json training_time_s), on one machine (a resume on other numerics is refused); one resumed from a
+# checkpoint older than that covers only its last fit (analysis=timing warns).
 defaults:
   - override /hydra/sweeper: matgns_optuna
 

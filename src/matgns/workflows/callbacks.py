@@ -47,24 +47,40 @@ class ValidateAtEnd(L.Callback):
 class TrainingTime(L.Callback):
     """The training wall time behind a run's weights, summed over resumes (the compute-time table, finding C8):
     every checkpoint carries the seconds spent up to it, and a fit resumed from it counts on from there. The steps
-    a killed fit took after its last checkpoint are redone on resume, so they are counted once."""
+    a killed fit took after its last checkpoint are redone on resume, so they are counted once. The validations'
+    share (seconds and count) is kept apart, so that a stage's cost splits into steps and validations."""
 
     def __init__(self) -> None:
         self.before = 0.0  # seconds carried from the checkpoint this fit resumed from
+        self.validation_seconds, self.validations = 0.0, 0  # over every fit, carried like the total
         self.restored = False
         self._start: float | None = None
+        self._validation_start: float | None = None
 
     def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
         self._start = time.perf_counter()
+
+    def on_validation_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        if not trainer.sanity_checking and self._start is not None:
+            self._validation_start = time.perf_counter()
+
+    def on_validation_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        if self._validation_start is not None:
+            self.validation_seconds += time.perf_counter() - self._validation_start
+            self.validations += 1
+            self._validation_start = None
 
     def seconds(self) -> float:
         return self.before + (0.0 if self._start is None else time.perf_counter() - self._start)
 
     def state_dict(self) -> dict:
-        return {"seconds": self.seconds()}
+        return {"seconds": self.seconds(), "validation_seconds": self.validation_seconds,
+                "validations": self.validations}  # fmt: skip
 
     def load_state_dict(self, state_dict: dict) -> None:
         self.before, self.restored = float(state_dict["seconds"]), True
+        self.validation_seconds = float(state_dict.get("validation_seconds", 0.0))
+        self.validations = int(state_dict.get("validations", 0))
 
 
 class RolloutMedia(L.Callback):

@@ -176,6 +176,8 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
         "training_time_s": None if clock is None else clock.seconds(),
         "training_time_before_s": None if clock is None else clock.before,
         "training_time_covers_resumes": None if clock is None else (resume is None or clock.restored),
+        "validation_time_s": None if clock is None else clock.validation_seconds,  # within training_time_s
+        "validations": None if clock is None else clock.validations,
         "resumed_from": resume,
         "best_checkpoint": (getattr(ckpt, "best_model_path", "") or "") if ckpt else "",
         "last_checkpoint": (getattr(ckpt, "last_model_path", "") or "") if ckpt else "",
