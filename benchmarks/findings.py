@@ -921,7 +921,8 @@ def section() -> str:
     walls = [float(v or 0.0) for fid in FINDINGS
              for v in ((_load(fid, "meta.json") or {}).get("analysis_wall_s") or {}).values()]  # fmt: skip
     total = (f"Measured wall time of the committed runs, all findings together: {train:.0f} min of training and "
-             f"{sum(walls) / 60:.0f} min of analyses and inversions recorded (budget: about 6 hours).")  # fmt: skip
+             f"{sum(walls) / 60:.0f} min of analyses and inversions recorded, summed over jobs that ran 1-5 at a "
+             "time on 2 cores (the issue's budget: about 8 hours of the machine).")  # fmt: skip
     return "\n".join([BEGIN, "", *rows, "", total, "", *details, END])
 
 
