@@ -60,6 +60,8 @@ def plan(overrides: list[str] | None = None, selection: tuple[tuple[str, str], .
     out = []
     for seed in SEEDS:
         for name, pattern in selection:
+            if "{seed}" not in pattern and seed != SEEDS[0]:
+                continue  # a pattern without a seed (e.g. a learning-rate grid's points): its points once
             folder, points = studies[name]
             chosen = [p for p in points if fnmatch.fnmatchcase(p, pattern.format(seed=seed))]
             if not chosen:
@@ -73,14 +75,15 @@ def main() -> int:
     parser.add_argument("--dry-run", action="store_true", help="print the commands only")
     parser.add_argument("--point", action="append", default=[], metavar="STUDY:PATTERN",
                         help="other points instead of the gate's, e.g. 'findings_layers:finetune_l1_phi*_s{seed}' "
-                             "(the first block, once the gate is open); {seed} runs over 42, 43, 44")  # fmt: skip
+                             "(the first block, once the gate is open); {seed} runs over 42, 43, 44; a pattern "
+                             "without it runs its points once, e.g. 'findings_lr:budget_*'")  # fmt: skip
     parser.add_argument("overrides", nargs="*", help="extra train.py overrides, applied to every point")
     args = parser.parse_args()
     selection = []
     for item in args.point:
         study, sep, pattern = item.partition(":")
-        if not sep or not study or "{seed}" not in pattern:
-            parser.error(f"--point {item!r}: want STUDY:PATTERN with {{seed}} in the pattern")
+        if not sep or not study or not pattern:
+            parser.error(f"--point {item!r}: want STUDY:PATTERN")
         selection.append((study, pattern))
     runs = plan(args.overrides, tuple(selection) or GATE_POINTS)
     for i, (folder, point) in enumerate(runs, 1):

@@ -35,3 +35,13 @@ def test_other_points_of_a_study_can_follow_the_gate(tmp_path):
     runs = gate.plan([f"paths.log_dir={tmp_path}"], (("findings_layers", "finetune_l1_phi*_s{seed}"),))
     assert [f.name for f, _ in runs][:3] == ["finetune_l1_phi20_s42", "finetune_l1_phi35_s42", "finetune_l1_phi40_s42"]
     assert len(runs) == 9 and all("ablation.layers=1" in o for _, o in runs)
+
+
+def test_a_pattern_without_a_seed_runs_its_points_once(tmp_path):
+    """The learning-rate grid at the findings' budgets (findings_lr budget_*): 6 points, each once, with its rate."""
+    gate = _script()
+    runs = gate.plan([f"paths.log_dir={tmp_path}"], (("findings_lr", "budget_*"),))
+    names = [f.name for f, _ in runs]
+    assert len(names) == 6 == len(set(names)) and "budget_film_lr0.001" in names
+    film = dict((f.name, o) for f, o in runs)["budget_film_lr0.001"]
+    assert "model.optimizer.lr=0.001" in film and not any(o.startswith("model.epochs") for o in film)
