@@ -875,6 +875,41 @@ FINDINGS: dict[str, Callable[[], Finding | None]] = {
     "C7": finding_c7, "C8": finding_c8, "Energy": finding_energy, "PCA": finding_pca}
 FILM_FIGURES = ["materials_rollout_mse.png", "materials_energy.png", "pca/film_pca.png"]
 # findings read from other findings' results
+# The learning-rate search at the findings' budgets (conf/experiment/findings_lr.yaml, points budget_* and
+# baseline_*, collected as LR: `collect LR --study outputs/studies/findings_lr_cpu`): per method the rate whose run
+# has the best validation score, beside the rate the findings' models trained at.
+LR_USED = {"finetune": 1e-4, "film": 1e-3, "baseline": 1e-4}
+LR_POINT = re.compile(r"(?:budget_)?(?P<method>finetune|film|baseline)\w*_lr(?P<lr>[0-9.e-]+)")
+
+
+def learning_rates() -> str | None:
+    """The learning-rate table (one training per rate; ``val/checkpoint_score``: the validation rollouts that
+    left the box, then the validation rollout MSE), or None before the search is collected."""
+    runs = {name: r for name, r in _trainings("LR").items() if LR_POINT.fullmatch(name)}
+    if not runs:
+        return None
+    lines = ["| method | learning rate | steps | best validation score | rollouts out of the box | validation rollout "
+             "MSE | best of the grid | the findings' rate |", "|---|---:|---:|---:|---:|---:|---|---:|"]  # fmt: skip
+    by_method: dict[str, list[tuple[float, dict]]] = {}
+    for name, record in runs.items():
+        m = LR_POINT.fullmatch(name)
+        by_method.setdefault(m["method"], []).append((float(m["lr"]), record))
+    verdicts = []
+    for method, entries in by_method.items():
+        entries.sort(key=lambda e: e[0])
+        best = min(entries, key=lambda e: float(e[1]["best_score"]))[0]
+        used = LR_USED[method]
+        for lr, record in entries:
+            score = float(record["best_score"])
+            out, frac = int(score), score - int(score)  # checkpoint_score = rollouts out + mse / (1 + mse)
+            lines.append(f"| {method} | {lr:g} | {record['global_step']} | {score:.6g} | {out} | "
+                         f"{_g(frac / (1 - frac))} | {'**yes**' if lr == best else ''} | {used:g} |")  # fmt: skip
+        verdicts.append(f"{method} {best:g} ({'the rate used' if best == used else f'the findings used {used:g}'})")
+    return ("Learning rates at the findings' budgets (`experiment=findings_lr`, points `budget_*` and `baseline_*`; "
+            "one training per rate, seed 42; best by the validation score on the leak-free validation columns): "
+            + "; ".join(verdicts) + ".\n\n" + "\n".join(lines))  # fmt: skip
+
+
 DERIVED = {"Energy": ["C4", "C5"], "PCA": [f"{fid}/{sub}" for fid in ("C4", "C5") for sub in PCA_SEEDS]}
 FIGURES = {"C1": ["materials_rollout_mse.png", "float32/materials_rollout_mse.png"],
            "C2": ["s42/sensitivity_cdf.png"], "C3": ["materials_rollout_mse.png"],
@@ -923,7 +958,8 @@ def section() -> str:
     total = (f"Measured wall time of the committed runs, all findings together: {train:.0f} min of training and "
              f"{sum(walls) / 60:.0f} min of analyses and inversions recorded, summed over jobs that ran 1-5 at a "
              "time on 2 cores (the issue's budget: about 8 hours of the machine).")  # fmt: skip
-    return "\n".join([BEGIN, "", *rows, "", total, "", *details, END])
+    rates = learning_rates()
+    return "\n".join([BEGIN, "", *rows, "", total, "", *([rates, ""] if rates else []), *details, END])
 
 
 def _csv_value(key: str, text: str):
@@ -1074,7 +1110,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     c = sub.add_parser("collect", help="copy a study's results into docs/results/findings/<id>/")
-    c.add_argument("finding", choices=list(FINDINGS))
+    c.add_argument("finding", choices=[*FINDINGS, "LR"])
     c.add_argument("--from", dest="sources", action="append", default=[], metavar="DIR[=SUBFOLDER]")
     c.add_argument("--study", dest="studies", action="append", default=[], metavar="DIR")
     c.add_argument("--run", dest="runs", action="append", default=[], metavar="DIR=NAME")

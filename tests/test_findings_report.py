@@ -494,3 +494,20 @@ def test_the_compute_time_verdict_is_each_adaptations_share_of_the_pretraining_i
     assert findings.finding_c8()[1] == "partly"
     write([500.0, 500.0, 500.0], rounds=2)
     assert findings.finding_c8()[1] == findings.UNTESTABLE and "2 round(s), >= 3 needed" in findings.finding_c8()[0]
+
+
+def test_the_learning_rate_table_marks_each_methods_best_rate_beside_the_one_the_findings_used(findings):
+    """LR (findings_lr budget_* / baseline_*): per method the rate with the lowest validation score; the score
+    splits into rollouts out of the box and the rollout MSE (``checkpoint_score``)."""
+    assert findings.learning_rates() is None
+    folder = findings.RESULTS / "LR" / "train"
+    folder.mkdir(parents=True)
+    scores = {"budget_film_lr0.0001": 2.001, "budget_film_lr0.001": 0.002, "budget_finetune_l1_phi40_lr0.0001": 0.003,
+              "budget_finetune_l1_phi40_lr0.001": 0.001, "baseline_lr0.0001": 0.004}  # fmt: skip
+    for name, score in scores.items():
+        (folder / f"{name}.json").write_text(json.dumps({"best_score": score, "global_step": 1500}))
+    text = findings.learning_rates()
+    assert "film 0.001 (the rate used)" in text and "finetune 0.001 (the findings used 0.0001)" in text
+    assert "baseline 0.0001 (the rate used)" in text
+    assert "| film | 0.0001 | 1500 | 2.001 | 2 | 0.001 |  | 0.001 |" in text
+    assert "| film | 0.001 | 1500 | 0.002 | 0 | 0.002 | **yes** | 0.001 |" in text
