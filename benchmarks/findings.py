@@ -455,6 +455,15 @@ def finding_c2() -> Finding | None:
         ours += f"; the control's update: {_pct(control_median)} %"
     ours += "); largest shares (median of seeds): " + ", ".join(
         f"{_part(k)} {_pct(statistics.median(share(seeds, k)))} %" for k in top)
+    early = [k for k in parts if re.fullmatch(r"block[0-2]\.\w+", k)]  # the paper's "early blocks": 1-3
+    size = sum(first["components"][k]["parameters"] for k in early) / first["parameters"]
+
+    def early_share(runs: dict[str, dict]) -> float:
+        return statistics.median(sum(float(r["components"][k]["update_share"]) for k in early) for r in runs.values())
+
+    ours += f"; blocks 1-3 carry {_pct(early_share(seeds))} % of the update on {_pct(size)} % of the parameters"
+    if controls:
+        ours += f" (the control: {_pct(early_share(controls))} %)"
     s = _summary("C2")
     if len(fractions) < MIN_SEEDS:
         why = f"{len(fractions)} seed(s), >= {MIN_SEEDS} needed"

@@ -437,6 +437,7 @@ def test_the_sensitivity_verdict_takes_the_least_concentrated_of_three_seeds_beh
     ours, got, table = findings.finding_c2()
     assert got == verdict and "gate open" in ours and "the control's update: 40.0 %" in ours
     assert "block 1 edge 70.0 %" in ours and "| block 1 edge | 600 | 70.0 % [70.0, 70.0] |" in table
+    assert "blocks 1-3 carry 70.0 % of the update on 60.0 % of the parameters (the control: 70.0 %)" in ours
     _write(findings, "C1", [_row(m, a, 2e-3) for a in (20, 40) for m in ("pretrained", "continued training")])
     s = findings._summary("C2")  # C1's control at C2's angle only, C2's own pretrained rows kept
     assert s.materials == [40.0] and s.get("continued training", 40) == 2e-3 and s.get("pretrained", 40) == 1e-3
