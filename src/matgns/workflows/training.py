@@ -155,6 +155,7 @@ def fit_stage(stages: Stages, module, datamodule, output_dir: Path, *, resume: s
     wall = time.perf_counter() - start
     finish_wandb(loggers)
     ckpt = trainer.checkpoint_callback
+    # make_trainer's TrainingTime, found by name: this module stays free of Lightning imports
     clock = next((c for c in trainer.callbacks if type(c).__name__ == "TrainingTime"), None)
     summary = {
         "method": stages.method,
