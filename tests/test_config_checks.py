@@ -660,16 +660,22 @@ def test_analysis_only_keeps_the_named_methods_and_refuses_an_unknown_label(tmp_
 
 def test_the_learning_rate_search_gives_every_method_the_same_grid(tmp_path):
     """experiment=findings_lr (issue 25's equal budgets): fine-tuning, FiLM and the baseline each over 1e-4, 3e-4
-    and 1e-3 from the shipped model, the single-stage methods for 25 epochs; every point a valid run."""
+    and 1e-3 from the shipped model, the single-stage methods for 25 epochs and again (budget_*) at the findings'
+    budget of 1,500 steps; every point a valid run."""
     base = compose_cfg("train", tmp_path, "experiment=findings_lr", hydra_config=True)
     points = expand_points(OmegaConf.to_container(base.hydra.sweeper.points, resolve=True))
-    rates: dict[str, set] = {}
-    for overrides in points.values():
+    rates: dict[tuple, set] = {}
+    for name, overrides in points.items():
         cfg = compose_cfg("train", tmp_path, "experiment=findings_lr", *overrides)
         validate_config(cfg, "train")
-        rates.setdefault(cfg.model.method, set()).add(float(cfg.model.optimizer.lr))
-        assert cfg.model.epochs == (None if cfg.model.method == "baseline" else 25)
-    assert rates == {m: {1e-4, 3e-4, 1e-3} for m in ("finetune", "film", "baseline")} and len(points) == 9
+        budget = "steps" if name.startswith("budget_") or cfg.model.method == "baseline" else "epochs"
+        rates.setdefault((cfg.model.method, budget), set()).add(float(cfg.model.optimizer.lr))
+        assert cfg.model.epochs == (25 if budget == "epochs" else None)
+        assert budget == "epochs" or cfg.model.max_steps == (1000 if cfg.model.method == "baseline" else 1500)
+    assert rates == {(m, b): {1e-4, 3e-4, 1e-3} for m, b in (("finetune", "epochs"), ("film", "epochs"),
+                                                             ("finetune", "steps"), ("film", "steps"),
+                                                             ("baseline", "steps"))}  # fmt: skip
+    assert len(points) == 15
 
 
 def test_the_compute_time_study_runs_the_three_stages_of_the_papers_table(tmp_path):
