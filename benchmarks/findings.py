@@ -114,8 +114,9 @@ def collect(finding: str, sources: list[str], studies: list[str], runs: list[str
             shutil.copy2(path, target / path.name)
         logs = sorted(folder.glob("*.log"))
         wall = _wall_seconds(logs[0]) if logs else None
-        if (folder / "inverse.json").is_file():  # an inversion records its own wall time
-            wall = json.loads((folder / "inverse.json").read_text()).get("wall_time_s", wall)
+        for record in ("inverse.json", "compute.json"):  # an inversion, C8's timed rounds: their own wall time
+            if (folder / record).is_file():
+                wall = json.loads((folder / record).read_text()).get("wall_time_s", wall)
         meta.setdefault("analysis_wall_s", {})[sub or "."] = wall
         print(f"{finding}: {len(copied)} files from {folder} -> {target} (wall {wall} s)")
     for study in map(Path, studies):

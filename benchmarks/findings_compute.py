@@ -107,6 +107,7 @@ def main() -> int:
     if args.repeats < 1:
         parser.error(f"--repeats {args.repeats}: want >= 1")
     overrides = stage_overrides()
+    begin = time.perf_counter()
     rounds = []
     for k in range(args.repeats):
         order = list(STAGES) if k % 2 == 0 else list(reversed(STAGES))  # alternating: drift in load evens out
@@ -127,7 +128,7 @@ def main() -> int:
         return 0
     report = {"device": cpu_name(), "threads": 1, "short": args.short, "long": args.long,
               "pretrain_steps": PRETRAIN_STEPS, "epochs": EPOCHS, "val_check_interval": args.val_check_interval,
-              "rounds": rounds}  # fmt: skip
+              "rounds": rounds, "wall_time_s": time.perf_counter() - begin}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write(args.out / "compute.json", lambda p: p.write_text(json.dumps(report, indent=1) + "\n"))
     print(f"wrote {args.out / 'compute.json'}")
