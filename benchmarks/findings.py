@@ -601,6 +601,7 @@ def finding_c5() -> Finding | None:
 
 
 C7_FILM, C7_BASELINE, C7_BASELINE_SMALL = "FiLM 4 per material", "baseline 12 per material", "baseline 4 per material"
+C7_FILM_FULL = "FiLM 12 per material"  # C5's FiLM: what cutting FiLM's own data costs
 C7_LIMIT = 1.25  # FiLM from a third of the data "within" the baseline: the upper end of the paired interval
 
 
@@ -612,11 +613,11 @@ def finding_c7() -> Finding | None:
     s, rows = _summary("C7"), _rows("C7")
     if s is None or C7_FILM not in s.methods or not rows:
         return None
-    compared, lines = {}, ["| cohesion | category | FiLM 4 / baseline 12 | FiLM 4 / baseline 4 | FiLM 4 / pretrained |",
-                           "|---|---|---|---|---|"]  # fmt: skip
+    compared, lines = {}, ["| cohesion | category | FiLM 4 / baseline 12 | FiLM 4 / baseline 4 | FiLM 4 / FiLM 12 | "
+                           "FiLM 4 / pretrained |", "|---|---|---|---|---|---|"]  # fmt: skip
     for v in s.materials:
         cells = []
-        for reference in (C7_BASELINE, C7_BASELINE_SMALL, "pretrained"):
+        for reference in (C7_BASELINE, C7_BASELINE_SMALL, C7_FILM_FULL, "pretrained"):
             pair = paired(rows, C7_FILM, reference, v)
             c = None if pair is None else paired_ratio(*pair)
             if reference == C7_BASELINE and c is not None:
