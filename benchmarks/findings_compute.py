@@ -19,7 +19,7 @@ Every stage trains at the same numerics (``scale.precision=auto``: this machine'
 the shipped model itself was pretrained in float32 over several sessions and machines, so its own wall time is not
 comparable. Timings compare only within one run of this script, on an otherwise idle machine.
 
-    python benchmarks/findings_compute.py                      # 3 rounds, ~25 min on 1 thread (AVX-512 BF16 EPYC)
+    python benchmarks/findings_compute.py                      # 3 rounds: 17 min on 1 thread (AVX-512 BF16 EPYC)
     python benchmarks/findings_compute.py --dry-run            # the commands only
 """
 
