@@ -200,7 +200,7 @@ def _m(value: float) -> str:
 # finding -> analyses in subfolders of its results, merged into its main one per (method, material): later points
 # (C1's first block and single blocks) or materials analysed in a run of their own (the same test columns; a
 # (method, material) the main analysis has is taken from it, so a part's rerun of the pretrained model is not added)
-PARTS = {"C1": ("first_block", "single_blocks"), "C4": ("control", "unseen", "baseline", "baseline_low",
+PARTS = {"C1": ("first_block", "single_blocks", "depths"), "C4": ("control", "unseen", "baseline", "baseline_low",
                                                         "baseline_high"),
          "C5": ("others",), "C7": ("baseline4",)}
 
