@@ -340,6 +340,11 @@ def _gated(finding: str, s: Summary, ours: str, verdict: str, rows: list[dict] |
         why += f"; {against}"
     if open_:
         return f"{ours}; {why}", verdict
+    return _untestable(ours, why, verdict)
+
+
+def _untestable(ours: str, why: str, verdict: str) -> tuple[str, str]:
+    """(ours, verdict) of a finding that cannot be judged here: why, and the rule's result shown beside."""
     return f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
 
 
@@ -468,11 +473,9 @@ def finding_c2() -> Finding | None:
         ours += f" (the control: {_pct(early_share(controls))} %)"
     s = _summary("C2")
     if len(fractions) < MIN_SEEDS:
-        why = f"{len(fractions)} seed(s), >= {MIN_SEEDS} needed"
-        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+        ours, verdict = _untestable(ours, f"{len(fractions)} seed(s), >= {MIN_SEEDS} needed", verdict)
     elif s is None:
-        why = "gate shut: the fine-tunings' test errors not analysed"
-        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+        ours, verdict = _untestable(ours, "gate shut: the fine-tunings' test errors not analysed", verdict)
     else:
         ours, verdict = _gated("C2", s, ours, verdict)
     lines = ["| part | parameters | share of the update (median of seeds [min, max]) | fraction of its parameters "
@@ -675,8 +678,7 @@ def finding_c8() -> Finding | None:
             f"(the pretraining as shipped: {_g(pre['epochs'])} epochs here, 780 in the paper; rates measured, "
             f"multiplied out)")  # fmt: skip
     if len(rounds) < MIN_SEEDS:
-        why = f"{len(rounds)} round(s), >= {MIN_SEEDS} needed"
-        ours, verdict = f"{ours}; {why}; by the rule alone: {verdict}", UNTESTABLE
+        ours, verdict = _untestable(ours, f"{len(rounds)} round(s), >= {MIN_SEEDS} needed", verdict)
     return ours, verdict, "\n".join(lines)
 
 
